@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages sensegraph builds with (only those missing), then configures
+# and builds the given CMake preset (default: release). Used by main.sh and test.sh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+preset="${1:-release}"
+
+packages=(cmake g++ pkg-config libode-dev libeigen3-dev libimgui-dev libglfw3-dev libosmesa6-dev
+  libgraphviz-dev graphviz liburdfdom-dev libtinyxml2-dev nlohmann-json3-dev libpng-dev
+  python3 python3-glad xvfb xauth libgtest-dev libbenchmark-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
+fi
+
+cmake --preset "$preset" >/dev/null
+cmake --build --preset "$preset"

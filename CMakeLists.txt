@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.22)
+project(sensegraph VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SENSEGRAPH_WERROR "Treat compiler warnings as errors" OFF)
+option(SENSEGRAPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SENSEGRAPH_BUILD_TESTS "Build the tests and benchmarks" ON)
+
+# -ffp-contract=off: no fused multiply-add, so a seed gives the same floating-point
+# results whichever compiler flags or machine built the binary.
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+if(SENSEGRAPH_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(SENSEGRAPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+
+add_subdirectory(keyframes)
+add_subdirectory(core)
+add_subdirectory(render)
+add_subdirectory(app)
+
+if(SENSEGRAPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

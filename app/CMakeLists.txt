@@ -1,0 +1,10 @@
+# app/: the sensegraph executable — command-line subcommands (and the desktop app, issue 5).
+add_executable(sensegraph
+  cli_args.cpp
+  cmd_inspect.cpp
+  cmd_play.cpp
+  main.cpp
+  progress_bar.cpp
+)
+target_include_directories(sensegraph PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(sensegraph PRIVATE sensegraph_render sensegraph_core sensegraph_keyframes)

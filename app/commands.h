@@ -1,0 +1,16 @@
+// The subcommands of the sensegraph executable. Each takes its arguments after the command
+// name, returns the process exit code (0 success, 1 a run failed, 2 bad input), and throws
+// InputError for bad input (main prints "file:line: reason" and exits with 2).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace sg {
+
+using Arguments = std::vector<std::string>;
+
+int cmd_play(const Arguments& args);
+int cmd_inspect(const Arguments& args);
+
+}  // namespace sg

@@ -1,0 +1,52 @@
+// sensegraph: humanoid motions as sensory state-transition graphs (DallaLibera et al.).
+// One executable: the subcommands below, and (later) the desktop app.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "app/commands.h"
+#include "keyframes/input_error.h"
+
+namespace {
+
+struct Command {
+  const char* name;
+  int (*run)(const sg::Arguments&);
+  const char* summary;
+};
+
+const Command kCommands[] = {
+    {"play", sg::cmd_play, "play a key-frame motion open-loop in the simulation"},
+    {"inspect", sg::cmd_inspect, "print the joints, limits, masses and sensors of a robot file"},
+};
+
+void print_usage(std::FILE* out) {
+  std::fprintf(out, "usage: sensegraph <command> [options]   (sensegraph <command> --help)\n\ncommands:\n");
+  for (const Command& c : kCommands) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
+    print_usage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string name = argv[1];
+  for (const Command& c : kCommands) {
+    if (name != c.name) continue;
+    try {
+      return c.run(sg::Arguments(argv + 2, argv + argc));
+    } catch (const sg::InputError& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sensegraph %s: %s\n", c.name, e.what());
+      return 1;
+    }
+  }
+  std::fprintf(stderr, "sensegraph: unknown command '%s'\n", name.c_str());
+  print_usage(stderr);
+  return 2;
+}

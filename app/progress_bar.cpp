@@ -1,0 +1,31 @@
+#include "app/progress_bar.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace sg {
+
+ProgressBar::ProgressBar(std::string label) : label_(std::move(label)), enabled_(isatty(STDERR_FILENO) == 1) {}
+
+ProgressBar::~ProgressBar() { finish(); }
+
+void ProgressBar::update(double fraction) {
+  if (!enabled_) return;
+  const int percent = std::clamp(static_cast<int>(fraction * 100.0), 0, 100);
+  if (percent == last_percent_) return;
+  last_percent_ = percent;
+  const int width = 40, filled = percent * width / 100;
+  std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", label_.c_str(), filled, "########################################",
+               width - filled, "", percent);
+  std::fflush(stderr);
+}
+
+void ProgressBar::finish() {
+  if (enabled_ && last_percent_ >= 0) std::fprintf(stderr, "\n");
+  last_percent_ = -1;
+  enabled_ = false;
+}
+
+}  // namespace sg

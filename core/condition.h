@@ -1,0 +1,28 @@
+// The environment a run happens in (paper Sec. III-B): a small, combinable spec such as
+// "flat", "friction=0.1", "mass=0.5", "slope=20", "rough", "rough:7", "noise", or
+// "friction=0.3,slope=10". Parsed once; the terrain and the simulation read the fields.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace sg {
+
+struct Condition {
+  double friction_scale = 1.0;  // multiplies the reference Coulomb friction
+  double mass_scale = 1.0;      // multiplies every link's mass (and inertia)
+  double slope_deg = 0.0;       // ascending along +x, the crawl direction
+  bool rough = false;           // the paper's tile field
+  std::optional<std::uint64_t> rough_seed;  // fixed terrain; unset: the run's seed
+  bool servo_noise = false;     // Gaussian noise eta(v) on servo targets (Sec. III-C)
+
+  // Throws InputError(label, 0, reason) on an unknown key or a value out of range.
+  static Condition parse(std::string_view spec, const std::string& label = "--condition");
+  // Canonical spec: "flat" or the keys that differ from flat, in a fixed order.
+  std::string to_string() const;
+  bool operator==(const Condition&) const = default;
+};
+
+}  // namespace sg

@@ -1,0 +1,22 @@
+# The graph layer of Sec. II: sensory states and their normalisation, the state-transition
+# graph, its recorder (II-A), pruning, the player (II-B), nearest-node search, servo noise
+# (III-C) and the graph file. Pure algorithms: no simulation, no GUI.
+target_sources(sensegraph_core PRIVATE
+  dwell_histogram.cpp
+  graph_compatibility.cpp
+  graph_dot.cpp
+  graph_file_read.cpp
+  graph_file_write.cpp
+  graph_player.cpp
+  graph_pruning.cpp
+  graph_recorder.cpp
+  kd_tree_index.cpp
+  linear_scan_index.cpp
+  motion_graph.cpp
+  motor_command.cpp
+  nearest_node_index.cpp
+  noise.cpp
+  normaliser.cpp
+  replay_trace.cpp
+  state_metric.cpp
+)

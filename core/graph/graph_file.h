@@ -1,0 +1,48 @@
+// The graph file: JSON, versioned, with everything needed to replay the motion on the robot it
+// was recorded on. Node centres are not stored: they are recomputed from the raw angles,
+// forces and time with the stored sigmas and time scale, so a file cannot hold centres that
+// disagree with its own normalisation.
+//
+//   {
+//     "format": "sensegraph-graph", "version": 1,
+//     "metadata": {motion, robot, joint_names, fsr_names, encoder_sigma, fsr_sigma,
+//                  time_scale, delta, period, sample_period, dwell_bin_width, executions,
+//                  pruned},
+//     "nodes": [{id, time, angles, forces, created_at, execution, origin, visits}, ...],
+//     "edges": [{from, to, weight, origin, dwell: [[bin, count], ...]}, ...]
+//   }
+//
+// One node or edge per line, so that diffs and error lines point at one element. Writing is
+// deterministic and numbers round-trip exactly: save -> load -> save gives the same bytes.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/graph/motion_graph.h"
+
+namespace sg {
+
+inline constexpr std::string_view kGraphFileFormat = "sensegraph-graph";
+inline constexpr int kGraphFileVersion = 1;
+
+std::string graph_to_json(const MotionGraph& graph);
+
+// Parses and validates; any problem throws InputError(file_label, line, reason): malformed
+// JSON, another format or a newer version, missing or wrongly typed fields, non-finite
+// numbers, sizes that disagree with the joint and FSR lists, edges to missing nodes, self
+// loops, duplicate edges, negative weights, histograms that disagree with their weight.
+MotionGraph graph_from_json(std::string_view text, const std::string& file_label);
+
+// Atomic: the file at path is either the old one or the complete new one. Throws
+// std::runtime_error when the file cannot be written.
+void save_graph(const MotionGraph& graph, const std::string& path);
+MotionGraph load_graph(const std::string& path);
+
+// Throws InputError(file, 0, reason) unless the graph was recorded with exactly these joints
+// and FSRs, in this order: a graph from another robot would command the wrong servos.
+void check_compatible(const MotionGraph& graph, const std::vector<std::string>& joint_names,
+                      const std::vector<std::string>& fsr_names, const std::string& file);
+
+}  // namespace sg

@@ -1,0 +1,123 @@
+// Motion reproduction, Sec. II-B. At each decision, with s the sensed state and t* the
+// virtual time:
+//
+//   c <- arg min_i ||s_i - s||_inf
+//   if ||s_c - s|| <= Delta and c has a taken out-edge:
+//     e_h <- heaviest out-edge of c; targets go linearly from c's angles to the head's
+//     angles over the mode of e_h's dwell histogram; t* <- n_b^t (b = head of e_h)
+//   else:
+//     d <- arg min_i ||s_i - s|| such that n_i^t > t* or n_i^t - t* < -Theta
+//     targets go linearly from the sensed angles to s_d's angles over T_C; t* <- n_d^t
+//     (no such d: hold the last targets for T_C)
+//
+// Decisions in this implementation (docs/interpretation.md):
+//  - the time component of the sensed state is the virtual time t*: during replay the motion
+//    has no other clock, and t* is "the current time" by the paper's own definition;
+//  - a command runs to its end before the next decision: re-deciding at every 1-2 ms sample
+//    would restart the linear targets each time and the robot would never leave a node;
+//  - a node within Delta without a usable out-edge is treated like an unknown state;
+//  - targets are held by the caller for one sample period, so step() returns where the
+//    linear reference is at the END of that period; the last sample of a command sends
+//    exactly the command's final posture.
+//
+// Driving it from a simulation sampling the sensors every sample_period seconds:
+//
+//   GraphPlayer player(pruned_graph);
+//   player.set_target_hook([&](Eigen::VectorXd& q) { add_servo_noise(q); });  // optional
+//   player.begin(encoders(), fsrs(), clock);
+//   loop: servo_targets = player.step(encoders(), fsrs(), clock);
+//         step the simulation sample_period seconds; clock += sample_period;
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "core/graph/motion_graph.h"
+#include "core/graph/motor_command.h"
+#include "core/graph/nearest_node_index.h"
+#include "core/graph/replay_trace.h"
+
+namespace sg {
+
+struct PlayerParams {
+  // Seconds. Negative: 90 % of the graph's period, as in the paper; infinite (the restart
+  // case never fires) for a motion that is not periodic.
+  double Theta = -1.0;
+  double T_C = 0.05;           // seconds, duration of commands issued outside Delta
+  double sample_period = 0.0;  // seconds between step() calls; 0: the graph's sample period
+  IndexKind index = IndexKind::KdTree;
+  bool record_trace = true;  // keep the Fig. 4 bookkeeping (one more search per sample)
+};
+
+struct PlayerStats {
+  std::int64_t edge_commands = 0;
+  std::int64_t reach_commands = 0;
+  std::int64_t hold_commands = 0;
+  // Completed Edge and Reach commands and the clock time from each one's issue to the next
+  // decision (its duration rounded up to whole samples).
+  std::int64_t transitions = 0;
+  double transition_time_sum = 0.0;
+
+  // Mean state-transition time t_T (Sec. III-C: 45 ms in the paper), seconds; 0 before the
+  // first transition completes.
+  double mean_transition_time() const {
+    return transitions > 0 ? transition_time_sum / static_cast<double>(transitions) : 0.0;
+  }
+};
+
+class GraphPlayer {
+ public:
+  using TargetHook = std::function<void(Eigen::VectorXd& target)>;
+
+  // graph must not be empty and must outlive the player. Pruned or not: the heaviest out-edge
+  // is chosen either way.
+  explicit GraphPlayer(const MotionGraph& graph, PlayerParams params = {});
+  ~GraphPlayer();
+
+  // Called on the final target angles of every newly issued Edge or Reach command, before it
+  // is executed: where servo noise eta(v) (Sec. III-C) goes in.
+  void set_target_hook(TargetHook hook) { hook_ = std::move(hook); }
+
+  // Starts a replay at the sensed state with t* = virtual_time; resets the command and the
+  // statistics (the trace, if kept, accumulates over replays). The first step() decides.
+  void begin(const Eigen::VectorXd& angles, const Eigen::VectorXd& forces, double now,
+             double virtual_time = 0.0);
+
+  // One sensor sample: returns the servo targets to hold until the next sample.
+  const Eigen::VectorXd& step(const Eigen::VectorXd& angles, const Eigen::VectorXd& forces,
+                              double now);
+
+  double virtual_time() const { return virtual_time_; }
+  const MotorCommand& command() const { return command_; }
+  const Eigen::VectorXd& targets() const { return targets_; }
+  const PlayerStats& stats() const { return stats_; }
+  double Theta() const { return Theta_; }
+  double T_C() const { return params_.T_C; }
+  double sample_period() const { return sample_period_; }
+  // The Fig. 4 bookkeeping; null when record_trace is off.
+  const ReplayTrace* trace() const { return trace_.get(); }
+
+ private:
+  void decide(const SensoryState& sensed, double now);
+  bool command_finished(double now) const;
+
+  const MotionGraph& graph_;
+  PlayerParams params_;
+  double Theta_;
+  double sample_period_;
+  std::unique_ptr<NearestNodeIndex> index_;
+  std::unique_ptr<ReplayTrace> trace_;
+  TargetHook hook_;
+
+  bool started_ = false;
+  bool has_command_ = false;
+  double virtual_time_ = 0.0;  // t*
+  MotorCommand command_;
+  Eigen::VectorXd targets_;
+  PlayerStats stats_;
+};
+
+}  // namespace sg

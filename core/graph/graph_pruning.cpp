@@ -1,0 +1,25 @@
+#include "core/graph/graph_pruning.h"
+
+namespace sg {
+
+MotionGraph prune(const MotionGraph& graph) {
+  GraphMetadata metadata = graph.metadata();
+  metadata.pruned = true;
+  MotionGraph out(std::move(metadata));
+  for (const Node& n : graph.nodes()) {
+    const NodeId id =
+        out.add_node(SensoryState{n.angles, n.forces, n.time}, n.created_at, n.execution, n.origin);
+    out.node(id).visits = n.visits;
+  }
+  // Walking edges in id order keeps the surviving edges in their original relative order.
+  for (EdgeId e = 0; e < graph.edge_count(); ++e) {
+    const Edge& edge = graph.edge(e);
+    if (graph.heaviest_out_edge(edge.from) != e) continue;
+    const EdgeId kept = out.add_edge(edge.from, edge.to, edge.origin);
+    out.edge(kept).weight = edge.weight;
+    out.edge(kept).dwell.add(edge.dwell.mode_bin(), edge.weight);
+  }
+  return out;
+}
+
+}  // namespace sg

@@ -1,0 +1,49 @@
+// The paper's performance measures (Sec. III): the crawling velocity v(t) built from
+// centre-of-mass averages over two consecutive windows of T = 4 s, its mean over a run, and
+// the variance of the torso roll angle.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace sg {
+
+// v(t) = || mean X over [t-T, t]  -  mean X over [t-2T, t-T] || / T.
+// The paper writes the integrals over each window divided by T once, which is a displacement
+// (m), not a velocity; dividing the window means' difference by T makes it cm/s as the paper
+// reports (docs/interpretation.md). Defined from t = 2T on.
+class VelocityMeter {
+ public:
+  // sample_period: spacing of the COM samples given to add(); window: T.
+  explicit VelocityMeter(double sample_period, double window = 4.0);
+
+  void add(const Eigen::Vector3d& com);
+  // v at the latest sample, m/s; NaN until 2T of samples exist.
+  double current() const;
+  // Mean of v over all samples from 2T on (m/s); NaN if the run is shorter than 2T.
+  double mean() const;
+  const std::vector<double>& history() const { return history_; }  // v per sample from 2T, m/s
+  double window() const { return window_; }
+  double sample_period() const { return period_; }
+
+ private:
+  double period_, window_;
+  int n_window_;
+  std::vector<Eigen::Vector3d> prefix_;  // prefix sums of COM samples
+  std::vector<double> history_;
+};
+
+// Running mean and variance (Welford), for the torso roll angle.
+class RunningVariance {
+ public:
+  void add(double x);
+  double mean() const { return mean_; }
+  double variance() const;  // population variance; NaN when empty
+  long count() const { return n_; }
+
+ private:
+  long n_ = 0;
+  double mean_ = 0, m2_ = 0;
+};
+
+}  // namespace sg

@@ -1,0 +1,35 @@
+// One open-loop run: the robot is placed in the motion's first posture, held there while it
+// settles, then the key-frame motion q(t) is fed to the servos at every step (feed-forward,
+// no sensory feedback) for the given duration, while the run's metrics are measured.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "core/condition.h"
+#include "core/run_result.h"
+#include "core/robot_model.h"
+#include "core/simulation.h"
+#include "keyframes/motion.h"
+
+namespace sg {
+
+struct RunOptions {
+  double duration = 240;        // s of motion after settling (the paper measures 4 minutes)
+  double settle_time = 1.0;     // s holding q(0) before the motion's clock starts
+  double metric_period = 0.01;  // s between COM/roll samples for the metrics
+  bool keep_trajectory = false; // store the COM trajectory in the result
+  // Called now and then with the fraction done (0..1); may be empty.
+  std::function<void(double)> progress;
+};
+
+// Never throws for a run that blows up: the result then has ok = false and the error.
+RunResult run_open_loop(const RobotModel& robot, const Motion& motion, const Condition& condition,
+                        const SimConfig& config, const RunOptions& options);
+
+// The start posture and orientation of a motion, as the Simulation constructor takes them.
+Eigen::VectorXd start_posture(const Motion& motion);
+Eigen::Vector3d start_rpy(const Motion& motion);
+
+}  // namespace sg

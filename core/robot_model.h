@@ -1,0 +1,86 @@
+// The robot as plain data: links with mass and collision shapes, revolute joints with limits,
+// servo parameters and the sensor model. Built from a URDF (robot_loader.h) plus a side file
+// for what URDF lacks (robot_side_file.h). Everything else — the ODE builder, kinematics,
+// the renderer, the key-frame editor — reads this one description.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "keyframes/motion.h"
+
+namespace sg {
+
+struct CollisionShape {
+  enum class Kind { Box, Sphere, Cylinder };
+  Kind kind = Kind::Box;
+  // Box: full extents x y z. Sphere: radius in x. Cylinder: radius in x, length (along z) in z.
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // in the link frame
+  std::string name;  // also the name of the FSR that covers this shape
+};
+
+struct RobotLink {
+  std::string name;
+  double mass = 0;                                       // kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();         // centre of mass in the link frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity(); // about com, axes of the link frame
+  std::vector<CollisionShape> shapes;
+  int parent_joint = -1;  // index into RobotModel::joints; -1 for the root link
+};
+
+// Position servo of a hobby-servo kind: a P controller on the angle error driving a DC motor
+// through a gearbox. Modelled as an explicit torque kp * error - kd * rate, limited by the
+// motor's torque-speed line (max_torque at rest, nothing at max_speed), plus the gearbox's
+// Coulomb friction, which ODE applies implicitly (a zero-velocity hinge motor with that force
+// limit). Force-based rather than ODE's velocity motors: with four limbs on the ground the
+// constraint system is near-singular and stiff velocity motors made QuickStep creep (see
+// docs/simulation.md).
+struct ServoParams {
+  double kp = 30.0;         // N m / rad
+  double kd = 0.01;         // N m s / rad (explicit: keep kd * dt / I below 2 for the lightest link)
+  double friction = 0.05;   // N m, gearbox
+  double max_torque = 1.5;  // N m, stall torque
+  double max_speed = 6.0;   // rad/s, no-load speed
+};
+
+struct RobotJoint {
+  std::string name;
+  int parent_link = -1;
+  int child_link = -1;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // child frame in the parent frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit, in the child frame
+  double lower = 0, upper = 0;                               // rad
+  bool limited = true;                                       // false for URDF "continuous"
+  ServoParams servo;
+};
+
+// Sensor error standard deviations. The graph normalises states by 3 sigma (paper Sec. II-A);
+// noise_enabled adds Gaussian noise of these sigmas to the readings (off by default, like
+// the paper's simulator).
+struct SensorModel {
+  double encoder_sigma = 0.0175;  // rad
+  double fsr_sigma = 0.5;         // N
+  bool noise_enabled = false;
+};
+
+struct RobotModel {
+  std::string name;
+  std::string source_file;
+  std::vector<RobotLink> links;    // links[0] is the root
+  std::vector<RobotJoint> joints;  // actuated joints, in URDF document order
+  SensorModel sensors;
+  std::vector<std::string> warnings;  // things the loader assumed (printed by `inspect`)
+
+  double total_mass() const;
+  int joint_index(const std::string& name) const;  // -1 if absent
+  int link_index(const std::string& name) const;   // -1 if absent
+  // The joint limits in the form the key-frame library validates against.
+  std::vector<JointLimit> joint_limits() const;
+  // Names of the FSRs, one per collision shape, in link order then shape order.
+  std::vector<std::string> fsr_names() const;
+  int fsr_count() const;
+};
+
+}  // namespace sg

@@ -1,0 +1,339 @@
+#include "keyframes/motion_edit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "keyframes/mirror.h"
+#include "keyframes/motion_validate.h"
+#include "keyframes/number_text.h"
+
+namespace sg {
+
+namespace {
+
+[[noreturn]] void reject(const std::string& edit, const std::string& why) {
+  throw std::invalid_argument(edit + ": " + why);
+}
+
+std::string seconds(double t) {
+  return shortest_text(t) + " s";
+}
+
+void check_key_index(const Motion& motion, std::size_t key, const std::string& edit) {
+  if (key >= motion.keys.size()) {
+    reject(edit, "no key " + std::to_string(key) + " (the motion has " +
+                     std::to_string(motion.keys.size()) + ")");
+  }
+}
+
+// A full pose for the motion: one finite angle per joint, each within its limits.
+void check_pose(const Motion& motion, const std::vector<double>& pose,
+                const std::vector<JointLimit>& limits, const std::string& edit) {
+  if (pose.size() != motion.joints.size()) {
+    reject(edit, "the pose has " + std::to_string(pose.size()) + " angles for " +
+                     std::to_string(motion.joints.size()) + " joints");
+  }
+  for (std::size_t j = 0; j < pose.size(); ++j) {
+    if (!std::isfinite(pose[j]))
+      reject(edit, "angle of \"" + motion.joints[j] + "\" is not finite");
+    if (const JointLimit* joint = find_joint(limits, motion.joints[j])) {
+      if (auto problem = angle_limit_problem(*joint, pose[j])) reject(edit, *problem);
+    }
+  }
+}
+
+// A time a key may be put at: finite, not negative, before the period of a loop, and not the
+// time of another key (`moving` is the index of a key that is being moved, whose own time is
+// no obstacle).
+void check_key_time(const Motion& motion, double time, const std::string& edit,
+                    std::ptrdiff_t moving = -1) {
+  if (!std::isfinite(time)) reject(edit, "time is not finite");
+  if (time < 0) reject(edit, "time " + seconds(time) + " is negative");
+  if (motion.loop && time >= motion.period) {
+    reject(edit,
+           "time " + seconds(time) + " is not before the loop period " + seconds(motion.period));
+  }
+  for (std::size_t i = 0; i < motion.keys.size(); ++i) {
+    if (static_cast<std::ptrdiff_t>(i) != moving && motion.keys[i].time == time) {
+      reject(edit, "key " + std::to_string(i) + " is already at " + seconds(time));
+    }
+  }
+}
+
+void check_strictly_increasing(const std::vector<double>& times, const std::string& edit) {
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    if (!std::isfinite(times[i]))
+      reject(edit, "key " + std::to_string(i) + " time would not be finite");
+    if (i > 0 && !(times[i] > times[i - 1])) {
+      reject(edit, "key " + std::to_string(i) + " would no longer come after key " +
+                       std::to_string(i - 1));
+    }
+  }
+}
+
+// Index at which a key with this time keeps the keys sorted.
+std::size_t insertion_index(const std::vector<Key>& keys, double time) {
+  const auto it = std::lower_bound(keys.begin(), keys.end(), time,
+                                   [](const Key& key, double t) { return key.time < t; });
+  return static_cast<std::size_t>(it - keys.begin());
+}
+
+// The interpolation of the segment that contains `time`.
+Interpolation segment_interpolation(const Motion& motion, double time) {
+  if (motion.keys.empty()) return Interpolation::Linear;
+  const std::size_t after = insertion_index(motion.keys, time);
+  if (after > 0) return motion.keys[after - 1].interp;
+  // Before the first key: a loop is on its seam segment, which starts at the last key.
+  return motion.loop ? motion.keys.back().interp : motion.keys.front().interp;
+}
+
+std::vector<double> times_of(const std::vector<Key>& keys) {
+  std::vector<double> times;
+  times.reserve(keys.size());
+  for (const Key& key : keys) times.push_back(key.time);
+  return times;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+InsertKey::InsertKey(double time) : time_(time), sample_pose_(true) {}
+
+InsertKey::InsertKey(double time, std::vector<double> pose, Interpolation interp)
+    : time_(time), sample_pose_(false), pose_(std::move(pose)), interp_(interp) {}
+
+void InsertKey::apply(Motion& motion, const std::vector<JointLimit>& limits) {
+  check_key_time(motion, time_, label());
+  Key key;
+  key.time = time_;
+  // Sampling the same state again on redo gives the same pose, so nothing needs keeping.
+  key.angles = sample_pose_ ? copy_pose_at(motion, time_) : pose_;
+  key.interp = sample_pose_ ? segment_interpolation(motion, time_) : interp_;
+  check_pose(motion, key.angles, limits, label());
+  index_ = insertion_index(motion.keys, time_);
+  motion.keys.insert(motion.keys.begin() + static_cast<std::ptrdiff_t>(index_), std::move(key));
+}
+
+void InsertKey::revert(Motion& motion) const {
+  motion.keys.erase(motion.keys.begin() + static_cast<std::ptrdiff_t>(index_));
+}
+
+DeleteKey::DeleteKey(std::size_t key) : index_(key) {}
+
+void DeleteKey::apply(Motion& motion, const std::vector<JointLimit>&) {
+  check_key_index(motion, index_, label());
+  if (motion.keys.size() == 1) reject(label(), "a motion needs at least one key");
+  removed_ = motion.keys[index_];
+  motion.keys.erase(motion.keys.begin() + static_cast<std::ptrdiff_t>(index_));
+}
+
+void DeleteKey::revert(Motion& motion) const {
+  motion.keys.insert(motion.keys.begin() + static_cast<std::ptrdiff_t>(index_), removed_);
+}
+
+MoveKey::MoveKey(std::size_t key, double new_time) : index_(key), new_time_(new_time) {}
+
+void MoveKey::apply(Motion& motion, const std::vector<JointLimit>&) {
+  check_key_index(motion, index_, label());
+  check_key_time(motion, new_time_, label(), static_cast<std::ptrdiff_t>(index_));
+  old_time_ = motion.keys[index_].time;
+  Key key = std::move(motion.keys[index_]);
+  motion.keys.erase(motion.keys.begin() + static_cast<std::ptrdiff_t>(index_));
+  key.time = new_time_;
+  new_index_ = insertion_index(motion.keys, new_time_);
+  motion.keys.insert(motion.keys.begin() + static_cast<std::ptrdiff_t>(new_index_), std::move(key));
+}
+
+void MoveKey::revert(Motion& motion) const {
+  Key key = std::move(motion.keys[new_index_]);
+  motion.keys.erase(motion.keys.begin() + static_cast<std::ptrdiff_t>(new_index_));
+  key.time = old_time_;
+  motion.keys.insert(motion.keys.begin() + static_cast<std::ptrdiff_t>(index_), std::move(key));
+}
+
+// ---------------------------------------------------------------------------------------------
+
+SetAngle::SetAngle(std::size_t key, std::size_t joint, double radians)
+    : key_(key), joint_(joint), radians_(radians) {}
+
+void SetAngle::apply(Motion& motion, const std::vector<JointLimit>& limits) {
+  check_key_index(motion, key_, label());
+  if (joint_ >= motion.joints.size()) {
+    reject(label(), "no joint " + std::to_string(joint_) + " (the motion has " +
+                        std::to_string(motion.joints.size()) + ")");
+  }
+  std::vector<double>& angles = motion.keys[key_].angles;
+  if (angles.size() != motion.joints.size()) {
+    reject(label(), "key " + std::to_string(key_) + " does not have one angle per joint");
+  }
+  const std::string& name = motion.joints[joint_];
+  if (!std::isfinite(radians_)) reject(label(), "angle of \"" + name + "\" is not finite");
+  if (const JointLimit* joint = find_joint(limits, name)) {
+    if (auto problem = angle_limit_problem(*joint, radians_)) reject(label(), *problem);
+  }
+  old_radians_ = angles[joint_];
+  angles[joint_] = radians_;
+}
+
+void SetAngle::revert(Motion& motion) const {
+  motion.keys[key_].angles[joint_] = old_radians_;
+}
+
+SetInterpolation::SetInterpolation(std::size_t key, Interpolation interp)
+    : key_(key), interp_(interp) {}
+
+void SetInterpolation::apply(Motion& motion, const std::vector<JointLimit>&) {
+  check_key_index(motion, key_, label());
+  if (interp_ != Interpolation::Step && interp_ != Interpolation::Linear &&
+      interp_ != Interpolation::Cubic) {
+    reject(label(), "invalid interpolation kind " + std::to_string(static_cast<int>(interp_)));
+  }
+  old_interp_ = motion.keys[key_].interp;
+  motion.keys[key_].interp = interp_;
+}
+
+void SetInterpolation::revert(Motion& motion) const {
+  motion.keys[key_].interp = old_interp_;
+}
+
+std::vector<double> copy_pose(const Motion& motion, std::size_t key) {
+  check_key_index(motion, key, "Copy pose");
+  return motion.keys[key].angles;
+}
+
+std::vector<double> copy_pose_at(const Motion& motion, double time) {
+  const Eigen::VectorXd q = motion.sample(time);
+  return std::vector<double>(q.data(), q.data() + q.size());
+}
+
+PastePose::PastePose(std::size_t key, std::vector<double> pose)
+    : key_(key), pose_(std::move(pose)) {}
+
+void PastePose::apply(Motion& motion, const std::vector<JointLimit>& limits) {
+  check_key_index(motion, key_, label());
+  check_pose(motion, pose_, limits, label());
+  old_pose_ = motion.keys[key_].angles;
+  motion.keys[key_].angles = pose_;
+}
+
+void PastePose::revert(Motion& motion) const {
+  motion.keys[key_].angles = old_pose_;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+MirrorKey::MirrorKey(std::size_t key) : key_(key) {}
+
+void MirrorKey::apply(Motion& motion, const std::vector<JointLimit>& limits) {
+  check_key_index(motion, key_, label());
+  check_pose(motion, motion.keys[key_].angles, {}, label());  // one angle per joint
+  std::vector<double> mirrored =
+      mirror_pose(mirror_map_from_names(motion.joints), motion.keys[key_].angles);
+  check_pose(motion, mirrored, limits, label());
+  old_pose_ = std::exchange(motion.keys[key_].angles, std::move(mirrored));
+}
+
+void MirrorKey::revert(Motion& motion) const {
+  motion.keys[key_].angles = old_pose_;
+}
+
+void MirrorMotion::apply(Motion& motion, const std::vector<JointLimit>& limits) {
+  const MirrorMap map = mirror_map_from_names(motion.joints);
+  std::vector<std::vector<double>> mirrored;
+  mirrored.reserve(motion.keys.size());
+  for (const Key& key : motion.keys) {
+    check_pose(motion, key.angles, {}, label());
+    mirrored.push_back(mirror_pose(map, key.angles));
+    check_pose(motion, mirrored.back(), limits, label());
+  }
+  old_keys_ = motion.keys;
+  old_start_ = motion.start;
+  for (std::size_t i = 0; i < motion.keys.size(); ++i) {
+    motion.keys[i].angles = std::move(mirrored[i]);
+  }
+  motion.start.roll = -motion.start.roll;
+  motion.start.yaw = -motion.start.yaw;
+}
+
+void MirrorMotion::revert(Motion& motion) const {
+  motion.keys = old_keys_;
+  motion.start = old_start_;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+ShiftKeys::ShiftKeys(std::size_t first, double dt) : first_(first), dt_(dt) {}
+
+void ShiftKeys::apply(Motion& motion, const std::vector<JointLimit>&) {
+  check_key_index(motion, first_, label());
+  if (!std::isfinite(dt_)) reject(label(), "shift is not finite");
+  std::vector<double> times = times_of(motion.keys);
+  for (std::size_t i = first_; i < times.size(); ++i) times[i] += dt_;
+  if (times[first_] < 0) {
+    reject(label(), "key " + std::to_string(first_) + " would be at " + seconds(times[first_]) +
+                        ", before the start");
+  }
+  check_strictly_increasing(times, label());
+  if (motion.loop && times.back() >= motion.period) {
+    reject(label(), "the last key would be at " + seconds(times.back()) +
+                        ", not before the loop period " + seconds(motion.period));
+  }
+  old_times_.assign(times.size() - first_, 0.0);
+  for (std::size_t i = first_; i < times.size(); ++i) {
+    old_times_[i - first_] = std::exchange(motion.keys[i].time, times[i]);
+  }
+}
+
+void ShiftKeys::revert(Motion& motion) const {
+  for (std::size_t i = 0; i < old_times_.size(); ++i) motion.keys[first_ + i].time = old_times_[i];
+}
+
+ScaleTiming::ScaleTiming(double factor) : factor_(factor) {}
+
+void ScaleTiming::apply(Motion& motion, const std::vector<JointLimit>&) {
+  if (!std::isfinite(factor_) || factor_ <= 0) {
+    reject(label(), "factor " + shortest_text(factor_) + " is not a positive number");
+  }
+  std::vector<double> times = times_of(motion.keys);
+  for (double& time : times) time *= factor_;
+  check_strictly_increasing(times, label());
+  const double period = motion.period * factor_;
+  if (motion.loop && (!std::isfinite(period) || (!times.empty() && times.back() >= period))) {
+    reject(label(), "the loop period would no longer come after the last key");
+  }
+  old_times_ = times_of(motion.keys);
+  old_period_ = motion.period;
+  for (std::size_t i = 0; i < times.size(); ++i) motion.keys[i].time = times[i];
+  motion.period = period;
+}
+
+void ScaleTiming::revert(Motion& motion) const {
+  for (std::size_t i = 0; i < old_times_.size(); ++i) motion.keys[i].time = old_times_[i];
+  motion.period = old_period_;
+}
+
+SetLoop::SetLoop(bool loop, double period) : loop_(loop), period_(loop ? period : 0.0) {}
+
+void SetLoop::apply(Motion& motion, const std::vector<JointLimit>&) {
+  if (loop_) {
+    if (!std::isfinite(period_) || period_ <= 0) {
+      reject(label(), "period " + seconds(period_) + " is not a positive number");
+    }
+    if (!motion.keys.empty() && period_ <= motion.keys.back().time) {
+      reject(label(), "period " + seconds(period_) + " must be greater than the last key's time " +
+                          seconds(motion.keys.back().time));
+    }
+  }
+  old_loop_ = std::exchange(motion.loop, loop_);
+  old_period_ = std::exchange(motion.period, period_);
+}
+
+void SetLoop::revert(Motion& motion) const {
+  motion.loop = old_loop_;
+  motion.period = old_period_;
+}
+
+}  // namespace sg

@@ -1,0 +1,109 @@
+// Condition specs and the paper's rough-terrain recipe.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/condition.h"
+#include "core/terrain.h"
+#include "keyframes/input_error.h"
+
+namespace sg {
+namespace {
+
+TEST(Condition, ParsesEachKeyAndCombinations) {
+  EXPECT_EQ(Condition::parse("flat"), Condition{});
+  const Condition c = Condition::parse("friction=0.3, slope=10,mass=0.5,rough:42,noise");
+  EXPECT_DOUBLE_EQ(c.friction_scale, 0.3);
+  EXPECT_DOUBLE_EQ(c.slope_deg, 10);
+  EXPECT_DOUBLE_EQ(c.mass_scale, 0.5);
+  EXPECT_TRUE(c.rough);
+  EXPECT_EQ(c.rough_seed, 42u);
+  EXPECT_TRUE(c.servo_noise);
+  EXPECT_EQ(c.to_string(), "friction=0.3,mass=0.5,slope=10,rough:42,noise");
+  EXPECT_EQ(Condition::parse(c.to_string()), c);
+  EXPECT_FALSE(Condition::parse("rough").rough_seed.has_value());
+}
+
+void expect_bad(const std::string& spec, const std::string& reason) {
+  try {
+    Condition::parse(spec);
+    FAIL() << spec;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "--condition");
+    EXPECT_NE(e.reason().find(reason), std::string::npos) << e.what();
+  }
+}
+
+TEST(Condition, RejectsBadSpecs) {
+  expect_bad("frction=0.1", "unknown condition 'frction'");
+  expect_bad("friction", "needs a value");
+  expect_bad("friction=abc", "needs a number");
+  expect_bad("friction=0", "must be in (0, 10]");
+  expect_bad("mass=-1", "must be in (0, 10]");
+  expect_bad("slope=80", "within [-45, 45]");
+  expect_bad("rough:x", "seed must be a non-negative integer");
+  expect_bad("flat=1", "takes no value");
+  expect_bad("", "empty");
+  expect_bad("flat,,slope=3", "empty item");
+  expect_bad("friction=nan", "needs a number");
+}
+
+TEST(RoughTerrain, FollowsThePapersRecipe) {
+  const RoughTerrainRecipe recipe;
+  const Terrain t = make_terrain(Condition::parse("rough:5"), 1, recipe);
+  const int nx = static_cast<int>(std::round((recipe.x_max - recipe.x_min) / 0.5)) + 1;
+  const int ny = static_cast<int>(std::round((recipe.y_max - recipe.y_min) / 0.5)) + 1;
+  ASSERT_EQ(t.tiles.size(), static_cast<size_t>(nx * ny));
+  double sum_dx = 0, sum_tilt = 0, max_tilt = 0;
+  size_t k = 0;
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < ny; ++j, ++k) {
+      const TerrainBox& b = t.tiles[k];
+      EXPECT_EQ(b.size, Eigen::Vector3d(0.70, 0.70, 0.14));
+      // Translation of each tile from its grid point: X and Y each in [0, 30] cm.
+      const double dx = b.center.x() - (recipe.x_min + 0.5 * i);
+      const double dy = b.center.y() - (recipe.y_min + 0.5 * j);
+      EXPECT_GE(dx, 0.0);
+      EXPECT_LE(dx, 0.30);
+      EXPECT_GE(dy, 0.0);
+      EXPECT_LE(dy, 0.30);
+      EXPECT_DOUBLE_EQ(b.center.z(), 0.0);  // centred on the floor's grid point
+      sum_dx += dx;
+      // Pitch and roll each in [0, 3] degrees: the tile's up axis is tilted by at most ~4.2.
+      const Eigen::Vector3d up = b.rotation.col(2);
+      const double pitch = std::atan2(up.x(), up.z()) * 180 / M_PI;
+      const double roll = std::asin(-up.y()) * 180 / M_PI;
+      EXPECT_GE(pitch, -1e-9);
+      EXPECT_LE(pitch, 3.0 + 1e-9);
+      EXPECT_GE(roll, -1e-9);
+      EXPECT_LE(roll, 3.0 + 1e-9);
+      sum_tilt += pitch;
+      max_tilt = std::max(max_tilt, pitch);
+    }
+  }
+  // Uniform distributions: means near the middle of their ranges, the range used to the top.
+  EXPECT_NEAR(sum_dx / t.tiles.size(), 0.15, 0.015);
+  EXPECT_NEAR(sum_tilt / t.tiles.size(), 1.5, 0.15);
+  EXPECT_GT(max_tilt, 2.9);
+}
+
+TEST(RoughTerrain, SeedFixesTheField) {
+  const Terrain a = make_terrain(Condition::parse("rough:5"), 1);
+  const Terrain b = make_terrain(Condition::parse("rough:5"), 99);  // run seed ignored
+  const Terrain c = make_terrain(Condition::parse("rough:6"), 1);
+  const Terrain d = make_terrain(Condition::parse("rough"), 6);  // no fixed seed: the run's
+  EXPECT_EQ(a.tiles[10].center, b.tiles[10].center);
+  EXPECT_NE(a.tiles[10].center, c.tiles[10].center);
+  EXPECT_EQ(c.tiles[10].center, d.tiles[10].center);
+  EXPECT_TRUE(make_terrain(Condition::parse("flat"), 1).tiles.empty());
+}
+
+TEST(Slope, PlaneNormalIsTiltedAgainstTheCrawlDirection) {
+  const Terrain t = make_terrain(Condition::parse("slope=20"), 1);
+  EXPECT_NEAR(std::acos(t.plane_normal.z()) * 180 / M_PI, 20.0, 1e-12);
+  EXPECT_LT(t.plane_normal.x(), 0.0);
+}
+
+}  // namespace
+}  // namespace sg

@@ -1,0 +1,182 @@
+// Physical expectations of the simulation: a kneeling robot stays put and the FSRs carry its
+// weight; the conditions change what they should (mass, friction, slope); the servos reach
+// their targets; a run that blows up ends with an error.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/kinematics.h"
+#include "core/open_loop_run.h"
+#include "core/simulation.h"
+#include "robot_fixture.h"
+
+namespace sg {
+namespace {
+
+using test::humanoid;
+using test::kneeling_pose;
+using test::kneeling_rpy;
+
+Simulation kneeling(const std::string& condition, std::uint64_t seed = 1) {
+  SimConfig config;
+  config.seed = seed;
+  return Simulation(humanoid(), Condition::parse(condition), config, kneeling_pose(humanoid()), kneeling_rpy());
+}
+
+void run_for(Simulation& sim, double seconds) {
+  const long n = std::lround(seconds / sim.config().dt);
+  for (long i = 0; i < n; ++i) sim.step();
+}
+
+// Mean of the FSR forces' sum over a window (single steps jitter with the contact solver).
+double mean_fsr_sum(Simulation& sim, double seconds) {
+  const long n = std::lround(seconds / sim.config().dt);
+  double sum = 0;
+  for (long i = 0; i < n; ++i) {
+    sim.step();
+    sum += sim.fsr_forces().sum();
+  }
+  return sum / static_cast<double>(n);
+}
+
+TEST(Physics, PlacementPutsTheJointsAtTheStartPostureAndClearOfTheGround) {
+  Simulation sim = kneeling("flat");
+  const Eigen::VectorXd q = kneeling_pose(humanoid());
+  EXPECT_LT((sim.true_joint_angles() - q).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_TRUE(sim.contacts().empty());
+  // No link starts below the ground.
+  for (const Eigen::Isometry3d& p : sim.link_poses()) EXPECT_GT(p.translation().z(), 0.0);
+}
+
+TEST(Physics, KneelingRobotStaysPutOnFlatGround) {
+  Simulation sim = kneeling("flat");
+  run_for(sim, 1.0);  // settle onto hands and knees
+  const Eigen::Vector3d start = sim.center_of_mass();
+  run_for(sim, 5.0);
+  EXPECT_LT((sim.center_of_mass() - start).norm(), 1e-3);
+  // Servos hold the posture: every joint within 1 degree of its target.
+  EXPECT_LT((sim.true_joint_angles() - kneeling_pose(humanoid())).cwiseAbs().maxCoeff(), 1.0 * test::kDeg);
+}
+
+TEST(Physics, TouchSensorsCarryTheWholeWeight) {
+  Simulation sim = kneeling("flat");
+  run_for(sim, 1.5);
+  const double weight = humanoid().total_mass() * 9.81;
+  EXPECT_NEAR(mean_fsr_sum(sim, 0.5), weight, 0.05 * weight);
+  // Kneeling means hands and knees (shins) carry it, not the torso.
+  const std::vector<std::string> names = humanoid().fsr_names();
+  double hands = 0, shins = 0, trunk = 0;
+  for (size_t i = 0; i < names.size(); ++i) {
+    const double f = sim.fsr_forces()[i];
+    if (names[i].find("forearm") != std::string::npos) hands += f;
+    if (names[i].find("shin") != std::string::npos) shins += f;
+    if (names[i].rfind("torso", 0) == 0 || names[i].rfind("pelvis", 0) == 0 || names[i].rfind("head", 0) == 0)
+      trunk += f;
+  }
+  EXPECT_GT(hands, 0.2 * weight);
+  EXPECT_GT(shins, 0.2 * weight);
+  EXPECT_EQ(trunk, 0.0);
+}
+
+TEST(Physics, HalfMassHalvesTheForceOnTheSensors) {
+  Simulation full = kneeling("flat");
+  Simulation half = kneeling("mass=0.5");
+  run_for(full, 1.5);
+  run_for(half, 1.5);
+  EXPECT_NEAR(half.total_mass(), 0.5 * humanoid().total_mass(), 1e-9);
+  const double ratio = mean_fsr_sum(half, 0.5) / mean_fsr_sum(full, 0.5);
+  EXPECT_NEAR(ratio, 0.5, 0.025);
+}
+
+double slide_after_push(const std::string& condition) {
+  Simulation sim = kneeling(condition);
+  run_for(sim, 1.0);
+  const Eigen::Vector3d start = sim.center_of_mass();
+  // 10 N forward for 0.4 s: above the sliding threshold at friction 0.1 (~2.6 N), well
+  // below it at the reference friction (~26 N).
+  for (int i = 0; i < 400; ++i) {
+    sim.apply_root_force(Eigen::Vector3d(10, 0, 0));
+    sim.step();
+  }
+  run_for(sim, 1.0);
+  return sim.center_of_mass().x() - start.x();
+}
+
+TEST(Physics, LowFrictionLetsAPushedRobotSlideFurther) {
+  const double reference = slide_after_push("flat");
+  const double slippery = slide_after_push("friction=0.1");
+  EXPECT_LT(std::abs(reference), 0.01);
+  EXPECT_GT(slippery, 0.05);
+  EXPECT_GT(slippery, 10 * std::abs(reference));
+}
+
+TEST(Physics, SlopeTiltsTheContactNormals) {
+  Simulation sim = kneeling("slope=20");
+  run_for(sim, 1.0);
+  ASSERT_FALSE(sim.contacts().empty());
+  for (const ContactPoint& c : sim.contacts()) {
+    const double tilt = std::acos(c.normal.z()) / test::kDeg;
+    EXPECT_NEAR(tilt, 20.0, 1e-6);
+    EXPECT_LT(c.normal.x(), 0);  // ascending along +x: the ground pushes back and up
+  }
+}
+
+TEST(Physics, RoughTerrainStartsOnTheTiles) {
+  Simulation sim = kneeling("rough:3");
+  run_for(sim, 1.0);
+  EXPECT_FALSE(sim.terrain().tiles.empty());
+  EXPECT_GT(sim.center_of_mass().z(), 0.07 + 0.08);  // tiles stand 7 cm above the floor
+}
+
+TEST(Physics, ServosReachTheirTargetsWithinTheirSpeedLimit) {
+  Simulation sim = kneeling("flat");
+  run_for(sim, 1.0);
+  Eigen::VectorXd q = kneeling_pose(humanoid());
+  const int neck = humanoid().joint_index("neck_yaw");
+  q[neck] = 0.6;
+  sim.set_servo_targets(q);
+  run_for(sim, 0.05);
+  // The head cannot turn faster than the servo's no-load speed.
+  EXPECT_LT(sim.true_joint_angles()[neck], 0.05 * humanoid().joints[neck].servo.max_speed + 1e-3);
+  run_for(sim, 1.0);
+  EXPECT_NEAR(sim.true_joint_angles()[neck], 0.6, 0.01);
+}
+
+TEST(Physics, TargetsAreClampedToTheJointLimits) {
+  Simulation sim = kneeling("flat");
+  Eigen::VectorXd q = kneeling_pose(humanoid());
+  q[humanoid().joint_index("l_knee_pitch")] = 10.0;
+  sim.set_servo_targets(q);
+  EXPECT_DOUBLE_EQ(sim.servo_targets()[humanoid().joint_index("l_knee_pitch")],
+                   humanoid().joints[humanoid().joint_index("l_knee_pitch")].upper);
+}
+
+TEST(Physics, ABlowUpEndsTheRunWithAnErrorNotACrash) {
+  RobotModel wild = humanoid();
+  for (RobotJoint& j : wild.joints) {
+    j.servo.kp = 1e6;  // far beyond what an explicit servo can take at this step
+    j.servo.max_torque = 1e4;
+    j.servo.max_speed = 1e4;
+  }
+  Motion m;
+  m.name = "wave";
+  m.joints.clear();
+  for (const RobotJoint& j : wild.joints) m.joints.push_back(j.name);
+  Key a{0.0, std::vector<double>(22, 0.0), Interpolation::Linear};
+  Key b{0.5, std::vector<double>(22, 0.5), Interpolation::Linear};
+  m.keys = {a, b};
+  SimConfig config;
+  RunOptions options;
+  options.duration = 5;
+  const RunResult r = run_open_loop(wild, m, Condition::parse("flat"), config, options);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("blew up"), std::string::npos) << r.error;
+  EXPECT_LT(r.duration_s, 5.0);
+}
+
+TEST(Physics, WrongPostureSizeIsRejected) {
+  EXPECT_THROW(Simulation(humanoid(), Condition{}, SimConfig{}, Eigen::VectorXd::Zero(3)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sg

@@ -1,0 +1,193 @@
+// The URDF loader: the built-in robot's numbers, and every kind of bad robot file rejected
+// with the line of the element at fault.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/kinematics.h"
+#include "core/robot_loader.h"
+#include "core/robot_side_file.h"
+#include "keyframes/input_error.h"
+#include "robot_fixture.h"
+
+namespace sg {
+namespace {
+
+TEST(RobotLoader, BuiltInHumanoidHas22JointsAndAVisionClassMass) {
+  const RobotModel& r = test::humanoid();
+  EXPECT_EQ(r.name, "humanoid22");
+  EXPECT_EQ(r.joints.size(), 22u);
+  EXPECT_EQ(r.links.size(), 23u);
+  EXPECT_NEAR(r.total_mass(), 2.62, 1e-9);
+  EXPECT_GE(r.fsr_count(), static_cast<int>(r.links.size()) - 8);  // every link with a shape is covered
+  const RobotJoint& knee = r.joints[r.joint_index("l_knee_pitch")];
+  EXPECT_NEAR(knee.lower, 0.0, 1e-6);
+  EXPECT_NEAR(knee.upper, 150.0 * M_PI / 180.0, 1e-6);
+  EXPECT_TRUE(knee.limited);
+  EXPECT_DOUBLE_EQ(knee.servo.max_torque, 2.5);  // side-file override
+  EXPECT_DOUBLE_EQ(r.joints[r.joint_index("neck_yaw")].servo.max_torque, 1.5);
+  EXPECT_DOUBLE_EQ(r.sensors.encoder_sigma, 0.0175);
+  EXPECT_TRUE(r.warnings.empty());
+}
+
+TEST(RobotLoader, LinksArePartOfOneTreeParentsFirst) {
+  const RobotModel& r = test::humanoid();
+  EXPECT_EQ(r.links[0].parent_joint, -1);
+  for (size_t i = 1; i < r.links.size(); ++i) {
+    const int j = r.links[i].parent_joint;
+    ASSERT_GE(j, 0) << r.links[i].name;
+    EXPECT_LT(r.joints[j].parent_link, static_cast<int>(i));
+  }
+}
+
+TEST(RobotLoader, StandingHeightIsThatOfASmallHumanoid) {
+  // Zero posture stands straight: from the soles to the top of the head 40-45 cm.
+  const RobotModel& r = test::humanoid();
+  const auto pose = forward_kinematics(r, Eigen::VectorXd::Zero(22), Eigen::Isometry3d::Identity());
+  double lo = INFINITY, hi = -INFINITY;
+  for (size_t i = 0; i < r.links.size(); ++i) {
+    for (const CollisionShape& s : r.links[i].shapes) {
+      const Eigen::Isometry3d t = pose[i] * s.origin;
+      const double half = s.kind == CollisionShape::Kind::Box ? 0.5 * s.size.z() : s.size.x();
+      lo = std::min(lo, t.translation().z() - half);
+      hi = std::max(hi, t.translation().z() + half);
+    }
+  }
+  EXPECT_GT(hi - lo, 0.40);
+  EXPECT_LT(hi - lo, 0.45);
+}
+
+constexpr const char* kTwoLinks = R"(<?xml version="1.0"?>
+<robot name="arm">
+  <link name="base">
+    <inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+    <collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision>
+  </link>
+  <link name="tip">
+    <inertial><mass value="0.5"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+    <collision><geometry><cylinder radius="0.02" length="0.2"/></geometry></collision>
+  </link>
+  <link name="marker"/>
+  <joint name="j1" type="revolute">
+    <parent link="base"/><child link="tip"/>
+    <origin xyz="0 0 0.1"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="3" velocity="4"/>
+  </joint>
+  <joint name="fix" type="fixed">
+    <parent link="tip"/><child link="marker"/>
+    <origin xyz="0 0 0.2"/>
+  </joint>
+</robot>
+)";
+
+TEST(RobotLoader, GeneralUrdfWithFixedJointsAndCylinders) {
+  const RobotModel r = parse_robot_urdf(kTwoLinks, "arm.urdf");
+  ASSERT_EQ(r.joints.size(), 1u);
+  EXPECT_EQ(r.links.size(), 2u);  // the fixed marker is merged into its parent
+  EXPECT_DOUBLE_EQ(r.joints[0].servo.max_torque, 3.0);
+  EXPECT_DOUBLE_EQ(r.joints[0].servo.max_speed, 4.0);
+  EXPECT_EQ(r.links[1].shapes[0].kind, CollisionShape::Kind::Cylinder);
+  EXPECT_NEAR(r.total_mass(), 1.5, 1e-12);  // the massless marker, merged, adds nothing
+}
+
+std::string with(const std::string& from, const std::string& to) {
+  std::string s = kTwoLinks;
+  const size_t at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  s.replace(at, from.size(), to);
+  return s;
+}
+
+void expect_rejected(const std::string& text, int line, const std::string& reason) {
+  try {
+    parse_robot_urdf(text, "bad.urdf");
+    FAIL() << "accepted; expected line " << line << ": " << reason;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "bad.urdf");
+    EXPECT_EQ(e.line(), line) << e.what();
+    EXPECT_NE(e.reason().find(reason), std::string::npos) << e.what();
+  }
+}
+
+TEST(RobotLoader, RejectsMalformedXml) {
+  // tinyxml2 reports a mismatched closing tag at the element it fails to close.
+  expect_rejected(with("</robot>", "</robt>"), 2, "malformed XML: mismatched element");
+  expect_rejected(with(R"(<axis xyz="0 1 0"/>)", R"(<axis xyz="0 1 0>)"), 14, "malformed XML");
+}
+
+TEST(RobotLoader, RejectsMeshCollisionNamingTheMeshFile) {
+  expect_rejected(with(R"(<cylinder radius="0.02" length="0.2"/>)", R"(<mesh filename="package://arm/tip.stl"/>)"), 9,
+                  "collision mesh 'package://arm/tip.stl' cannot be loaded");
+}
+
+TEST(RobotLoader, RejectsPrismaticJoints) {
+  expect_rejected(with(R"(type="revolute")", R"(type="prismatic")"), 12, "only revolute, continuous and fixed");
+}
+
+TEST(RobotLoader, RejectsUnknownLinks) {
+  expect_rejected(with(R"(<child link="tip"/>)", R"(<child link="tipp"/>)"), 13, "unknown child link 'tipp'");
+}
+
+TEST(RobotLoader, RejectsDuplicateJointNames) {
+  expect_rejected(with(R"(name="fix")", R"(name="j1")"), 17, "duplicate joint 'j1'");
+}
+
+TEST(RobotLoader, RejectsCycles) {
+  // marker -> base closes the loop base -> tip -> marker -> base (base then has a parent).
+  std::string s = with("</robot>", R"(  <joint name="loop" type="fixed"><parent link="marker"/><child link="base"/></joint>
+</robot>)");
+  try {
+    parse_robot_urdf(s, "bad.urdf");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(e.reason().find("cycle"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RobotLoader, RejectsDisconnectedTrees) {
+  expect_rejected(with(R"(<link name="marker"/>)", R"(<link name="marker"/>
+  <link name="stray"/>)"), 12, "not one tree");
+}
+
+TEST(RobotLoader, RejectsInvertedLimits) {
+  expect_rejected(with(R"(lower="-1" upper="1")", R"(lower="1" upper="-1")"), 15, "lower limit must be below");
+}
+
+TEST(RobotLoader, UnreadableFileNamesIt) {
+  try {
+    load_robot("/nonexistent/robot.urdf");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "/nonexistent/robot.urdf");
+  }
+}
+
+TEST(RobotSideFile, RejectsUnknownJointsAndBadNumbers) {
+  RobotModel r = parse_robot_urdf(kTwoLinks, "arm.urdf");
+  auto expect_bad = [&](const std::string& text, int line, const std::string& reason) {
+    try {
+      apply_side_file_text(r, text, "arm.json");
+      FAIL() << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), line) << e.what();
+      EXPECT_NE(e.reason().find(reason), std::string::npos) << e.what();
+    }
+  };
+  expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 1,\n \"servos\": {\"j9\": {}}}", 2,
+             "unknown joint 'j9'");
+  expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 1,\n \"servo_defaults\": {\n\"kp\": -3}}", 3,
+             "positive");
+  expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 2}", 1, "unsupported version");
+  expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 1, \"sensor\": {}}", 1, "unknown field 'sensor'");
+  expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 1,", 1, "malformed JSON");
+  apply_side_file_text(r, R"({"format": "sensegraph-robot-side", "version": 1,
+      "servo_defaults": {"kp": 12}, "servos": {"j1": {"max_torque": 0.7}},
+      "sensors": {"encoder_sigma_rad": 0.01, "fsr_sigma_n": 0.2, "noise": true}})", "arm.json");
+  EXPECT_DOUBLE_EQ(r.joints[0].servo.kp, 12);
+  EXPECT_DOUBLE_EQ(r.joints[0].servo.max_torque, 0.7);
+  EXPECT_DOUBLE_EQ(r.sensors.fsr_sigma, 0.2);
+  EXPECT_TRUE(r.sensors.noise_enabled);
+}
+
+}  // namespace
+}  // namespace sg

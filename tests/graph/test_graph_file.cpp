@@ -1,0 +1,262 @@
+// The graph file: exact round trips, and every kind of bad file rejected at its line.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "core/graph/graph_file.h"
+#include "core/graph/graph_pruning.h"
+#include "core/graph/graph_recorder.h"
+#include "keyframes/input_error.h"
+
+namespace sg {
+namespace {
+
+GraphMetadata small_metadata() {
+  GraphMetadata m;
+  m.motion_name = "crawl";
+  m.robot_name = "vision4g";
+  m.joint_names = {"knee"};
+  m.fsr_names = {"foot"};
+  m.encoder_sigma = Eigen::VectorXd::Constant(1, 0.005);
+  m.fsr_sigma = Eigen::VectorXd::Constant(1, 0.1);
+  m.period = 1.0;
+  return m;
+}
+
+// Three nodes and the edges 0 -> 1 (weight 2) and 1 -> 2 (weight 1). Its file has a fixed
+// layout, which the line numbers in the tests below refer to:
+//   1 {            9 "encoder_sigma"   17 "pruned"    25 edge 0
+//   2 "format"    10 "fsr_sigma"       18 },          26 edge 1
+//   3 "version"   11 "time_scale"      19 "nodes": [  27 ]
+//   4 "metadata"  12 "delta"           20 node 0      28 }
+//   5 "motion"    13 "period"          21 node 1
+//   6 "robot"     14 "sample_period"   22 node 2
+//   7 "joint_names" 15 "dwell_bin_width" 23 ],
+//   8 "fsr_names" 16 "executions"      24 "edges": [
+MotionGraph small_graph() {
+  MotionGraph g(small_metadata());
+  const double angles[] = {0.1, 0.2, 0.3}, forces[] = {0.0, 1.5, 0.0}, times[] = {0.0, 0.25, 0.5};
+  for (int i = 0; i < 3; ++i) {
+    g.add_node({Eigen::VectorXd::Constant(1, angles[i]), Eigen::VectorXd::Constant(1, forces[i]),
+                times[i]},
+               0.002 * i, 0, Origin::Offline);
+  }
+  EdgeId e = g.add_edge(0, 1, Origin::Offline);
+  g.edge(e).weight = 2;
+  g.edge(e).dwell.add(3, 1);
+  g.edge(e).dwell.add(5, 1);
+  e = g.add_edge(1, 2, Origin::Online);
+  g.edge(e).weight = 1;
+  g.edge(e).dwell.add(4, 1);
+  return g;
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test setup: '" << from << "' not in the file";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+void expect_rejected(const std::string& text, int line, const std::string& reason) {
+  try {
+    graph_from_json(text, "bad.json");
+    ADD_FAILURE() << "accepted a file that should fail with: " << reason;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "bad.json");
+    EXPECT_EQ(e.line(), line) << e.what();
+    EXPECT_NE(e.reason().find(reason), std::string::npos) << e.what();
+  }
+}
+
+TEST(GraphFile, HasTheDocumentedLayout) {
+  const std::string text = graph_to_json(small_graph());
+  EXPECT_EQ(text.substr(0, 48), "{\n  \"format\": \"sensegraph-graph\",\n  \"version\": 1");
+  EXPECT_NE(
+      text.find("\n    {\"id\":1,\"time\":0.25,\"angles\":[0.2],\"forces\":[1.5],"
+                "\"created_at\":0.002,\"execution\":0,\"origin\":\"offline\",\"visits\":0},\n"),
+      std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\n    {\"from\":0,\"to\":1,\"weight\":2,\"origin\":\"offline\","
+                      "\"dwell\":[[3,1],[5,1]]},\n"),
+            std::string::npos);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 28);
+}
+
+MotionGraph recorded_graph() {
+  GraphMetadata m = small_metadata();
+  m.joint_names = {"hip", "knee"};
+  m.fsr_names = {"toe", "heel", "palm"};
+  m.encoder_sigma = Eigen::Vector2d(0.004, 0.006);
+  m.fsr_sigma = Eigen::Vector3d(0.1, 0.2, 0.3);
+  m.sample_period = 0.1 + 0.2;  // 0.30000000000000004: must come back bit for bit
+  m.dwell_bin_width = 0.002;
+  MotionGraph g(m);
+  GraphRecorder rec(g);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int run = 0; run < 3; ++run) {
+    SensoryState s{Eigen::Vector2d::Zero(), Eigen::Vector3d::Zero(), 0.0};
+    rec.begin_execution(s, 0.0);
+    for (int k = 1; k < 400; ++k) {
+      s.angles += 0.01 * Eigen::Vector2d(n(rng), n(rng));
+      s.forces = Eigen::Vector3d(std::fabs(n(rng)), 0.0, 1.0 / 3.0 * k);
+      s.time = 0.002 * k;
+      rec.observe(s, s.time);
+    }
+  }
+  return g;
+}
+
+void expect_same_graph(const MotionGraph& a, const MotionGraph& b) {
+  ASSERT_EQ(a.node_count(), b.node_count());
+  ASSERT_EQ(a.edge_count(), b.edge_count());
+  for (NodeId i = 0; i < a.node_count(); ++i) {
+    EXPECT_EQ(a.node(i).centre, b.node(i).centre);
+    EXPECT_EQ(a.node(i).angles, b.node(i).angles);
+    EXPECT_EQ(a.node(i).forces, b.node(i).forces);
+    EXPECT_EQ(a.node(i).time, b.node(i).time);
+    EXPECT_EQ(a.node(i).visits, b.node(i).visits);
+    EXPECT_EQ(a.node(i).origin, b.node(i).origin);
+  }
+  for (EdgeId e = 0; e < a.edge_count(); ++e) {
+    EXPECT_EQ(a.edge(e).from, b.edge(e).from);
+    EXPECT_EQ(a.edge(e).to, b.edge(e).to);
+    EXPECT_EQ(a.edge(e).weight, b.edge(e).weight);
+    EXPECT_EQ(a.edge(e).dwell, b.edge(e).dwell);
+    EXPECT_EQ(a.edge(e).origin, b.edge(e).origin);
+  }
+  EXPECT_EQ(a.metadata().joint_names, b.metadata().joint_names);
+  EXPECT_EQ(a.metadata().encoder_sigma, b.metadata().encoder_sigma);
+  EXPECT_EQ(a.metadata().sample_period, b.metadata().sample_period);
+  EXPECT_EQ(a.metadata().executions, b.metadata().executions);
+  EXPECT_EQ(a.metadata().pruned, b.metadata().pruned);
+}
+
+TEST(GraphFile, SaveLoadSaveGivesIdenticalBytes) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("sg_graph_file_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const MotionGraph original = recorded_graph();
+  ASSERT_GT(original.node_count(), 20u);
+  for (const MotionGraph* g : {&original}) {
+    const MotionGraph pruned = prune(*g);
+    for (const MotionGraph* graph : {g, &pruned}) {
+      const std::string path = (dir / "graph.json").string();
+      save_graph(*graph, path);
+      const MotionGraph loaded = load_graph(path);
+      expect_same_graph(*graph, loaded);
+      const std::string first = graph_to_json(*graph);
+      save_graph(loaded, path);
+      std::ifstream in(path, std::ios::binary);
+      const std::string second((std::istreambuf_iterator<char>(in)), {});
+      EXPECT_EQ(first, second);
+    }
+  }
+  // The atomic save leaves nothing but the file itself behind.
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(GraphFile, AMissingFileIsAnInputErrorOfTheWholeFile) {
+  try {
+    load_graph("/nonexistent/graph.json");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 0);
+  }
+}
+
+TEST(GraphFile, RejectsMalformedJson) {
+  const std::string good = graph_to_json(small_graph());
+  expect_rejected("", 1, "empty file");
+  // Without the comma after node 0 the parser stops at node 1's '{'.
+  expect_rejected(replaced(good, "\"visits\":0},\n    {\"id\":1", "\"visits\":0}\n    {\"id\":1"),
+                  21, "malformed JSON");
+  expect_rejected(replaced(good, "\"delta\": 2.0", "\"delta\": NaN"), 12, "malformed JSON");
+  expect_rejected(replaced(good, "\"delta\": 2.0", "\"delta\": 1e999"), 12, "out of range");
+}
+
+TEST(GraphFile, RejectsOtherFormatsAndNewerVersions) {
+  const std::string good = graph_to_json(small_graph());
+  expect_rejected("[1, 2]", 1, "must hold a JSON object");
+  expect_rejected("{\"motion\": \"crawl\"}", 1, "no \"format\"");
+  expect_rejected(replaced(good, "sensegraph-graph", "sensegraph-motion"), 2,
+                  "format is \"sensegraph-motion\"");
+  expect_rejected(replaced(good, "\"version\": 1", "\"version\": 2"), 3,
+                  "version 2 is newer than this program reads (1)");
+  expect_rejected(replaced(good, "\"version\": 1", "\"version\": \"1\""), 3, "must be an integer");
+  expect_rejected(replaced(good, "\"version\": 1", "\"version\": 0"), 3, "must be >= 1");
+}
+
+TEST(GraphFile, RejectsMissingWrongAndUnknownFields) {
+  const std::string good = graph_to_json(small_graph());
+  expect_rejected(replaced(good, "    \"delta\": 2.0,\n", ""), 4, "has no \"delta\"");
+  expect_rejected(replaced(good, "\"delta\": 2.0", "\"delta\": \"2\""), 12, "must be a number");
+  expect_rejected(replaced(good, "\"delta\": 2.0", "\"delta\": -1.0"), 12, "must be > 0");
+  expect_rejected(replaced(good, "\"period\": 1.0", "\"period\": -1.0"), 13, "must be >= 0");
+  expect_rejected(replaced(good, "\"pruned\": false", "\"pruned\": 0"), 17, "true or false");
+  expect_rejected(replaced(good, "\"joint_names\": [\"knee\"]", "\"joint_names\": [\"\"]"), 7,
+                  "must not be empty");
+  expect_rejected(replaced(good, "\"visits\":0}", "\"visits\":0,\"colour\":3}"), 20,
+                  "unknown field \"colour\"");
+  expect_rejected(replaced(good, "{\"id\":2,", "{\"id\":5,"), 22, "creation order");
+  expect_rejected(replaced(good, "\"origin\":\"online\"", "\"origin\":\"elsewhere\""), 26,
+                  "\"offline\" or \"online\"");
+}
+
+TEST(GraphFile, RejectsSizesThatDisagreeWithTheMetadata) {
+  const std::string good = graph_to_json(small_graph());
+  expect_rejected(replaced(good, "\"encoder_sigma\": [0.005]", "\"encoder_sigma\": [0.005,0.005]"),
+                  9, "has 2 values but the graph has 1 joints");
+  expect_rejected(replaced(good, "\"fsr_sigma\": [0.1]", "\"fsr_sigma\": [0.0]"), 10, "> 0");
+  expect_rejected(replaced(good, "\"angles\":[0.2]", "\"angles\":[0.2,0.3]"), 21,
+                  "node 1 \"angles\" has 2 values but the graph has 1 joints");
+  expect_rejected(replaced(good, "\"forces\":[1.5]", "\"forces\":[]"), 21, "FSRs");
+  expect_rejected(replaced(good, "\"time\":0.5", "\"time\":1.0"), 22, "[0, period)");
+}
+
+TEST(GraphFile, RejectsBadEdges) {
+  const std::string good = graph_to_json(small_graph());
+  const std::string edge1 = "{\"from\":1,\"to\":2,";
+  expect_rejected(replaced(good, edge1, "{\"from\":1,\"to\":7,"), 26,
+                  "refers to node 7, but the graph has 3 nodes");
+  expect_rejected(replaced(good, edge1, "{\"from\":1,\"to\":1,"), 26, "self loop on node 1");
+  expect_rejected(replaced(good, edge1, "{\"from\":0,\"to\":1,"), 26, "repeats edge 0");
+  expect_rejected(replaced(good, "\"weight\":2", "\"weight\":-3"), 25, "must be >= 0");
+  expect_rejected(replaced(good, "[[3,1],[5,1]]", "[[3,1],[5,2]]"), 25,
+                  "dwell counts add up to 3 but the weight is 2");
+  expect_rejected(replaced(good, "[[3,1],[5,1]]", "[[5,1],[3,1]]"), 25, "strictly increasing");
+  expect_rejected(replaced(good, "[[3,1],[5,1]]", "[[3,1,0],[5,1]]"), 25, "[bin, count] pairs");
+  // A graph marked pruned keeps one out-edge per node and one dwell bin per edge.
+  const std::string pruned = replaced(good, "\"pruned\": false", "\"pruned\": true");
+  expect_rejected(pruned, 25, "dwell bins in a graph marked pruned");
+  expect_rejected(
+      replaced(replaced(pruned, "[[3,1],[5,1]]", "[[3,2]]"), edge1, "{\"from\":0,\"to\":2,"), 26,
+      "second out-edge of node 0");
+}
+
+TEST(GraphFile, CheckCompatibleComparesJointsAndFsrsInOrder) {
+  const MotionGraph g = small_graph();
+  EXPECT_NO_THROW(check_compatible(g, {"knee"}, {"foot"}, "g.json"));
+  try {
+    check_compatible(g, {"hip", "knee"}, {"foot"}, "g.json");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "g.json: graph was recorded on robot 'vision4g' with 1 joints, this robot has 2");
+  }
+  try {
+    check_compatible(g, {"knee"}, {"hand"}, "g.json");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("its FSR 0 is 'foot', this robot's is 'hand'"),
+              std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace sg

@@ -1,0 +1,261 @@
+// Motion reproduction (Sec. II-B) on hand-made graphs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/graph/graph_player.h"
+#include "core/graph/graph_pruning.h"
+#include "core/graph/graph_recorder.h"
+
+namespace sg {
+namespace {
+
+// One joint and one FSR with 3 sigma = 1 (rad, N), the paper's 50 ms time scale, Delta = 2,
+// samples and dwell bins of 10 ms. So a node is +-2 rad, +-2 N and +-100 ms wide.
+GraphMetadata metadata(double period = 0.0, double time_scale = 0.05) {
+  GraphMetadata m;
+  m.joint_names = {"knee"};
+  m.fsr_names = {"foot"};
+  m.encoder_sigma = Eigen::VectorXd::Constant(1, 1.0 / 3.0);
+  m.fsr_sigma = Eigen::VectorXd::Constant(1, 1.0 / 3.0);
+  m.time_scale = time_scale;
+  m.Delta = 2.0;
+  m.period = period;
+  m.sample_period = 0.01;
+  m.dwell_bin_width = 0.01;
+  return m;
+}
+
+Eigen::VectorXd q(double angle) {
+  return Eigen::VectorXd::Constant(1, angle);
+}
+const Eigen::VectorXd kNoForce = Eigen::VectorXd::Zero(1);
+
+NodeId node(MotionGraph& g, double angle, double time) {
+  return g.add_node({q(angle), kNoForce, time}, 0.0, 0, Origin::Offline);
+}
+
+EdgeId edge(MotionGraph& g, NodeId from, NodeId to, std::int64_t weight, std::int64_t mode_bin) {
+  const EdgeId e = g.add_edge(from, to, Origin::Offline);
+  g.edge(e).weight = weight;
+  g.edge(e).dwell.add(mode_bin, weight);
+  return e;
+}
+
+TEST(GraphPlayer, InsideDeltaTakesTheHeaviestEdgeLinearlyOverItsMode) {
+  MotionGraph g(metadata());
+  const NodeId n0 = node(g, 0.0, 0.0);
+  const NodeId n1 = node(g, 1.0, 0.08);
+  const NodeId n2 = node(g, -1.0, 0.08);
+  const NodeId n3 = node(g, -2.0, 0.16);
+  edge(g, n0, n1, 3, 3);                       // lighter
+  const EdgeId heavy = edge(g, n0, n2, 5, 4);  // mode 4 bins = 40 ms
+  const EdgeId next = edge(g, n2, n3, 1, 2);   // mode 20 ms
+  GraphPlayer player(g, {.index = IndexKind::LinearScan});
+  player.begin(q(0.0), kNoForce, 0.0);
+
+  // Issued at 0 with duration 40 ms; each step returns the reference at the end of its
+  // 10 ms hold: -1 * 1/4, 2/4, 3/4, 4/4. The robot is stuck at 0 the whole time, yet the
+  // command is not restarted: it runs to its end.
+  const double expected[] = {-0.25, -0.5, -0.75, -1.0};
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(player.step(q(0.0), kNoForce, 0.01 * k)[0], expected[k], 1e-12) << k;
+    EXPECT_EQ(player.command().kind, CommandKind::Edge);
+    EXPECT_EQ(player.command().edge, heavy);
+    EXPECT_EQ(player.command().target, n2);
+    EXPECT_DOUBLE_EQ(player.command().issued_at, 0.0);
+    EXPECT_DOUBLE_EQ(player.virtual_time(), 0.08);  // t* <- n_b^t at issue
+  }
+  // At 40 ms the command is over. The robot has reached n2 (angle -1; its time component is
+  // t* = 0.08 = n2's): inside Delta, so n2's edge: -1 -> -2 over 20 ms.
+  EXPECT_NEAR(player.step(q(-1.0), kNoForce, 0.04)[0], -1.5, 1e-12);
+  EXPECT_EQ(player.command().edge, next);
+  EXPECT_TRUE(player.command().inside_delta);
+  EXPECT_EQ(player.command().nearest, n2);
+  EXPECT_DOUBLE_EQ(player.command().issued_at, 0.04);
+  EXPECT_DOUBLE_EQ(player.step(q(-1.5), kNoForce, 0.05)[0], -2.0);
+  EXPECT_DOUBLE_EQ(player.virtual_time(), 0.16);
+  EXPECT_EQ(player.stats().edge_commands, 2);
+  EXPECT_EQ(player.stats().transitions, 1);  // the first one has ended
+  EXPECT_NEAR(player.stats().mean_transition_time(), 0.04, 1e-12);
+}
+
+TEST(GraphPlayer, OutsideDeltaSkipsNearerNodesThatAreNotAfterTheVirtualTime) {
+  MotionGraph g(metadata());
+  node(g, 0.0, 0.0);
+  node(g, 1.0, 0.2);
+  const NodeId n2 = node(g, 3.0, 0.4);
+  const NodeId n3 = node(g, 5.0, 0.6);
+  GraphPlayer player(g, {.index = IndexKind::KdTree});
+  // Sensed angle 6 at t* = 0.4 s (time coordinate 8). Distances: n2 max(3, 0) = 3,
+  // n3 max(1, 4) = 4, n1 max(5, 4) = 5, n0 max(6, 8) = 8. Nearest is n2 at 3 > Delta, but
+  // n2's time is not after t*, so the target is n3, the nearest node with n^t > t*.
+  player.begin(q(6.0), kNoForce, 0.0, 0.4);
+  const double first = player.step(q(6.0), kNoForce, 0.0)[0];
+  EXPECT_EQ(player.command().kind, CommandKind::Reach);
+  EXPECT_FALSE(player.command().inside_delta);
+  EXPECT_EQ(player.command().nearest, n2);
+  EXPECT_DOUBLE_EQ(player.command().nearest_distance, 3.0);
+  EXPECT_EQ(player.command().target, n3);
+  EXPECT_DOUBLE_EQ(player.virtual_time(), 0.6);
+  // From the sensed 6 to n3's 5 over T_C = 50 ms: 5 samples of 10 ms.
+  EXPECT_NEAR(first, 5.8, 1e-12);
+  const double rest[] = {5.6, 5.4, 5.2, 5.0};
+  for (int k = 1; k <= 4; ++k) {
+    EXPECT_NEAR(player.step(q(6.0), kNoForce, 0.01 * k)[0], rest[k - 1], 1e-12) << k;
+  }
+  EXPECT_EQ(player.stats().reach_commands, 1);
+}
+
+TEST(GraphPlayer, RestartsTheCycleThroughTheThetaRule) {
+  // Period 1 s, so Theta = 0.9 s. Times 0, 0.3, 0.6, 0.95 (coordinates 0, 6, 12, 19 of 20).
+  MotionGraph g(metadata(1.0));
+  const NodeId n0 = node(g, 0.0, 0.0);
+  node(g, 1.0, 0.3);
+  node(g, 2.0, 0.6);
+  const NodeId n3 = node(g, 3.0, 0.95);
+  GraphPlayer player(g);
+  EXPECT_DOUBLE_EQ(player.Theta(), 0.9);
+  // Sensed 6 at t* = 0.95: nearest n3 at 3 > Delta. No node is later than 0.95; n0 is
+  // 0.95 s earlier, more than Theta, so the motion restarts there: t* goes back to 0.
+  player.begin(q(6.0), kNoForce, 0.0, 0.95);
+  player.step(q(6.0), kNoForce, 0.0);
+  EXPECT_EQ(player.command().nearest, n3);
+  EXPECT_EQ(player.command().kind, CommandKind::Reach);
+  EXPECT_EQ(player.command().target, n0);
+  EXPECT_DOUBLE_EQ(player.virtual_time(), 0.0);
+}
+
+TEST(GraphPlayer, HoldsWhenNoNodeSatisfiesTheTimeRule) {
+  // The same nodes in a motion that does not repeat: Theta is infinite, nothing is after
+  // t* = 0.95, so the targets stay where they were (the sensed 6 at begin) for T_C.
+  MotionGraph g(metadata(0.0));
+  node(g, 0.0, 0.0);
+  node(g, 3.0, 0.95);
+  GraphPlayer player(g);
+  EXPECT_TRUE(std::isinf(player.Theta()));
+  int hook_calls = 0;
+  player.set_target_hook([&](Eigen::VectorXd&) { ++hook_calls; });
+  player.begin(q(6.0), kNoForce, 0.0, 0.95);
+  EXPECT_DOUBLE_EQ(player.step(q(5.5), kNoForce, 0.0)[0], 6.0);
+  EXPECT_EQ(player.command().kind, CommandKind::Hold);
+  EXPECT_FALSE(player.command().target);
+  EXPECT_DOUBLE_EQ(player.virtual_time(), 0.95);
+  EXPECT_DOUBLE_EQ(player.command().duration, 0.05);
+  EXPECT_EQ(player.stats().hold_commands, 1);
+  EXPECT_EQ(hook_calls, 0);  // holding still is not a motor command to perturb
+}
+
+TEST(GraphPlayer, ANodeWithoutOutEdgesIsLeftByTheTimeRule) {
+  MotionGraph g(metadata());
+  const NodeId n0 = node(g, 0.0, 0.0);
+  const NodeId n1 = node(g, 1.0, 0.1);
+  GraphPlayer player(g);
+  player.begin(q(0.0), kNoForce, 0.0);
+  // Inside Delta of n0 (distance 0), which has no edge: the else branch picks n1 (0.1 > t*).
+  player.step(q(0.0), kNoForce, 0.0);
+  EXPECT_TRUE(player.command().inside_delta);
+  EXPECT_EQ(player.command().nearest, n0);
+  EXPECT_EQ(player.command().kind, CommandKind::Reach);
+  EXPECT_EQ(player.command().target, n1);
+  EXPECT_DOUBLE_EQ(player.command().duration, 0.05);
+}
+
+TEST(GraphPlayer, MeasuresTimeAroundTheCycleWhenMatchingNodes) {
+  // 10 ms before the end of a 1 s cycle the state is 10 ms from n0 (time 0) around the cycle
+  // -- 0.2 time units, inside Delta -- while n1, at the same time as the state but 2.5 rad
+  // away, is outside. Measured straight, n0 would be 19.8 units away and n1 the nearest.
+  MotionGraph g(metadata(1.0));
+  const NodeId n0 = node(g, 0.5, 0.0);
+  const NodeId n1 = node(g, 3.0, 0.99);
+  const NodeId n2 = node(g, 1.0, 0.05);
+  edge(g, n0, n2, 1, 3);
+  GraphPlayer player(g);
+  player.begin(q(0.5), kNoForce, 0.0, 0.99);
+  player.step(q(0.5), kNoForce, 0.0);
+  EXPECT_EQ(player.command().nearest, n0);
+  EXPECT_NEAR(player.command().nearest_distance, 0.2, 1e-9);
+  EXPECT_EQ(player.command().kind, CommandKind::Edge);
+  EXPECT_NE(player.command().nearest, n1);
+}
+
+TEST(GraphPlayer, TheHookPerturbsTheFinalTargetOfEachNewCommand) {
+  MotionGraph g(metadata());
+  const NodeId n0 = node(g, 0.0, 0.0);
+  const NodeId n1 = node(g, 1.0, 0.08);
+  edge(g, n0, n1, 1, 2);  // 20 ms
+  GraphPlayer player(g);
+  int calls = 0;
+  player.set_target_hook([&](Eigen::VectorXd& target) {
+    ++calls;
+    target[0] += 0.1;
+  });
+  player.begin(q(0.0), kNoForce, 0.0);
+  EXPECT_NEAR(player.step(q(0.0), kNoForce, 0.0)[0], 0.55, 1e-12);  // half way to 1.1
+  EXPECT_NEAR(player.step(q(0.0), kNoForce, 0.01)[0], 1.1, 1e-12);
+  EXPECT_DOUBLE_EQ(player.command().from[0], 0.0);  // the start posture is not perturbed
+  EXPECT_EQ(calls, 1);
+}
+
+TEST(GraphPlayer, MeanTransitionTimeIsTheMeanIssueToIssueSpan) {
+  // Edge of 30 ms, then a Reach of T_C = 50 ms: after both have ended, (30 + 50) / 2 = 40 ms.
+  MotionGraph g(metadata());
+  const NodeId n0 = node(g, 0.0, 0.0);
+  const NodeId n1 = node(g, 1.0, 0.05);
+  node(g, 1.5, 0.1);
+  edge(g, n0, n1, 1, 3);
+  GraphPlayer player(g);
+  player.begin(q(0.0), kNoForce, 0.0);
+  int k = 0;
+  for (; k < 3; ++k) player.step(q(0.0), kNoForce, 0.01 * k);
+  // At 30 ms the robot is at n1 (no out-edge): Reach to n2, 50 ms.
+  for (; k < 8; ++k) player.step(q(1.0), kNoForce, 0.01 * k);
+  EXPECT_EQ(player.stats().transitions, 1);
+  player.step(q(1.5), kNoForce, 0.08);  // the Reach ends here
+  EXPECT_EQ(player.stats().edge_commands, 1);
+  EXPECT_EQ(player.stats().reach_commands, 1);
+  EXPECT_EQ(player.stats().transitions, 2);
+  EXPECT_NEAR(player.stats().mean_transition_time(), 0.04, 1e-12);
+}
+
+TEST(GraphPlayer, RejectsMisuse) {
+  MotionGraph empty(metadata());
+  EXPECT_THROW(GraphPlayer{empty}, std::invalid_argument);
+  MotionGraph g(metadata());
+  node(g, 0.0, 0.0);
+  GraphPlayer player(g);
+  EXPECT_THROW(player.step(q(0.0), kNoForce, 0.0), std::logic_error);
+  EXPECT_THROW(player.begin(Eigen::VectorXd::Zero(2), kNoForce, 0.0), std::invalid_argument);
+}
+
+TEST(GraphPlayer, APerfectlyTrackingRobotReplaysTheRecordedCycleEdgeByEdge) {
+  // Record 5 cycles of a 1 s sine (amplitude 3 rad) sampled every 10 ms, prune, then replay
+  // with a robot whose encoders read exactly the targets it was sent. Every decision then
+  // finds the robot exactly on the target node (angles equal, time component = t* = the
+  // node's time), so every command is an Edge command, and t* keeps wrapping round.
+  MotionGraph g(metadata(1.0));
+  GraphRecorder rec(g);
+  auto sense = [](double t) {
+    return SensoryState{q(3.0 * std::sin(2.0 * M_PI * t)), kNoForce, t};
+  };
+  rec.begin_execution(sense(0.0), 0.0);
+  for (int k = 1; k <= 500; ++k) rec.observe(sense(0.01 * k), 0.01 * k);
+  const MotionGraph pruned = prune(g);
+  GraphPlayer player(pruned);
+  Eigen::VectorXd angles = q(0.0);
+  player.begin(angles, kNoForce, 0.0);
+  int wraps = 0;
+  double previous_t = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    angles = player.step(angles, kNoForce, 0.01 * k);
+    if (player.virtual_time() < previous_t) ++wraps;
+    previous_t = player.virtual_time();
+  }
+  EXPECT_GT(player.stats().edge_commands, 20);
+  EXPECT_EQ(player.stats().reach_commands, 0);
+  EXPECT_EQ(player.stats().hold_commands, 0);
+  EXPECT_GE(wraps, 5);  // 10 s of replay of a 1 s cycle (shortcuts may make it faster)
+}
+
+}  // namespace
+}  // namespace sg
