@@ -3,6 +3,8 @@ add_executable(sensegraph
   cli_args.cpp
   cmd_inspect.cpp
   cmd_play.cpp
+  cmd_record.cpp
+  cmd_replay.cpp
   main.cpp
   progress_bar.cpp
 )

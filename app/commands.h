@@ -12,5 +12,7 @@ using Arguments = std::vector<std::string>;
 
 int cmd_play(const Arguments& args);
 int cmd_inspect(const Arguments& args);
+int cmd_record(const Arguments& args);
+int cmd_replay(const Arguments& args);
 
 }  // namespace sg

@@ -2,6 +2,7 @@
 # No GL, GLFW or ImGui here (render/ and app/ build on top of it).
 add_library(sensegraph_core STATIC
   condition.cpp
+  graph_runs.cpp
   kinematics.cpp
   metrics.cpp
   ode_random.cpp
@@ -11,6 +12,7 @@ add_library(sensegraph_core STATIC
   robot_loader.cpp
   robot_model.cpp
   robot_side_file.cpp
+  run_meter.cpp
   run_result.cpp
   simulation.cpp
   terrain.cpp

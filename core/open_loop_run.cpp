@@ -3,7 +3,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "core/metrics.h"
+#include "core/graph/noise.h"
+#include "core/run_meter.h"
 
 namespace sg {
 
@@ -15,41 +16,34 @@ Eigen::Vector3d start_rpy(const Motion& motion) {
 
 namespace {
 
-// Accumulates the metrics of a run from periodic samples of the simulation.
-struct RunMeter {
-  VelocityMeter velocity;
-  RunningVariance roll;
-  RunningVariance elevation;
-  RunningVariance height;
-  RunResult& result;
-  bool keep_trajectory;
-
-  RunMeter(double period, RunResult& r, bool keep) : velocity(period), result(r), keep_trajectory(keep) {}
-
-  void sample(const Simulation& sim, double t) {
-    const Eigen::Vector3d com = sim.center_of_mass();
-    velocity.add(com);
-    const double r = sim.torso_roll();
-    roll.add(r);
-    elevation.add(sim.torso_elevation());
-    height.add(com.z());
-    if (result.fall_time_s < 0 && std::abs(r) > 60.0 * M_PI / 180.0) result.fall_time_s = t;
-    if (keep_trajectory) result.com_trajectory.push_back(com);
+// The open-loop baseline of the noise experiment: every transition_time a new target, the
+// nominal posture at the end of the transition plus noise eta(v); in between, targets move
+// linearly from the previous (noisy) target.
+class NoisyTransitions {
+ public:
+  NoisyTransitions(const Motion& motion, double transition_time, std::uint64_t seed)
+      : motion_(motion), t_T_(transition_time), noise_(seed) {
+    from_ = to_ = motion.sample(0.0);
   }
 
-  void finish(const Simulation& sim) {
-    result.com_end = sim.center_of_mass();
-    result.forward_progress_m = result.com_end.x() - result.com_start.x();
-    const double v = velocity.mean();
-    result.mean_velocity_cm_s = std::isnan(v) ? 0.0 : 100.0 * v;
-    result.roll_variance_rad2 = roll.count() ? roll.variance() : 0.0;
-    result.roll_mean_rad = roll.mean();
-    result.mean_torso_elevation_rad = elevation.mean();
-    result.mean_com_height_m = height.mean();
-    result.velocity_cm_s.clear();
-    for (double x : velocity.history()) result.velocity_cm_s.push_back(100.0 * x);
-    result.sample_period_s = velocity.sample_period();
+  Eigen::VectorXd targets(double t, double v_cm_s) {
+    while (t >= next_start_) {
+      from_ = to_;
+      start_ = next_start_;
+      next_start_ += t_T_;
+      to_ = motion_.sample(next_start_);
+      if (!std::isnan(v_cm_s)) noise_.perturb(to_, eta(v_cm_s));
+    }
+    const double a = (t - start_) / t_T_;
+    return from_ + a * (to_ - from_);
   }
+
+ private:
+  const Motion& motion_;
+  double t_T_;
+  GaussianNoise noise_;
+  Eigen::VectorXd from_, to_;
+  double start_ = 0, next_start_ = 0;
 };
 
 }  // namespace
@@ -58,22 +52,25 @@ RunResult run_open_loop(const RobotModel& robot, const Motion& motion, const Con
                         const SimConfig& config, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   RunResult result;
-  result.mode = "open-loop";
+  result.mode = condition.servo_noise ? "open-loop (linear transitions + noise)" : "open-loop";
   result.motion = motion.name;
   result.condition = condition.to_string();
   result.seed = config.seed;
+  if (condition.servo_noise && !(options.transition_time > 0))
+    throw std::invalid_argument("open-loop noise baseline needs a positive transition time");
   const int metric_every = std::max(1, static_cast<int>(std::lround(options.metric_period / config.dt)));
   RunMeter meter(metric_every * config.dt, result, options.keep_trajectory);
+  NoisyTransitions noisy(motion, options.transition_time, options.noise_seed);
   try {
     Simulation sim(robot, condition, config, start_posture(motion), start_rpy(motion));
     const long settle_steps = std::lround(options.settle_time / config.dt);
     for (long i = 0; i < settle_steps; ++i) sim.step();
-    result.com_start = sim.center_of_mass();
+    meter.start(sim);
     const long steps = std::lround(options.duration / config.dt);
     const long progress_every = std::max(1L, steps / 200);
     for (long i = 0; i < steps; ++i) {
       const double t = static_cast<double>(i) * config.dt;  // motion time of this step
-      sim.set_servo_targets(motion.sample(t));
+      sim.set_servo_targets(condition.servo_noise ? noisy.targets(t, meter.velocity_cm_s()) : motion.sample(t));
       sim.step();
       result.duration_s = static_cast<double>(i + 1) * config.dt;
       if ((i + 1) % metric_every == 0) meter.sample(sim, result.duration_s);

@@ -20,11 +20,18 @@ struct RunOptions {
   double settle_time = 1.0;     // s holding q(0) before the motion's clock starts
   double metric_period = 0.01;  // s between COM/roll samples for the metrics
   bool keep_trajectory = false; // store the COM trajectory in the result
+  // With servo noise (condition `noise`, Sec. III-C) the open-loop baseline is played as the
+  // paper did: linear transitions over transition_time between nominal postures, each
+  // target perturbed by Gaussian noise of standard deviation eta(v).
+  double transition_time = 0.045;  // s, t_T (the paper measured 45 ms in graph replay)
+  std::uint64_t noise_seed = 0;
   // Called now and then with the fraction done (0..1); may be empty.
   std::function<void(double)> progress;
 };
 
 // Never throws for a run that blows up: the result then has ok = false and the error.
+// Before v(t) is defined (the first 2T = 8 s) eta has no velocity to read and no noise is
+// added (interpretation: noise before 2T).
 RunResult run_open_loop(const RobotModel& robot, const Motion& motion, const Condition& condition,
                         const SimConfig& config, const RunOptions& options);
 

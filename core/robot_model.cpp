@@ -32,6 +32,12 @@ std::vector<JointLimit> RobotModel::joint_limits() const {
   return out;
 }
 
+std::vector<std::string> RobotModel::joint_names() const {
+  std::vector<std::string> out;
+  for (const RobotJoint& j : joints) out.push_back(j.name);
+  return out;
+}
+
 std::vector<std::string> RobotModel::fsr_names() const {
   std::vector<std::string> out;
   for (const RobotLink& l : links)

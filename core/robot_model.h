@@ -78,6 +78,7 @@ struct RobotModel {
   int link_index(const std::string& name) const;   // -1 if absent
   // The joint limits in the form the key-frame library validates against.
   std::vector<JointLimit> joint_limits() const;
+  std::vector<std::string> joint_names() const;
   // Names of the FSRs, one per collision shape, in link order then shape order.
   std::vector<std::string> fsr_names() const;
   int fsr_count() const;

@@ -23,6 +23,17 @@ nlohmann::json RunResult::to_json(bool with_series) const {
   j["forward_progress_m"] = forward_progress_m;
   j["fall_time_s"] = fall_time_s;
   j["wall_time_s"] = wall_time_s;
+  if (graph.present) {
+    j["visited_nodes"] = graph.visited_offline_nodes;
+    j["new_states"] = graph.new_states;
+    j["graph"] = {{"offline_nodes", graph.offline_nodes},
+                  {"visited_offline_nodes", graph.visited_offline_nodes},
+                  {"new_states", graph.new_states},
+                  {"edge_commands", graph.edge_commands},
+                  {"reach_commands", graph.reach_commands},
+                  {"hold_commands", graph.hold_commands},
+                  {"mean_transition_time_s", graph.mean_transition_time_s}};
+  }
   if (with_series) {
     j["sample_period_s"] = sample_period_s;
     j["velocity_cm_s"] = velocity_cm_s;

@@ -10,6 +10,18 @@
 
 namespace sg {
 
+// What a graph replay adds (Sec. II-B and the Fig. 4 bookkeeping).
+struct GraphReplayStats {
+  bool present = false;
+  long offline_nodes = 0;
+  long visited_offline_nodes = 0;  // offline nodes the replay passed through
+  long new_states = 0;             // online-only nodes: states that matched no offline node
+  long edge_commands = 0;          // inside Delta: heaviest edge taken
+  long reach_commands = 0;         // outside Delta: reach the nearest later node over T_C
+  long hold_commands = 0;          // no node satisfied the time rule
+  double mean_transition_time_s = 0;  // t_T
+};
+
 struct RunResult {
   bool ok = true;
   std::string error;            // why the run ended early (ok = false)
@@ -31,6 +43,7 @@ struct RunResult {
   std::vector<double> velocity_cm_s;  // v(t) per metric sample from 2T on
   std::vector<Eigen::Vector3d> com_trajectory;  // per metric sample (when kept)
   double wall_time_s = 0;
+  GraphReplayStats graph;
 
   nlohmann::json to_json(bool with_series = false) const;
   std::string summary() const;  // one line

@@ -310,6 +310,7 @@ void Simulation::step_physics_only() {
   Impl& s = *impl_;
   const std::uint32_t saved = ode_random_state();
   set_ode_random_state(s.ode_random);
+  s.apply_servos();
   s.active.clear();
   dSpaceCollide2(reinterpret_cast<dGeomID>(s.robot_space), reinterpret_cast<dGeomID>(s.env_space), &s,
                  &Impl::near_callback);

@@ -62,8 +62,9 @@ class Simulation {
 
   // Advances by config().dt; throws SimulationError when the run has blown up.
   void step();
-  // Collision and the ODE step only — no servo torques, sensor readings or blow-up checks.
-  // For the benchmark that measures what the whole loop costs over bare ODE stepping.
+  // Servo torques, collision and the ODE step only — no sensor readings or blow-up checks.
+  // For the benchmark that measures what the whole loop costs over bare ODE stepping (the
+  // servos stay: without them the robot would collapse onto another contact load).
   void step_physics_only();
   double time() const;
   long step_count() const;

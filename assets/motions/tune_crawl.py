@@ -9,7 +9,7 @@ flat ground by at least 10 % (the motion is meant to be one that perturbations h
 feed-forward motion is); among those, the fastest on flat ground wins. Nothing here looks at
 the graph-based replay or at the paper's numbers.
 
-Usage: tune_crawl.py --sensegraph build/release/app/sensegraph [--candidates 60] [--jobs 2]
+Usage: tune_crawl.py --sensegraph build/release/app/sensegraph [--candidates 60] [--long 120] [--jobs 2]
 Prints one line per candidate and the best parameter set as make_crawl.py arguments.
 """
 
@@ -58,7 +58,7 @@ def play(exe, motion_path, condition, duration):
 CONDITIONS = ["flat", "slope=20", "mass=0.5", "friction=0.1", "rough"]
 
 
-def evaluate(exe, params, duration):
+def evaluate(exe, params, duration, long_duration):
     """Score: flat-ground velocity, if the candidate passes the robustness criteria."""
     with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
         json.dump(make_crawl.make(params), f)
@@ -77,7 +77,24 @@ def evaluate(exe, params, duration):
             and flat["mean_com_height_m"] > 0.08                 # torso off the floor
             and all(speed[c] > 0.1 for c in CONDITIONS)          # moves forward everywhere
             and all(speed[c] < 0.9 * speed["flat"] for c in CONDITIONS[1:]))  # perturbations hurt, visibly
+    if safe and long_duration > duration:
+        # Survivors climb the slope for longer: a gait that slowly turns across the slope
+        # tips over or slides back only after half a minute or more.
+        long_path = path_for_long(params)
+        try:
+            slope = play(exe, long_path, "slope=20", long_duration)
+        finally:
+            os.unlink(long_path)
+        runs["slope=20 (long)"] = slope
+        safe = bool(slope and slope["ok"] and slope["fall_time_s"] < 0 and slope["forward_progress_m"] > 0.1)
     return (flat["mean_velocity_cm_s"] if safe else 0.0), runs
+
+
+def path_for_long(params):
+    f = tempfile.NamedTemporaryFile("w", suffix=".json", delete=False)
+    json.dump(make_crawl.make(params), f)
+    f.close()
+    return f.name
 
 
 def main():
@@ -85,6 +102,7 @@ def main():
     ap.add_argument("--sensegraph", required=True)
     ap.add_argument("--candidates", type=int, default=60)
     ap.add_argument("--duration", type=float, default=20.0)
+    ap.add_argument("--long", type=float, default=120.0, help="seconds on the slope for candidates that pass")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--seed", type=int, default=1)
     args = ap.parse_args()
@@ -94,7 +112,7 @@ def main():
         candidates.append({k: round(rng.uniform(lo, hi), 3) for k, (lo, hi) in RANGES.items()})
     best = (-2.0, None)
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
-        futures = {pool.submit(evaluate, args.sensegraph, c, args.duration): c for c in candidates}
+        futures = {pool.submit(evaluate, args.sensegraph, c, args.duration, args.long): c for c in candidates}
         for fut in concurrent.futures.as_completed(futures):
             c = futures[fut]
             score, runs = fut.result()

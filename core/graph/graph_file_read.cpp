@@ -142,7 +142,7 @@ GraphMetadata read_metadata(const Reader& r) {
   r.object(
       p,
       {"motion", "robot", "joint_names", "fsr_names", "encoder_sigma", "fsr_sigma", "time_scale",
-       "delta", "period", "sample_period", "dwell_bin_width", "executions", "pruned"},
+       "delta", "period", "sample_period", "dwell_bin_width", "executions", "pruned", "start_rpy"},
       "\"metadata\"");
   GraphMetadata m;
   m.motion_name = r.string(p / "motion", "\"motion\"");
@@ -164,6 +164,7 @@ GraphMetadata read_metadata(const Reader& r) {
   m.dwell_bin_width = r.positive(p / "dwell_bin_width", "\"dwell_bin_width\"");
   m.executions = static_cast<int>(r.integer(p / "executions", "\"executions\"", 0, INT_MAX));
   m.pruned = r.boolean(p / "pruned", "\"pruned\"");
+  if (r.at(p).contains("start_rpy")) m.start_rpy = r.vector(p / "start_rpy", "\"start_rpy\"", 3, "angles");
   return m;
 }
 

@@ -34,6 +34,7 @@ ordered_json metadata_json(const GraphMetadata& m) {
   j["dwell_bin_width"] = m.dwell_bin_width;
   j["executions"] = m.executions;
   j["pruned"] = m.pruned;
+  j["start_rpy"] = {m.start_rpy.x(), m.start_rpy.y(), m.start_rpy.z()};
   return j;
 }
 

@@ -59,6 +59,9 @@ struct GraphMetadata {
   double dwell_bin_width = 0.002;  // seconds; normally the sample period
   int executions = 0;              // recorded runs (begin_execution calls)
   bool pruned = false;             // at most one out-edge per node, histograms reduced to mode
+  // Torso orientation (roll, pitch, yaw, radians) the recorded runs started in, so a replay
+  // can place the robot as the recording did (a crawl starts prone).
+  Eigen::Vector3d start_rpy = Eigen::Vector3d::Zero();
 };
 
 class MotionGraph {

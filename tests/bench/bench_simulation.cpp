@@ -1,8 +1,9 @@
 // What the whole control loop costs over bare ODE stepping of the same robot (issue target:
 // at most 10 %), and the real-time factor. Both benchmarks crawl the built-in motion on flat
-// ground so the contact load is the real one; "bare" keeps the servo targets of the first
-// step fixed and skips servos, sensors, checks and metrics. Run in one process, compare the
-// ratio (machines are shared and noisy; absolute times are indicative only).
+// ground so the contact load is the real one. "Bare" is the servo torques (the robot would
+// collapse onto another contact load without them), collision and dWorldQuickStep; the whole
+// loop adds sampling q(t), the encoders and FSRs (contact feedback), the blow-up checks and
+// the metrics. Run in one process and compare the ratio (machines are shared and noisy).
 #include <benchmark/benchmark.h>
 
 #include "core/metrics.h"
@@ -29,8 +30,16 @@ const Scene& scene() {
 void BM_BareOdeStep(benchmark::State& state) {
   sg::Simulation sim(scene().robot, sg::Condition{}, sg::SimConfig{},
                      sg::start_posture(scene().motion), sg::start_rpy(scene().motion));
-  for (int i = 0; i < 1000; ++i) sim.step();  // settle and start moving: same contact load
-  for (auto _ : state) sim.step_physics_only();
+  for (int i = 0; i < 1000; ++i) sim.step();  // settle, as the whole loop does
+  // The crawl's targets, precomputed: sampling q(t) belongs to the whole loop's cost.
+  const double dt = sim.config().dt;
+  std::vector<Eigen::VectorXd> targets;
+  for (int i = 0; i < 20000; ++i) targets.push_back(scene().motion.sample(i * dt));
+  size_t i = 0;
+  for (auto _ : state) {
+    sim.set_servo_targets(targets[i++ % targets.size()]);
+    sim.step_physics_only();
+  }
   state.counters["steps/s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
@@ -47,7 +56,7 @@ void BM_WholeLoopStep(benchmark::State& state) {
   sg::RunningVariance roll;
   long i = 0;
   for (auto _ : state) {
-    sim.set_servo_targets(scene().motion.sample(static_cast<double>(i) * config.dt));
+    sim.set_servo_targets(scene().motion.sample(static_cast<double>(i % 20000) * config.dt));
     sim.step();
     if (++i % 10 == 0) {
       velocity.add(sim.center_of_mass());

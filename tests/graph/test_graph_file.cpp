@@ -28,14 +28,14 @@ GraphMetadata small_metadata() {
 
 // Three nodes and the edges 0 -> 1 (weight 2) and 1 -> 2 (weight 1). Its file has a fixed
 // layout, which the line numbers in the tests below refer to:
-//   1 {            9 "encoder_sigma"   17 "pruned"    25 edge 0
-//   2 "format"    10 "fsr_sigma"       18 },          26 edge 1
-//   3 "version"   11 "time_scale"      19 "nodes": [  27 ]
-//   4 "metadata"  12 "delta"           20 node 0      28 }
-//   5 "motion"    13 "period"          21 node 1
-//   6 "robot"     14 "sample_period"   22 node 2
-//   7 "joint_names" 15 "dwell_bin_width" 23 ],
-//   8 "fsr_names" 16 "executions"      24 "edges": [
+//   1 {            9 "encoder_sigma"   17 "pruned"    25 "edges": [
+//   2 "format"    10 "fsr_sigma"       18 "start_rpy" 26 edge 0
+//   3 "version"   11 "time_scale"      19 },          27 edge 1
+//   4 "metadata"  12 "delta"           20 "nodes": [  28 ]
+//   5 "motion"    13 "period"          21 node 0      29 }
+//   6 "robot"     14 "sample_period"   22 node 1
+//   7 "joint_names" 15 "dwell_bin_width" 23 node 2
+//   8 "fsr_names" 16 "executions"      24 ],
 MotionGraph small_graph() {
   MotionGraph g(small_metadata());
   const double angles[] = {0.1, 0.2, 0.3}, forces[] = {0.0, 1.5, 0.0}, times[] = {0.0, 0.25, 0.5};
@@ -83,7 +83,7 @@ TEST(GraphFile, HasTheDocumentedLayout) {
   EXPECT_NE(text.find("\n    {\"from\":0,\"to\":1,\"weight\":2,\"origin\":\"offline\","
                       "\"dwell\":[[3,1],[5,1]]},\n"),
             std::string::npos);
-  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 28);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 29);
 }
 
 MotionGraph recorded_graph() {
@@ -175,7 +175,7 @@ TEST(GraphFile, RejectsMalformedJson) {
   expect_rejected("", 1, "empty file");
   // Without the comma after node 0 the parser stops at node 1's '{'.
   expect_rejected(replaced(good, "\"visits\":0},\n    {\"id\":1", "\"visits\":0}\n    {\"id\":1"),
-                  21, "malformed JSON");
+                  22, "malformed JSON");
   expect_rejected(replaced(good, "\"delta\": 2.0", "\"delta\": NaN"), 12, "malformed JSON");
   expect_rejected(replaced(good, "\"delta\": 2.0", "\"delta\": 1e999"), 12, "out of range");
 }
@@ -201,10 +201,10 @@ TEST(GraphFile, RejectsMissingWrongAndUnknownFields) {
   expect_rejected(replaced(good, "\"pruned\": false", "\"pruned\": 0"), 17, "true or false");
   expect_rejected(replaced(good, "\"joint_names\": [\"knee\"]", "\"joint_names\": [\"\"]"), 7,
                   "must not be empty");
-  expect_rejected(replaced(good, "\"visits\":0}", "\"visits\":0,\"colour\":3}"), 20,
+  expect_rejected(replaced(good, "\"visits\":0}", "\"visits\":0,\"colour\":3}"), 21,
                   "unknown field \"colour\"");
-  expect_rejected(replaced(good, "{\"id\":2,", "{\"id\":5,"), 22, "creation order");
-  expect_rejected(replaced(good, "\"origin\":\"online\"", "\"origin\":\"elsewhere\""), 26,
+  expect_rejected(replaced(good, "{\"id\":2,", "{\"id\":5,"), 23, "creation order");
+  expect_rejected(replaced(good, "\"origin\":\"online\"", "\"origin\":\"elsewhere\""), 27,
                   "\"offline\" or \"online\"");
 }
 
@@ -213,29 +213,29 @@ TEST(GraphFile, RejectsSizesThatDisagreeWithTheMetadata) {
   expect_rejected(replaced(good, "\"encoder_sigma\": [0.005]", "\"encoder_sigma\": [0.005,0.005]"),
                   9, "has 2 values but the graph has 1 joints");
   expect_rejected(replaced(good, "\"fsr_sigma\": [0.1]", "\"fsr_sigma\": [0.0]"), 10, "> 0");
-  expect_rejected(replaced(good, "\"angles\":[0.2]", "\"angles\":[0.2,0.3]"), 21,
+  expect_rejected(replaced(good, "\"angles\":[0.2]", "\"angles\":[0.2,0.3]"), 22,
                   "node 1 \"angles\" has 2 values but the graph has 1 joints");
-  expect_rejected(replaced(good, "\"forces\":[1.5]", "\"forces\":[]"), 21, "FSRs");
-  expect_rejected(replaced(good, "\"time\":0.5", "\"time\":1.0"), 22, "[0, period)");
+  expect_rejected(replaced(good, "\"forces\":[1.5]", "\"forces\":[]"), 22, "FSRs");
+  expect_rejected(replaced(good, "\"time\":0.5", "\"time\":1.0"), 23, "[0, period)");
 }
 
 TEST(GraphFile, RejectsBadEdges) {
   const std::string good = graph_to_json(small_graph());
   const std::string edge1 = "{\"from\":1,\"to\":2,";
-  expect_rejected(replaced(good, edge1, "{\"from\":1,\"to\":7,"), 26,
+  expect_rejected(replaced(good, edge1, "{\"from\":1,\"to\":7,"), 27,
                   "refers to node 7, but the graph has 3 nodes");
-  expect_rejected(replaced(good, edge1, "{\"from\":1,\"to\":1,"), 26, "self loop on node 1");
-  expect_rejected(replaced(good, edge1, "{\"from\":0,\"to\":1,"), 26, "repeats edge 0");
-  expect_rejected(replaced(good, "\"weight\":2", "\"weight\":-3"), 25, "must be >= 0");
-  expect_rejected(replaced(good, "[[3,1],[5,1]]", "[[3,1],[5,2]]"), 25,
+  expect_rejected(replaced(good, edge1, "{\"from\":1,\"to\":1,"), 27, "self loop on node 1");
+  expect_rejected(replaced(good, edge1, "{\"from\":0,\"to\":1,"), 27, "repeats edge 0");
+  expect_rejected(replaced(good, "\"weight\":2", "\"weight\":-3"), 26, "must be >= 0");
+  expect_rejected(replaced(good, "[[3,1],[5,1]]", "[[3,1],[5,2]]"), 26,
                   "dwell counts add up to 3 but the weight is 2");
-  expect_rejected(replaced(good, "[[3,1],[5,1]]", "[[5,1],[3,1]]"), 25, "strictly increasing");
-  expect_rejected(replaced(good, "[[3,1],[5,1]]", "[[3,1,0],[5,1]]"), 25, "[bin, count] pairs");
+  expect_rejected(replaced(good, "[[3,1],[5,1]]", "[[5,1],[3,1]]"), 26, "strictly increasing");
+  expect_rejected(replaced(good, "[[3,1],[5,1]]", "[[3,1,0],[5,1]]"), 26, "[bin, count] pairs");
   // A graph marked pruned keeps one out-edge per node and one dwell bin per edge.
   const std::string pruned = replaced(good, "\"pruned\": false", "\"pruned\": true");
-  expect_rejected(pruned, 25, "dwell bins in a graph marked pruned");
+  expect_rejected(pruned, 26, "dwell bins in a graph marked pruned");
   expect_rejected(
-      replaced(replaced(pruned, "[[3,1],[5,1]]", "[[3,2]]"), edge1, "{\"from\":0,\"to\":2,"), 26,
+      replaced(replaced(pruned, "[[3,1],[5,1]]", "[[3,2]]"), edge1, "{\"from\":0,\"to\":2,"), 27,
       "second out-edge of node 0");
 }
 

@@ -1,0 +1,70 @@
+// sensegraph replay: the motion reproduced through its graph (Sec. II-B).
+#include <cstdio>
+
+#include "app/cli_args.h"
+#include "app/commands.h"
+#include "app/progress_bar.h"
+#include "core/graph/graph_file.h"
+#include "core/graph/graph_pruning.h"
+#include "core/graph_runs.h"
+#include "core/robot_loader.h"
+#include "keyframes/atomic_file.h"
+#include "keyframes/input_error.h"
+
+namespace sg {
+
+namespace {
+const std::vector<OptionSpec> kOptions = {
+    {"graph", true, "GRAPH", "graph file written by `sensegraph record`"},
+    {"condition", true, "C", "environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], noise"},
+    {"duration", true, "S", "seconds to replay (default 240)"},
+    {"seed", true, "N", "random seed (default 1)"},
+    {"noise", false, "", "servo noise eta(v) on every command (Sec. III-C); same as adding 'noise' to --condition"},
+    {"json", true, "OUT", "write the result as JSON (written atomically)"},
+    {"series", false, "", "include the v(t) and COM series in the JSON"},
+    {"trace", true, "GRAPH", "write the replay's trace graph (offline nodes + online-only states, Fig. 4)"},
+    {"robot", true, "URDF", "robot file (default: the built-in humanoid22)"},
+};
+}  // namespace
+
+int cmd_replay(const Arguments& argv) {
+  CliArgs args("replay", argv, kOptions);
+  if (args.help_requested()) {
+    std::printf("%s", format_help("sensegraph replay --graph GRAPH [--condition C] [--duration S] [--seed N] "
+                                  "[--noise] [--json OUT]",
+                                  "Replays a motion through its sensory state-transition graph (paper Sec. II-B):\n"
+                                  "inside Delta of a known node the heaviest edge is taken, otherwise the nearest\n"
+                                  "node later than the virtual time is reached over T_C = 50 ms.",
+                                  kOptions)
+                          .c_str());
+    return 0;
+  }
+  const std::string graph_path = args.require("graph");
+  const RobotModel robot = load_robot(args.get("robot", builtin_robot_path()));
+  const MotionGraph loaded = load_graph(graph_path);
+  check_compatible(loaded, robot.joint_names(), robot.fsr_names(), graph_path);
+  Condition condition = Condition::parse(args.get("condition", "flat"));
+  if (args.has("noise")) condition.servo_noise = true;
+  SimConfig config;
+  config.seed = args.get_uint("seed", 1);
+  RunOptions options;
+  options.duration = args.get_double("duration", 240);
+  if (!(options.duration > 0)) throw InputError("sensegraph replay", 0, "--duration must be positive");
+  options.keep_trajectory = args.has("series");
+  ReplayOptions replay;
+  replay.noise_seed = config.seed;
+  ProgressBar bar("replay " + loaded.metadata().motion_name);
+  options.progress = [&bar](double f) { bar.update(f); };
+  // Pruning first, as the paper suggests: one out-edge per node, the mode of its histogram.
+  const MotionGraph pruned = loaded.metadata().pruned ? loaded : prune(loaded);
+  const ReplayResult r = replay_graph(robot, pruned, condition, config, options, replay);
+  bar.finish();
+  const GraphReplayStats& g = r.run.graph;
+  std::printf("%s; visited %ld of %ld nodes, %ld new states, t_T %.1f ms\n", r.run.summary().c_str(),
+              g.visited_offline_nodes, g.offline_nodes, g.new_states, 1000 * g.mean_transition_time_s);
+  if (args.has("json")) write_file_atomically(args.get("json"), r.run.to_json(args.has("series")).dump(2) + "\n");
+  if (args.has("trace") && r.trace) save_graph(*r.trace, args.get("trace"));
+  return r.run.ok ? 0 : 1;
+}
+
+}  // namespace sg

@@ -1,0 +1,43 @@
+#include "core/run_meter.h"
+
+#include <cmath>
+
+namespace sg {
+
+namespace {
+constexpr double kRolledOver = 60.0 * M_PI / 180.0;  // torso roll beyond this: tipped over
+}
+
+RunMeter::RunMeter(double period, RunResult& result, bool keep)
+    : velocity_(period), result_(result), keep_trajectory_(keep) {}
+
+void RunMeter::start(const Simulation& sim) { result_.com_start = sim.center_of_mass(); }
+
+void RunMeter::sample(const Simulation& sim, double t) {
+  const Eigen::Vector3d com = sim.center_of_mass();
+  velocity_.add(com);
+  const double r = sim.torso_roll();
+  roll_.add(r);
+  elevation_.add(sim.torso_elevation());
+  height_.add(com.z());
+  if (result_.fall_time_s < 0 && std::abs(r) > kRolledOver) result_.fall_time_s = t;
+  if (keep_trajectory_) result_.com_trajectory.push_back(com);
+}
+
+double RunMeter::velocity_cm_s() const { return 100.0 * velocity_.current(); }
+
+void RunMeter::finish(const Simulation& sim) {
+  result_.com_end = sim.center_of_mass();
+  result_.forward_progress_m = result_.com_end.x() - result_.com_start.x();
+  const double v = velocity_.mean();
+  result_.mean_velocity_cm_s = std::isnan(v) ? 0.0 : 100.0 * v;
+  result_.roll_variance_rad2 = roll_.count() ? roll_.variance() : 0.0;
+  result_.roll_mean_rad = roll_.mean();
+  result_.mean_torso_elevation_rad = elevation_.mean();
+  result_.mean_com_height_m = height_.mean();
+  result_.velocity_cm_s.clear();
+  for (double x : velocity_.history()) result_.velocity_cm_s.push_back(100.0 * x);
+  result_.sample_period_s = velocity_.sample_period();
+}
+
+}  // namespace sg
