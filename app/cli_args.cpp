@@ -37,19 +37,23 @@ CliArgs::CliArgs(const std::string& command, const std::vector<std::string>& arg
     if (!spec) throw InputError(command_, 0, "unknown option '--" + name + "' (see --help)");
     if (spec->takes_value) {
       if (!inline_value) {
-        if (i + 1 >= argv.size()) throw InputError(command_, 0, "option '--" + name + "' needs a value");
+        if (i + 1 >= argv.size())
+          throw InputError(command_, 0, "option '--" + name + "' needs a value");
         value = argv[++i];
       }
     } else if (inline_value) {
       throw InputError(command_, 0, "option '--" + name + "' takes no value");
     }
     auto& slot = values_[name];
-    if (!slot.empty() && !spec->repeatable) throw InputError(command_, 0, "option '--" + name + "' given twice");
+    if (!slot.empty() && !spec->repeatable)
+      throw InputError(command_, 0, "option '--" + name + "' given twice");
     slot.push_back(value);
   }
 }
 
-bool CliArgs::has(const std::string& name) const { return values_.count(name) > 0; }
+bool CliArgs::has(const std::string& name) const {
+  return values_.count(name) > 0;
+}
 
 std::string CliArgs::get(const std::string& name, const std::string& fallback) const {
   auto it = values_.find(name);
@@ -82,17 +86,21 @@ std::uint64_t CliArgs::get_uint(const std::string& name, std::uint64_t fallback)
   std::uint64_t v = 0;
   auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || p != s.data() + s.size())
-    throw InputError(command_, 0, "option '--" + name + "' needs a non-negative integer, got '" + s + "'");
+    throw InputError(command_, 0,
+                     "option '--" + name + "' needs a non-negative integer, got '" + s + "'");
   return v;
 }
 
-std::string format_help(const std::string& usage, const std::string& summary, const std::vector<OptionSpec>& specs) {
+std::string format_help(const std::string& usage, const std::string& summary,
+                        const std::vector<OptionSpec>& specs) {
   std::ostringstream out;
   out << "usage: " << usage << "\n\n" << summary << "\n\noptions:\n";
   for (const OptionSpec& s : specs) {
     std::string left = "  --" + s.name + (s.takes_value ? " " + s.value_name : "");
-    if (left.size() < 24) left.resize(24, ' ');
-    else left += "  ";
+    if (left.size() < 24)
+      left.resize(24, ' ');
+    else
+      left += "  ";
     out << left << s.help << "\n";
   }
   out << "  --help                show this help\n";

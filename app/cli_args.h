@@ -22,7 +22,8 @@ struct OptionSpec {
 class CliArgs {
  public:
   // Throws InputError("sensegraph <command>", 0, reason) on a bad command line.
-  CliArgs(const std::string& command, const std::vector<std::string>& argv, const std::vector<OptionSpec>& specs);
+  CliArgs(const std::string& command, const std::vector<std::string>& argv,
+          const std::vector<OptionSpec>& specs);
 
   bool has(const std::string& name) const;
   std::string get(const std::string& name, const std::string& fallback = "") const;
@@ -40,6 +41,7 @@ class CliArgs {
   bool help_ = false;
 };
 
-std::string format_help(const std::string& usage, const std::string& summary, const std::vector<OptionSpec>& specs);
+std::string format_help(const std::string& usage, const std::string& summary,
+                        const std::vector<OptionSpec>& specs);
 
 }  // namespace sg

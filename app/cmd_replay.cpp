@@ -16,13 +16,16 @@ namespace sg {
 namespace {
 const std::vector<OptionSpec> kOptions = {
     {"graph", true, "GRAPH", "graph file written by `sensegraph record`"},
-    {"condition", true, "C", "environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], noise"},
+    {"condition", true, "C",
+     "environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], noise"},
     {"duration", true, "S", "seconds to replay (default 240)"},
     {"seed", true, "N", "random seed (default 1)"},
-    {"noise", false, "", "servo noise eta(v) on every command (Sec. III-C); same as adding 'noise' to --condition"},
+    {"noise", false, "",
+     "servo noise eta(v) on every command (Sec. III-C); same as adding 'noise' to --condition"},
     {"json", true, "OUT", "write the result as JSON (written atomically)"},
     {"series", false, "", "include the v(t) and COM series in the JSON"},
-    {"trace", true, "GRAPH", "write the replay's trace graph (offline nodes + online-only states, Fig. 4)"},
+    {"trace", true, "GRAPH",
+     "write the replay's trace graph (offline nodes + online-only states, Fig. 4)"},
     {"robot", true, "URDF", "robot file (default: the built-in humanoid22)"},
 };
 }  // namespace
@@ -30,13 +33,15 @@ const std::vector<OptionSpec> kOptions = {
 int cmd_replay(const Arguments& argv) {
   CliArgs args("replay", argv, kOptions);
   if (args.help_requested()) {
-    std::printf("%s", format_help("sensegraph replay --graph GRAPH [--condition C] [--duration S] [--seed N] "
-                                  "[--noise] [--json OUT]",
-                                  "Replays a motion through its sensory state-transition graph (paper Sec. II-B):\n"
-                                  "inside Delta of a known node the heaviest edge is taken, otherwise the nearest\n"
-                                  "node later than the virtual time is reached over T_C = 50 ms.",
-                                  kOptions)
-                          .c_str());
+    std::printf(
+        "%s", format_help(
+                  "sensegraph replay --graph GRAPH [--condition C] [--duration S] [--seed N] "
+                  "[--noise] [--json OUT]",
+                  "Replays a motion through its sensory state-transition graph (paper Sec. II-B):\n"
+                  "inside Delta of a known node the heaviest edge is taken, otherwise the nearest\n"
+                  "node later than the virtual time is reached over T_C = 50 ms.",
+                  kOptions)
+                  .c_str());
     return 0;
   }
   const std::string graph_path = args.require("graph");
@@ -49,7 +54,8 @@ int cmd_replay(const Arguments& argv) {
   config.seed = args.get_uint("seed", 1);
   RunOptions options;
   options.duration = args.get_double("duration", 240);
-  if (!(options.duration > 0)) throw InputError("sensegraph replay", 0, "--duration must be positive");
+  if (!(options.duration > 0))
+    throw InputError("sensegraph replay", 0, "--duration must be positive");
   options.keep_trajectory = args.has("series");
   ReplayOptions replay;
   replay.noise_seed = config.seed;
@@ -60,9 +66,11 @@ int cmd_replay(const Arguments& argv) {
   const ReplayResult r = replay_graph(robot, pruned, condition, config, options, replay);
   bar.finish();
   const GraphReplayStats& g = r.run.graph;
-  std::printf("%s; visited %ld of %ld nodes, %ld new states, t_T %.1f ms\n", r.run.summary().c_str(),
-              g.visited_offline_nodes, g.offline_nodes, g.new_states, 1000 * g.mean_transition_time_s);
-  if (args.has("json")) write_file_atomically(args.get("json"), r.run.to_json(args.has("series")).dump(2) + "\n");
+  std::printf("%s; visited %ld of %ld nodes, %ld new states, t_T %.1f ms\n",
+              r.run.summary().c_str(), g.visited_offline_nodes, g.offline_nodes, g.new_states,
+              1000 * g.mean_transition_time_s);
+  if (args.has("json"))
+    write_file_atomically(args.get("json"), r.run.to_json(args.has("series")).dump(2) + "\n");
   if (args.has("trace") && r.trace) save_graph(*r.trace, args.get("trace"));
   return r.run.ok ? 0 : 1;
 }

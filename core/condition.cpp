@@ -43,13 +43,15 @@ Condition Condition::parse(std::string_view spec, const std::string& label) {
   while (std::getline(in, item, ',')) parts.push_back(trim(item));
   if (parts.empty()) throw InputError(label, 0, "empty condition (try 'flat')");
   for (const std::string& part : parts) {
-    if (part.empty()) throw InputError(label, 0, "empty item in condition '" + std::string(spec) + "'");
+    if (part.empty())
+      throw InputError(label, 0, "empty item in condition '" + std::string(spec) + "'");
     const size_t sep = part.find_first_of("=:");
     const std::string key = part.substr(0, sep);
     const std::string value = sep == std::string::npos ? "" : trim(part.substr(sep + 1));
     const bool has_value = sep != std::string::npos;
     auto need_value = [&] {
-      if (!has_value || value.empty()) throw InputError(label, 0, "'" + key + "' needs a value, e.g. " + key + "=0.5");
+      if (!has_value || value.empty())
+        throw InputError(label, 0, "'" + key + "' needs a value, e.g. " + key + "=0.5");
     };
     auto no_value = [&] {
       if (has_value) throw InputError(label, 0, "'" + key + "' takes no value");
@@ -77,15 +79,17 @@ Condition Condition::parse(std::string_view spec, const std::string& label) {
         std::uint64_t seed = 0;
         auto [p, ec] = std::from_chars(value.data(), value.data() + value.size(), seed);
         if (ec != std::errc() || p != value.data() + value.size())
-          throw InputError(label, 0, "rough terrain seed must be a non-negative integer, got '" + value + "'");
+          throw InputError(
+              label, 0, "rough terrain seed must be a non-negative integer, got '" + value + "'");
         c.rough_seed = seed;
       }
     } else if (key == "noise") {
       no_value();
       c.servo_noise = true;
     } else {
-      throw InputError(label, 0, "unknown condition '" + key +
-                                     "' (known: flat, friction=F, mass=M, slope=DEG, rough[:SEED], noise)");
+      throw InputError(label, 0,
+                       "unknown condition '" + key +
+                           "' (known: flat, friction=F, mass=M, slope=DEG, rough[:SEED], noise)");
     }
   }
   return c;

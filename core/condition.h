@@ -11,12 +11,12 @@
 namespace sg {
 
 struct Condition {
-  double friction_scale = 1.0;  // multiplies the reference Coulomb friction
-  double mass_scale = 1.0;      // multiplies every link's mass (and inertia)
-  double slope_deg = 0.0;       // ascending along +x, the crawl direction
-  bool rough = false;           // the paper's tile field
+  double friction_scale = 1.0;              // multiplies the reference Coulomb friction
+  double mass_scale = 1.0;                  // multiplies every link's mass (and inertia)
+  double slope_deg = 0.0;                   // ascending along +x, the crawl direction
+  bool rough = false;                       // the paper's tile field
   std::optional<std::uint64_t> rough_seed;  // fixed terrain; unset: the run's seed
-  bool servo_noise = false;     // Gaussian noise eta(v) on servo targets (Sec. III-C)
+  bool servo_noise = false;                 // Gaussian noise eta(v) on servo targets (Sec. III-C)
 
   // Throws InputError(label, 0, reason) on an unknown key or a value out of range.
   static Condition parse(std::string_view spec, const std::string& label = "--condition");

@@ -29,14 +29,17 @@ SensoryState sense(const Simulation& sim, double motion_time) {
 
 }  // namespace
 
-GraphMetadata graph_metadata_for(const RobotModel& robot, const Motion& motion, const RecordOptions& options) {
+GraphMetadata graph_metadata_for(const RobotModel& robot, const Motion& motion,
+                                 const RecordOptions& options) {
   GraphMetadata m;
   m.motion_name = motion.name;
   m.robot_name = robot.name;
   m.joint_names = robot.joint_names();
   m.fsr_names = robot.fsr_names();
-  m.encoder_sigma = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(m.joint_names.size()), robot.sensors.encoder_sigma);
-  m.fsr_sigma = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(m.fsr_names.size()), robot.sensors.fsr_sigma);
+  m.encoder_sigma = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(m.joint_names.size()),
+                                              robot.sensors.encoder_sigma);
+  m.fsr_sigma = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(m.fsr_names.size()),
+                                          robot.sensors.fsr_sigma);
   m.Delta = options.Delta;
   m.period = motion.loop ? motion.period : 0.0;
   m.sample_period = options.sample_period;
@@ -75,7 +78,8 @@ RecordResult record_graph(const RobotModel& robot, const Motion& motion, const C
         const double t = static_cast<double>(s) * options.sample_period;
         clock += options.sample_period;
         // A new period of a periodic motion counts as a new execution (interpretation (8)).
-        if (motion.loop && s < samples && std::floor(t / motion.period) > std::floor(t0 / motion.period))
+        if (motion.loop && s < samples &&
+            std::floor(t / motion.period) > std::floor(t0 / motion.period))
           graph.count_execution();
         recorder.observe(sense(sim, t), clock);
         out.simulated_s += options.sample_period;
@@ -92,8 +96,9 @@ RecordResult record_graph(const RobotModel& robot, const Motion& motion, const C
   return out;
 }
 
-ReplayResult replay_graph(const RobotModel& robot, const MotionGraph& graph, const Condition& condition,
-                          const SimConfig& config, const RunOptions& run_options, const ReplayOptions& options) {
+ReplayResult replay_graph(const RobotModel& robot, const MotionGraph& graph,
+                          const Condition& condition, const SimConfig& config,
+                          const RunOptions& run_options, const ReplayOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   ReplayResult out;
   RunResult& result = out.run;
@@ -104,7 +109,8 @@ ReplayResult replay_graph(const RobotModel& robot, const MotionGraph& graph, con
   if (graph.node_count() == 0) throw std::invalid_argument("cannot replay an empty graph");
   const double sample_period = graph.metadata().sample_period;
   const int k = steps_per_sample(sample_period, config.dt);
-  const int metric_every = std::max(1, static_cast<int>(std::lround(run_options.metric_period / config.dt)));
+  const int metric_every =
+      std::max(1, static_cast<int>(std::lround(run_options.metric_period / config.dt)));
   RunMeter meter(metric_every * config.dt, result, run_options.keep_trajectory);
 
   PlayerParams params;

@@ -22,8 +22,8 @@ namespace sg {
 constexpr double kSensorSamplePeriod = 0.002;  // s (interpretation (7))
 
 struct RecordOptions {
-  int executions = 100;     // the paper recorded 100 executions
-  double Delta = 2.0;       // the paper's threshold
+  int executions = 100;  // the paper recorded 100 executions
+  double Delta = 2.0;    // the paper's threshold
   double sample_period = kSensorSamplePeriod;
   double settle_time = 1.0;
   IndexKind index = IndexKind::KdTree;
@@ -47,7 +47,8 @@ RecordResult record_graph(const RobotModel& robot, const Motion& motion, const C
                           const SimConfig& config, const RecordOptions& options);
 
 // The metadata a recording on this robot and motion starts from.
-GraphMetadata graph_metadata_for(const RobotModel& robot, const Motion& motion, const RecordOptions& options);
+GraphMetadata graph_metadata_for(const RobotModel& robot, const Motion& motion,
+                                 const RecordOptions& options);
 
 struct ReplayOptions {
   IndexKind index = IndexKind::KdTree;
@@ -56,13 +57,14 @@ struct ReplayOptions {
 };
 
 struct ReplayResult {
-  RunResult run;                        // metrics, as for an open-loop run (mode "graph")
-  std::unique_ptr<MotionGraph> trace;   // offline graph + online-only nodes (Fig. 4); may be null
+  RunResult run;                       // metrics, as for an open-loop run (mode "graph")
+  std::unique_ptr<MotionGraph> trace;  // offline graph + online-only nodes (Fig. 4); may be null
 };
 
 // Replays the (pruned or full) graph for options.duration seconds; the robot starts in the
 // posture of the graph's first node, oriented as the recording started.
-ReplayResult replay_graph(const RobotModel& robot, const MotionGraph& graph, const Condition& condition,
-                          const SimConfig& config, const RunOptions& run_options, const ReplayOptions& options = {});
+ReplayResult replay_graph(const RobotModel& robot, const MotionGraph& graph,
+                          const Condition& condition, const SimConfig& config,
+                          const RunOptions& run_options, const ReplayOptions& options = {});
 
 }  // namespace sg

@@ -14,7 +14,8 @@ namespace sg {
 std::vector<Eigen::Isometry3d> forward_kinematics(const RobotModel& robot, const Eigen::VectorXd& q,
                                                   const Eigen::Isometry3d& root_pose);
 
-// Rotation from roll (x), pitch (y), yaw (z), applied in that order: R = Rz(yaw) Ry(pitch) Rx(roll).
+// Rotation from roll (x), pitch (y), yaw (z), applied in that order: R = Rz(yaw) Ry(pitch)
+// Rx(roll).
 Eigen::Matrix3d rotation_from_rpy(double roll, double pitch, double yaw);
 
 }  // namespace sg

@@ -8,8 +8,11 @@
 namespace sg {
 
 VelocityMeter::VelocityMeter(double sample_period, double window)
-    : period_(sample_period), window_(window), n_window_(static_cast<int>(std::lround(window / sample_period))) {
-  if (!(sample_period > 0) || n_window_ < 1) throw std::invalid_argument("VelocityMeter: bad sample period or window");
+    : period_(sample_period),
+      window_(window),
+      n_window_(static_cast<int>(std::lround(window / sample_period))) {
+  if (!(sample_period > 0) || n_window_ < 1)
+    throw std::invalid_argument("VelocityMeter: bad sample period or window");
   prefix_.push_back(Eigen::Vector3d::Zero());
 }
 
@@ -29,7 +32,8 @@ double VelocityMeter::current() const {
 
 double VelocityMeter::mean() const {
   if (history_.empty()) return std::numeric_limits<double>::quiet_NaN();
-  return std::accumulate(history_.begin(), history_.end(), 0.0) / static_cast<double>(history_.size());
+  return std::accumulate(history_.begin(), history_.end(), 0.0) /
+         static_cast<double>(history_.size());
 }
 
 void RunningVariance::add(double x) {

@@ -20,9 +20,13 @@ unsigned long dRand() {
   return random_state;
 }
 
-unsigned long dRandGetSeed() { return random_state; }
+unsigned long dRandGetSeed() {
+  return random_state;
+}
 
-void dRandSetSeed(unsigned long s) { random_state = static_cast<std::uint32_t>(s); }
+void dRandSetSeed(unsigned long s) {
+  random_state = static_cast<std::uint32_t>(s);
+}
 
 int dRandInt(int n) {
   // ODE 0.16: scale a 32-bit draw into [0, n) with a 64-bit multiply.
@@ -30,14 +34,22 @@ int dRandInt(int n) {
   return static_cast<int>((r * static_cast<std::uint64_t>(n)) >> 32);
 }
 
-dReal dRandReal() { return static_cast<dReal>(dRand()) / static_cast<dReal>(0xffffffffUL); }
+dReal dRandReal() {
+  return static_cast<dReal>(dRand()) / static_cast<dReal>(0xffffffffUL);
+}
 
 }  // extern "C"
 
 namespace sg {
 
-std::uint32_t ode_random_state() { return random_state; }
-void set_ode_random_state(std::uint32_t s) { random_state = s; }
-std::uint64_t ode_random_draws() { return random_draws; }
+std::uint32_t ode_random_state() {
+  return random_state;
+}
+void set_ode_random_state(std::uint32_t s) {
+  random_state = s;
+}
+std::uint64_t ode_random_draws() {
+  return random_draws;
+}
 
 }  // namespace sg

@@ -4,7 +4,9 @@
 
 namespace sg {
 
-Eigen::Vector3d to_eigen(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+Eigen::Vector3d to_eigen(const dReal* v) {
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
 
 Eigen::Matrix3d rotation_to_eigen(const dReal* r) {
   Eigen::Matrix3d m;
@@ -37,14 +39,16 @@ dGeomID make_geom(dSpaceID space, const CollisionShape& s) {
 
 void OdeRobot::build(dWorldID world, dSpaceID space, const RobotModel& robot, double mass_scale) {
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.joints.size());
-  const std::vector<Eigen::Isometry3d> pose = forward_kinematics(robot, zero, Eigen::Isometry3d::Identity());
+  const std::vector<Eigen::Isometry3d> pose =
+      forward_kinematics(robot, zero, Eigen::Isometry3d::Identity());
   total_mass = 0;
   for (size_t i = 0; i < robot.links.size(); ++i) {
     const RobotLink& link = robot.links[i];
     dBodyID b = dBodyCreate(world);
     dMass m;
     const Eigen::Matrix3d& in = link.inertia;
-    dMassSetParameters(&m, link.mass, 0, 0, 0, in(0, 0), in(1, 1), in(2, 2), in(0, 1), in(0, 2), in(1, 2));
+    dMassSetParameters(&m, link.mass, 0, 0, 0, in(0, 0), in(1, 1), in(2, 2), in(0, 1), in(0, 2),
+                       in(1, 2));
     dMassAdjust(&m, link.mass * mass_scale);
     dBodySetMass(b, &m);
     total_mass += link.mass * mass_scale;
@@ -104,7 +108,11 @@ Eigen::Isometry3d OdeRobot::link_pose(int link) const {
   return t;
 }
 
-double OdeRobot::hinge_angle(int joint) const { return dJointGetHingeAngle(hinges[joint]); }
-double OdeRobot::hinge_rate(int joint) const { return dJointGetHingeAngleRate(hinges[joint]); }
+double OdeRobot::hinge_angle(int joint) const {
+  return dJointGetHingeAngle(hinges[joint]);
+}
+double OdeRobot::hinge_rate(int joint) const {
+  return dJointGetHingeAngleRate(hinges[joint]);
+}
 
 }  // namespace sg

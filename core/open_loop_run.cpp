@@ -8,7 +8,9 @@
 
 namespace sg {
 
-Eigen::VectorXd start_posture(const Motion& motion) { return motion.sample(0.0); }
+Eigen::VectorXd start_posture(const Motion& motion) {
+  return motion.sample(0.0);
+}
 
 Eigen::Vector3d start_rpy(const Motion& motion) {
   return Eigen::Vector3d(motion.start.roll, motion.start.pitch, motion.start.yaw);
@@ -58,7 +60,8 @@ RunResult run_open_loop(const RobotModel& robot, const Motion& motion, const Con
   result.seed = config.seed;
   if (condition.servo_noise && !(options.transition_time > 0))
     throw std::invalid_argument("open-loop noise baseline needs a positive transition time");
-  const int metric_every = std::max(1, static_cast<int>(std::lround(options.metric_period / config.dt)));
+  const int metric_every =
+      std::max(1, static_cast<int>(std::lround(options.metric_period / config.dt)));
   RunMeter meter(metric_every * config.dt, result, options.keep_trajectory);
   NoisyTransitions noisy(motion, options.transition_time, options.noise_seed);
   try {
@@ -70,18 +73,21 @@ RunResult run_open_loop(const RobotModel& robot, const Motion& motion, const Con
     const long progress_every = std::max(1L, steps / 200);
     for (long i = 0; i < steps; ++i) {
       const double t = static_cast<double>(i) * config.dt;  // motion time of this step
-      sim.set_servo_targets(condition.servo_noise ? noisy.targets(t, meter.velocity_cm_s()) : motion.sample(t));
+      sim.set_servo_targets(condition.servo_noise ? noisy.targets(t, meter.velocity_cm_s())
+                                                  : motion.sample(t));
       sim.step();
       result.duration_s = static_cast<double>(i + 1) * config.dt;
       if ((i + 1) % metric_every == 0) meter.sample(sim, result.duration_s);
-      if (options.progress && (i + 1) % progress_every == 0) options.progress(static_cast<double>(i + 1) / steps);
+      if (options.progress && (i + 1) % progress_every == 0)
+        options.progress(static_cast<double>(i + 1) / steps);
     }
     meter.finish(sim);
   } catch (const SimulationError& e) {
     result.ok = false;
     result.error = e.what();
   }
-  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }
 

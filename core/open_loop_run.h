@@ -8,18 +8,18 @@
 #include <string>
 
 #include "core/condition.h"
-#include "core/run_result.h"
 #include "core/robot_model.h"
+#include "core/run_result.h"
 #include "core/simulation.h"
 #include "keyframes/motion.h"
 
 namespace sg {
 
 struct RunOptions {
-  double duration = 240;        // s of motion after settling (the paper measures 4 minutes)
-  double settle_time = 1.0;     // s holding q(0) before the motion's clock starts
-  double metric_period = 0.01;  // s between COM/roll samples for the metrics
-  bool keep_trajectory = false; // store the COM trajectory in the result
+  double duration = 240;         // s of motion after settling (the paper measures 4 minutes)
+  double settle_time = 1.0;      // s holding q(0) before the motion's clock starts
+  double metric_period = 0.01;   // s between COM/roll samples for the metrics
+  bool keep_trajectory = false;  // store the COM trajectory in the result
   // With servo noise (condition `noise`, Sec. III-C) the open-loop baseline is played as the
   // paper did: linear transitions over transition_time between nominal postures, each
   // target perturbed by Gaussian noise of standard deviation eta(v).

@@ -24,7 +24,8 @@ namespace {
 class CapturingOutput : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty())
+      first_error = text;
   }
   std::string first_error;
 };
@@ -169,7 +170,8 @@ struct Converter {
         if (j.limits->velocity > 0) rj.servo.max_speed = j.limits->velocity;
       }
       if (rj.limited && !(rj.lower < rj.upper))
-        throw InputError(file, line, "joint '" + j.name + "': lower limit must be below the upper limit");
+        throw InputError(file, line,
+                         "joint '" + j.name + "': lower limit must be below the upper limit");
       const urdf::LinkConstSharedPtr child = urdf.getLink(j.child_link_name);
       model.links.push_back(RobotLink{child->name, 0, {}, {}, {}, -1});
       rj.child_link = static_cast<int>(model.links.size()) - 1;
@@ -200,7 +202,8 @@ struct Converter {
         model.warnings.push_back("link '" + l.name + "' has a singular inertia: regularised");
       }
       if (!l.inertia.allFinite() || !l.com.allFinite())
-        throw InputError(file, outline.link_line.at(l.name), "link '" + l.name + "' has a non-finite inertial");
+        throw InputError(file, outline.link_line.at(l.name),
+                         "link '" + l.name + "' has a non-finite inertial");
     }
     if (model.joints.empty())
       throw InputError(file, 1, "robot has no revolute or continuous joints");
@@ -234,8 +237,9 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& file) {
     urdf_error = capture.first_error;
   }
   if (!parsed) {
-    throw InputError(file, 0, "urdfdom rejected the file: " +
-                                  (urdf_error.empty() ? std::string("unknown reason") : urdf_error));
+    throw InputError(file, 0,
+                     "urdfdom rejected the file: " +
+                         (urdf_error.empty() ? std::string("unknown reason") : urdf_error));
   }
   Converter c{*parsed, outline, file, {}, {}, {}};
   c.convert();
@@ -264,7 +268,8 @@ std::string builtin_robot_path() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    for (fs::path dir = exe.parent_path(); !dir.empty() && dir != dir.root_path(); dir = dir.parent_path()) {
+    for (fs::path dir = exe.parent_path(); !dir.empty() && dir != dir.root_path();
+         dir = dir.parent_path()) {
       candidates.push_back(dir / "assets/robot/humanoid22.urdf");
       candidates.push_back(dir / "share/sensegraph/assets/robot/humanoid22.urdf");
     }

@@ -23,9 +23,9 @@ struct CollisionShape {
 
 struct RobotLink {
   std::string name;
-  double mass = 0;                                       // kg
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();         // centre of mass in the link frame
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity(); // about com, axes of the link frame
+  double mass = 0;                                        // kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();          // centre of mass in the link frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity();  // about com, axes of the link frame
   std::vector<CollisionShape> shapes;
   int parent_joint = -1;  // index into RobotModel::joints; -1 for the root link
 };
@@ -38,9 +38,9 @@ struct RobotLink {
 // constraint system is near-singular and stiff velocity motors made QuickStep creep (see
 // docs/simulation.md).
 struct ServoParams {
-  double kp = 30.0;         // N m / rad
-  double kd = 0.01;         // N m s / rad (explicit: keep kd * dt / I below 2 for the lightest link)
-  double friction = 0.05;   // N m, gearbox
+  double kp = 30.0;        // N m / rad
+  double kd = 0.01;        // N m s / rad (explicit: keep kd * dt / I below 2 for the lightest link)
+  double friction = 0.05;  // N m, gearbox
   double max_torque = 1.5;  // N m, stall torque
   double max_speed = 6.0;   // rad/s, no-load speed
 };

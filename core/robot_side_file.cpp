@@ -29,7 +29,8 @@ double positive_number(const JsonDocument& doc, const Ptr& at) {
   const Json& v = doc.root()[at];
   if (!v.is_number()) doc.fail(at, "'" + at.back() + "' must be a number");
   const double x = v.get<double>();
-  if (!std::isfinite(x) || x <= 0) doc.fail(at, "'" + at.back() + "' must be a positive finite number");
+  if (!std::isfinite(x) || x <= 0)
+    doc.fail(at, "'" + at.back() + "' must be a positive finite number");
   return x;
 }
 
@@ -37,7 +38,8 @@ double non_negative_number(const JsonDocument& doc, const Ptr& at) {
   const Json& v = doc.root()[at];
   if (!v.is_number()) doc.fail(at, "'" + at.back() + "' must be a number");
   const double x = v.get<double>();
-  if (!std::isfinite(x) || x < 0) doc.fail(at, "'" + at.back() + "' must be a non-negative finite number");
+  if (!std::isfinite(x) || x < 0)
+    doc.fail(at, "'" + at.back() + "' must be a non-negative finite number");
   return x;
 }
 
@@ -56,15 +58,15 @@ void apply_servo(const JsonDocument& doc, const Ptr& at, ServoParams& servo) {
 static void apply_side_document(RobotModel& model, const JsonDocument& doc) {
   const Ptr root;
   const Json& top = object_at(doc, root);
-  reject_unknown_fields(doc, root, top,
-                        {"format", "version", "description", "servo_defaults", "servos", "sensors"});
+  reject_unknown_fields(
+      doc, root, top, {"format", "version", "description", "servo_defaults", "servos", "sensors"});
   if (top.value("format", "") != "sensegraph-robot-side")
     doc.fail(root / "format", "'format' must be \"sensegraph-robot-side\"");
   if (!top.contains("version") || !top["version"].is_number_integer())
     doc.fail(root / "version", "'version' must be an integer");
   if (top["version"].get<int>() != 1)
-    doc.fail(root / "version", "unsupported version " + top["version"].dump() +
-                                   " (this build reads version 1)");
+    doc.fail(root / "version",
+             "unsupported version " + top["version"].dump() + " (this build reads version 1)");
 
   if (top.contains("servo_defaults"))
     for (RobotJoint& j : model.joints) apply_servo(doc, root / "servo_defaults", j.servo);
@@ -82,7 +84,8 @@ static void apply_side_document(RobotModel& model, const JsonDocument& doc) {
     reject_unknown_fields(doc, at, s, {"encoder_sigma_rad", "fsr_sigma_n", "noise"});
     if (s.contains("encoder_sigma_rad"))
       model.sensors.encoder_sigma = positive_number(doc, at / "encoder_sigma_rad");
-    if (s.contains("fsr_sigma_n")) model.sensors.fsr_sigma = positive_number(doc, at / "fsr_sigma_n");
+    if (s.contains("fsr_sigma_n"))
+      model.sensors.fsr_sigma = positive_number(doc, at / "fsr_sigma_n");
     if (s.contains("noise")) {
       if (!s["noise"].is_boolean()) doc.fail(at / "noise", "'noise' must be true or false");
       model.sensors.noise_enabled = s["noise"].get<bool>();

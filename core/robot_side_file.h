@@ -14,6 +14,7 @@ namespace sg {
 void apply_side_file(RobotModel& model, const std::string& path);
 
 // Same, from text (file_label names it in messages).
-void apply_side_file_text(RobotModel& model, const std::string& text, const std::string& file_label);
+void apply_side_file_text(RobotModel& model, const std::string& text,
+                          const std::string& file_label);
 
 }  // namespace sg

@@ -11,7 +11,9 @@ constexpr double kRolledOver = 60.0 * M_PI / 180.0;  // torso roll beyond this: 
 RunMeter::RunMeter(double period, RunResult& result, bool keep)
     : velocity_(period), result_(result), keep_trajectory_(keep) {}
 
-void RunMeter::start(const Simulation& sim) { result_.com_start = sim.center_of_mass(); }
+void RunMeter::start(const Simulation& sim) {
+  result_.com_start = sim.center_of_mass();
+}
 
 void RunMeter::sample(const Simulation& sim, double t) {
   const Eigen::Vector3d com = sim.center_of_mass();
@@ -24,7 +26,9 @@ void RunMeter::sample(const Simulation& sim, double t) {
   if (keep_trajectory_) result_.com_trajectory.push_back(com);
 }
 
-double RunMeter::velocity_cm_s() const { return 100.0 * velocity_.current(); }
+double RunMeter::velocity_cm_s() const {
+  return 100.0 * velocity_.current();
+}
 
 void RunMeter::finish(const Simulation& sim) {
   result_.com_end = sim.center_of_mass();

@@ -14,9 +14,9 @@ class RunMeter {
   // period: seconds between sample() calls.
   RunMeter(double period, RunResult& result, bool keep_trajectory);
 
-  void start(const Simulation& sim);               // at the motion's t = 0
-  void sample(const Simulation& sim, double t);    // t: seconds since start
-  void finish(const Simulation& sim);              // fills the result's metrics
+  void start(const Simulation& sim);             // at the motion's t = 0
+  void sample(const Simulation& sim, double t);  // t: seconds since start
+  void finish(const Simulation& sim);            // fills the result's metrics
   // v(t) now, cm/s; NaN before 2T (the noise eta(v) needs it before each command).
   double velocity_cm_s() const;
 

@@ -47,14 +47,16 @@ nlohmann::json RunResult::to_json(bool with_series) const {
 std::string RunResult::summary() const {
   char buf[512];
   if (!ok) {
-    std::snprintf(buf, sizeof buf, "%s %s [%s] seed %llu: FAILED after %.1f s: %s", mode.c_str(), motion.c_str(),
-                  condition.c_str(), static_cast<unsigned long long>(seed), duration_s, error.c_str());
+    std::snprintf(buf, sizeof buf, "%s %s [%s] seed %llu: FAILED after %.1f s: %s", mode.c_str(),
+                  motion.c_str(), condition.c_str(), static_cast<unsigned long long>(seed),
+                  duration_s, error.c_str());
   } else {
     std::snprintf(buf, sizeof buf,
-                  "%s %s [%s] seed %llu: %.1f s, mean velocity %.2f cm/s, forward %.2f m, roll variance %.4f rad^2%s",
-                  mode.c_str(), motion.c_str(), condition.c_str(), static_cast<unsigned long long>(seed), duration_s,
-                  mean_velocity_cm_s, forward_progress_m, roll_variance_rad2,
-                  fall_time_s >= 0 ? ", FELL OVER" : "");
+                  "%s %s [%s] seed %llu: %.1f s, mean velocity %.2f cm/s, forward %.2f m, roll "
+                  "variance %.4f rad^2%s",
+                  mode.c_str(), motion.c_str(), condition.c_str(),
+                  static_cast<unsigned long long>(seed), duration_s, mean_velocity_cm_s,
+                  forward_progress_m, roll_variance_rad2, fall_time_s >= 0 ? ", FELL OVER" : "");
   }
   return buf;
 }

@@ -14,22 +14,22 @@ namespace sg {
 struct GraphReplayStats {
   bool present = false;
   long offline_nodes = 0;
-  long visited_offline_nodes = 0;  // offline nodes the replay passed through
-  long new_states = 0;             // online-only nodes: states that matched no offline node
-  long edge_commands = 0;          // inside Delta: heaviest edge taken
-  long reach_commands = 0;         // outside Delta: reach the nearest later node over T_C
-  long hold_commands = 0;          // no node satisfied the time rule
+  long visited_offline_nodes = 0;     // offline nodes the replay passed through
+  long new_states = 0;                // online-only nodes: states that matched no offline node
+  long edge_commands = 0;             // inside Delta: heaviest edge taken
+  long reach_commands = 0;            // outside Delta: reach the nearest later node over T_C
+  long hold_commands = 0;             // no node satisfied the time rule
   double mean_transition_time_s = 0;  // t_T
 };
 
 struct RunResult {
   bool ok = true;
-  std::string error;            // why the run ended early (ok = false)
+  std::string error;  // why the run ended early (ok = false)
   std::string mode = "open-loop";
   std::string motion;
   std::string condition;
   std::uint64_t seed = 0;
-  double duration_s = 0;        // simulated seconds of motion actually run
+  double duration_s = 0;  // simulated seconds of motion actually run
   double mean_velocity_cm_s = 0;
   double roll_variance_rad2 = 0;
   double roll_mean_rad = 0;
@@ -37,9 +37,9 @@ struct RunResult {
   double mean_com_height_m = 0;
   Eigen::Vector3d com_start = Eigen::Vector3d::Zero();
   Eigen::Vector3d com_end = Eigen::Vector3d::Zero();
-  double forward_progress_m = 0;  // COM displacement along the crawl direction (+x)
-  double fall_time_s = -1;        // first time the torso rolled past 60 deg (-1: never)
-  double sample_period_s = 0;     // spacing of the series below
+  double forward_progress_m = 0;      // COM displacement along the crawl direction (+x)
+  double fall_time_s = -1;            // first time the torso rolled past 60 deg (-1: never)
+  double sample_period_s = 0;         // spacing of the series below
   std::vector<double> velocity_cm_s;  // v(t) per metric sample from 2T on
   std::vector<Eigen::Vector3d> com_trajectory;  // per metric sample (when kept)
   double wall_time_s = 0;

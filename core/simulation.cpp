@@ -14,7 +14,8 @@
 namespace sg {
 
 SimulationError::SimulationError(double time, const std::string& reason)
-    : std::runtime_error("simulation blew up at t=" + std::to_string(time) + " s: " + reason), time_(time) {}
+    : std::runtime_error("simulation blew up at t=" + std::to_string(time) + " s: " + reason),
+      time_(time) {}
 
 namespace {
 
@@ -57,7 +58,11 @@ struct Simulation::Impl {
   Eigen::Vector3d start_com = Eigen::Vector3d::Zero();
 
   Impl(const RobotModel& r, const Condition& c, const SimConfig& cfg)
-      : robot(r), condition(c), config(cfg), terrain(make_terrain(c, cfg.seed)), sensor_rng(cfg.seed ^ 0x5eed5eedULL) {
+      : robot(r),
+        condition(c),
+        config(cfg),
+        terrain(make_terrain(c, cfg.seed)),
+        sensor_rng(cfg.seed ^ 0x5eed5eedULL) {
     feedback.resize(kMaxContacts);
     active.reserve(kMaxContacts);
   }
@@ -76,7 +81,8 @@ struct Simulation::Impl {
     // Each world gets its own self-threaded implementation: ODE's default shared one is not
     // safe when worlds step on several threads (STACK.md).
     threading = dThreadingAllocateSelfThreadedImplementation();
-    dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading), threading);
+    dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading),
+                                         threading);
     dWorldSetGravity(world, 0, 0, -9.81);
     dWorldSetQuickStepNumIterations(world, config.iterations);
     dWorldSetERP(world, 0.2);
@@ -106,10 +112,11 @@ struct Simulation::Impl {
   // Is any robot geom touching the environment?
   bool touches_environment() {
     bool touching = false;
-    dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), reinterpret_cast<dGeomID>(env_space), &touching,
-                   [](void* data, dGeomID a, dGeomID b) {
+    dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), reinterpret_cast<dGeomID>(env_space),
+                   &touching, [](void* data, dGeomID a, dGeomID b) {
                      dContactGeom c;
-                     if (dCollide(a, b, 1, &c, sizeof(dContactGeom)) > 0) *static_cast<bool*>(data) = true;
+                     if (dCollide(a, b, 1, &c, sizeof(dContactGeom)) > 0)
+                       *static_cast<bool*>(data) = true;
                    });
     return touching;
   }
@@ -117,7 +124,8 @@ struct Simulation::Impl {
   void place(const Eigen::VectorXd& q0, const Eigen::Vector3d& rpy) {
     Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
     // On a slope the robot starts lying along the ground: tilt it with the surface.
-    root.linear() = rotation_from_rpy(0, -terrain.slope_rad, 0) * rotation_from_rpy(rpy.x(), rpy.y(), rpy.z());
+    root.linear() =
+        rotation_from_rpy(0, -terrain.slope_rad, 0) * rotation_from_rpy(rpy.x(), rpy.y(), rpy.z());
     std::vector<Eigen::Isometry3d> poses = forward_kinematics(robot, q0, root);
     body.place(poses);
     // Lowest point of the robot at z = 0, then up in 1 mm steps until nothing touches.
@@ -198,7 +206,8 @@ struct Simulation::Impl {
   }
 
   void read_sensors() {
-    for (size_t j = 0; j < robot.joints.size(); ++j) true_angles[j] = body.hinge_angle(static_cast<int>(j));
+    for (size_t j = 0; j < robot.joints.size(); ++j)
+      true_angles[j] = body.hinge_angle(static_cast<int>(j));
     forces.setZero();
     contact_points.clear();
     for (size_t i = 0; i < active.size(); ++i) {
@@ -212,7 +221,8 @@ struct Simulation::Impl {
     angles = true_angles;
     if (robot.sensors.noise_enabled) {
       std::normal_distribution<double> unit(0.0, 1.0);
-      for (Eigen::Index j = 0; j < angles.size(); ++j) angles[j] += robot.sensors.encoder_sigma * unit(sensor_rng);
+      for (Eigen::Index j = 0; j < angles.size(); ++j)
+        angles[j] += robot.sensors.encoder_sigma * unit(sensor_rng);
       for (Eigen::Index f = 0; f < forces.size(); ++f)
         forces[f] = std::max(0.0, forces[f] + robot.sensors.fsr_sigma * unit(sensor_rng));
     }
@@ -227,7 +237,8 @@ struct Simulation::Impl {
       if (!p.allFinite() || !v.allFinite() || !w.allFinite())
         throw SimulationError(time, "non-finite state of link '" + name + "'");
       if ((p - start_com).norm() > config.max_distance)
-        throw SimulationError(time, "link '" + name + "' flew " + std::to_string((p - start_com).norm()) + " m away");
+        throw SimulationError(
+            time, "link '" + name + "' flew " + std::to_string((p - start_com).norm()) + " m away");
       if (v.norm() > 50 || w.norm() > 500)
         throw SimulationError(time, "link '" + name + "' moves at an impossible speed");
     }
@@ -248,7 +259,8 @@ struct Simulation::Impl {
     set_ode_random_state(ode_random);
     apply_servos();
     active.clear();
-    dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), reinterpret_cast<dGeomID>(env_space), this, &near_callback);
+    dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), reinterpret_cast<dGeomID>(env_space),
+                   this, &near_callback);
     if (config.self_collision) dSpaceCollide(robot_space, this, &near_callback);
     dWorldQuickStep(world, config.dt);
     ode_random = ode_random_state();
@@ -279,8 +291,8 @@ Simulation::Simulation(const RobotModel& robot, const Condition& condition, cons
   Impl& s = *impl_;
   const size_t n = robot.joints.size();
   if (static_cast<size_t>(q0.size()) != n)
-    throw std::invalid_argument("initial posture has " + std::to_string(q0.size()) + " angles, robot has " +
-                                std::to_string(n) + " joints");
+    throw std::invalid_argument("initial posture has " + std::to_string(q0.size()) +
+                                " angles, robot has " + std::to_string(n) + " joints");
   s.ode_random = static_cast<std::uint32_t>(config.seed * 2654435761ULL);
   s.create_world();
   s.targets = Eigen::VectorXd::Zero(n);
@@ -303,8 +315,12 @@ void Simulation::set_servo_targets(const Eigen::VectorXd& q) {
   }
 }
 
-const Eigen::VectorXd& Simulation::servo_targets() const { return impl_->targets; }
-void Simulation::step() { impl_->step(); }
+const Eigen::VectorXd& Simulation::servo_targets() const {
+  return impl_->targets;
+}
+void Simulation::step() {
+  impl_->step();
+}
 
 void Simulation::step_physics_only() {
   Impl& s = *impl_;
@@ -312,8 +328,8 @@ void Simulation::step_physics_only() {
   set_ode_random_state(s.ode_random);
   s.apply_servos();
   s.active.clear();
-  dSpaceCollide2(reinterpret_cast<dGeomID>(s.robot_space), reinterpret_cast<dGeomID>(s.env_space), &s,
-                 &Impl::near_callback);
+  dSpaceCollide2(reinterpret_cast<dGeomID>(s.robot_space), reinterpret_cast<dGeomID>(s.env_space),
+                 &s, &Impl::near_callback);
   dWorldQuickStep(s.world, s.config.dt);
   dJointGroupEmpty(s.contact_group);
   s.ode_random = ode_random_state();
@@ -321,12 +337,24 @@ void Simulation::step_physics_only() {
   s.time += s.config.dt;
   ++s.steps;
 }
-double Simulation::time() const { return impl_->time; }
-long Simulation::step_count() const { return impl_->steps; }
-const Eigen::VectorXd& Simulation::joint_angles() const { return impl_->angles; }
-const Eigen::VectorXd& Simulation::fsr_forces() const { return impl_->forces; }
-const Eigen::VectorXd& Simulation::true_joint_angles() const { return impl_->true_angles; }
-Eigen::Vector3d Simulation::center_of_mass() const { return impl_->com(); }
+double Simulation::time() const {
+  return impl_->time;
+}
+long Simulation::step_count() const {
+  return impl_->steps;
+}
+const Eigen::VectorXd& Simulation::joint_angles() const {
+  return impl_->angles;
+}
+const Eigen::VectorXd& Simulation::fsr_forces() const {
+  return impl_->forces;
+}
+const Eigen::VectorXd& Simulation::true_joint_angles() const {
+  return impl_->true_angles;
+}
+Eigen::Vector3d Simulation::center_of_mass() const {
+  return impl_->com();
+}
 
 Eigen::Vector3d Simulation::center_of_mass_velocity() const {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -350,19 +378,32 @@ double Simulation::torso_elevation() const {
   return std::asin(std::clamp(r(2, 2), -1.0, 1.0));
 }
 
-double Simulation::total_mass() const { return impl_->body.total_mass; }
+double Simulation::total_mass() const {
+  return impl_->body.total_mass;
+}
 
 std::vector<Eigen::Isometry3d> Simulation::link_poses() const {
   std::vector<Eigen::Isometry3d> out;
-  for (size_t i = 0; i < impl_->body.bodies.size(); ++i) out.push_back(impl_->body.link_pose(static_cast<int>(i)));
+  for (size_t i = 0; i < impl_->body.bodies.size(); ++i)
+    out.push_back(impl_->body.link_pose(static_cast<int>(i)));
   return out;
 }
 
-const std::vector<ContactPoint>& Simulation::contacts() const { return impl_->contact_points; }
-const Terrain& Simulation::terrain() const { return impl_->terrain; }
-const RobotModel& Simulation::robot() const { return impl_->robot; }
-const SimConfig& Simulation::config() const { return impl_->config; }
-const Condition& Simulation::condition() const { return impl_->condition; }
+const std::vector<ContactPoint>& Simulation::contacts() const {
+  return impl_->contact_points;
+}
+const Terrain& Simulation::terrain() const {
+  return impl_->terrain;
+}
+const RobotModel& Simulation::robot() const {
+  return impl_->robot;
+}
+const SimConfig& Simulation::config() const {
+  return impl_->config;
+}
+const Condition& Simulation::condition() const {
+  return impl_->condition;
+}
 
 void Simulation::apply_root_force(const Eigen::Vector3d& f) {
   dBodyAddForce(impl_->body.bodies[0], f.x(), f.y(), f.z());

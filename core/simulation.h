@@ -18,9 +18,9 @@
 namespace sg {
 
 struct SimConfig {
-  double dt = 0.001;          // s; see docs/simulation.md for how it was chosen
-  int iterations = 20;        // dWorldQuickStep iterations
-  double friction = 1.0;      // reference Coulomb friction robot/ground (rubber pads on a mat)
+  double dt = 0.001;               // s; see docs/simulation.md for how it was chosen
+  int iterations = 20;             // dWorldQuickStep iterations
+  double friction = 1.0;           // reference Coulomb friction robot/ground (rubber pads on a mat)
   double contact_stiffness = 5e4;  // N/m, soft contact (servo horn rubber, FSR pads)
   double contact_damping = 300;    // N s/m
   bool self_collision = false;     // non-adjacent links against each other
@@ -40,10 +40,10 @@ class SimulationError : public std::runtime_error {
 };
 
 struct ContactPoint {
-  int fsr = -1;                      // which FSR (collision shape) touched
-  Eigen::Vector3d position;          // world
-  Eigen::Vector3d normal;            // from the environment into the robot
-  double normal_force = 0;           // N, after the last step
+  int fsr = -1;              // which FSR (collision shape) touched
+  Eigen::Vector3d position;  // world
+  Eigen::Vector3d normal;    // from the environment into the robot
+  double normal_force = 0;   // N, after the last step
 };
 
 class Simulation {

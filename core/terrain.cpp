@@ -18,7 +18,8 @@ double uniform(std::mt19937_64& rng, double lo, double hi) {
 
 }  // namespace
 
-Terrain make_terrain(const Condition& condition, std::uint64_t run_seed, const RoughTerrainRecipe& r) {
+Terrain make_terrain(const Condition& condition, std::uint64_t run_seed,
+                     const RoughTerrainRecipe& r) {
   Terrain t;
   t.slope_rad = condition.slope_deg * M_PI / 180.0;
   // Ascending along +x: the surface rises by tan(slope) per metre of x.

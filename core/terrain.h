@@ -19,10 +19,10 @@ struct TerrainBox {
 
 // The paper's recipe, with its numbers as defaults.
 struct RoughTerrainRecipe {
-  double grid_spacing = 0.50;                         // m between grid points
-  Eigen::Vector3d tile_size{0.70, 0.70, 0.14};        // m
-  double max_translation = 0.30;                      // m: X and Y offsets each U[0, max]
-  double max_tilt_deg = 3.0;                          // pitch and roll each U[0, max]
+  double grid_spacing = 0.50;                   // m between grid points
+  Eigen::Vector3d tile_size{0.70, 0.70, 0.14};  // m
+  double max_translation = 0.30;                // m: X and Y offsets each U[0, max]
+  double max_tilt_deg = 3.0;                    // pitch and roll each U[0, max]
   // Extent of the grid: the robot starts at the origin and crawls along +x.
   double x_min = -1.5, x_max = 30.0, y_min = -3.0, y_max = 3.0;
 };

@@ -23,15 +23,19 @@ void check_collision_geometry(const XMLElement* link, const std::string& link_na
   for (const XMLElement* c = link->FirstChildElement("collision"); c;
        c = c->NextSiblingElement("collision")) {
     const XMLElement* g = c->FirstChildElement("geometry");
-    if (!g) throw InputError(file, c->GetLineNum(), "collision of link '" + link_name + "' has no <geometry>");
+    if (!g)
+      throw InputError(file, c->GetLineNum(),
+                       "collision of link '" + link_name + "' has no <geometry>");
     const XMLElement* shape = g->FirstChildElement();
     if (!shape)
-      throw InputError(file, g->GetLineNum(), "collision of link '" + link_name + "' has an empty <geometry>");
+      throw InputError(file, g->GetLineNum(),
+                       "collision of link '" + link_name + "' has an empty <geometry>");
     const std::string kind = shape->Name();
     if (kind == "mesh") {
-      throw InputError(file, shape->GetLineNum(),
-                       "link '" + link_name + "': collision mesh '" + attr(shape, "filename") +
-                           "' cannot be loaded (supported collision shapes: box, cylinder, sphere)");
+      throw InputError(
+          file, shape->GetLineNum(),
+          "link '" + link_name + "': collision mesh '" + attr(shape, "filename") +
+              "' cannot be loaded (supported collision shapes: box, cylinder, sphere)");
     }
     if (kind != "box" && kind != "cylinder" && kind != "sphere") {
       throw InputError(file, shape->GetLineNum(),
@@ -49,11 +53,13 @@ UrdfOutline check_urdf_structure(const std::string& text, const std::string& fil
     // element; turn that into words: "malformed XML: mismatched element (XMLElement name=robot)".
     std::string what = doc.ErrorName() ? doc.ErrorName() : "XML_ERROR";
     if (what.rfind("XML_ERROR_", 0) == 0) what = what.substr(10);
-    for (char& c : what) c = c == '_' ? ' ' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (char& c : what)
+      c = c == '_' ? ' ' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     std::string detail = doc.ErrorStr() ? doc.ErrorStr() : "";
     const size_t colon = detail.find(": ");
     detail = colon == std::string::npos ? std::string() : detail.substr(colon + 2);
-    throw InputError(file, doc.ErrorLineNum(), "malformed XML: " + what + (detail.empty() ? "" : " (" + detail + ")"));
+    throw InputError(file, doc.ErrorLineNum(),
+                     "malformed XML: " + what + (detail.empty() ? "" : " (" + detail + ")"));
   }
   const XMLElement* robot = doc.FirstChildElement("robot");
   if (!robot) throw InputError(file, 1, "no <robot> element");
@@ -67,8 +73,9 @@ UrdfOutline check_urdf_structure(const std::string& text, const std::string& fil
     const std::string name = attr(l, "name");
     if (name.empty()) throw InputError(file, l->GetLineNum(), "<link> without a name");
     if (out.link_line.count(name))
-      throw InputError(file, l->GetLineNum(), "duplicate link '" + name + "' (first at line " +
-                                                  std::to_string(out.link_line[name]) + ")");
+      throw InputError(file, l->GetLineNum(),
+                       "duplicate link '" + name + "' (first at line " +
+                           std::to_string(out.link_line[name]) + ")");
     out.link_line[name] = l->GetLineNum();
     check_collision_geometry(l, name, file);
   }
@@ -82,8 +89,9 @@ UrdfOutline check_urdf_structure(const std::string& text, const std::string& fil
     const std::string type = attr(j, "type");
     if (name.empty()) throw InputError(file, line, "<joint> without a name");
     if (out.joint_line.count(name))
-      throw InputError(file, line, "duplicate joint '" + name + "' (first at line " +
-                                       std::to_string(out.joint_line[name]) + ")");
+      throw InputError(file, line,
+                       "duplicate joint '" + name + "' (first at line " +
+                           std::to_string(out.joint_line[name]) + ")");
     out.joint_line[name] = line;
     if (type != "revolute" && type != "continuous" && type != "fixed") {
       throw InputError(file, line,
@@ -92,13 +100,17 @@ UrdfOutline check_urdf_structure(const std::string& text, const std::string& fil
     }
     const XMLElement* p = j->FirstChildElement("parent");
     const XMLElement* c = j->FirstChildElement("child");
-    if (!p || attr(p, "link").empty()) throw InputError(file, line, "joint '" + name + "' has no parent link");
-    if (!c || attr(c, "link").empty()) throw InputError(file, line, "joint '" + name + "' has no child link");
+    if (!p || attr(p, "link").empty())
+      throw InputError(file, line, "joint '" + name + "' has no parent link");
+    if (!c || attr(c, "link").empty())
+      throw InputError(file, line, "joint '" + name + "' has no child link");
     const std::string parent = attr(p, "link"), child = attr(c, "link");
     if (!out.link_line.count(parent))
-      throw InputError(file, p->GetLineNum(), "joint '" + name + "': unknown parent link '" + parent + "'");
+      throw InputError(file, p->GetLineNum(),
+                       "joint '" + name + "': unknown parent link '" + parent + "'");
     if (!out.link_line.count(child))
-      throw InputError(file, c->GetLineNum(), "joint '" + name + "': unknown child link '" + child + "'");
+      throw InputError(file, c->GetLineNum(),
+                       "joint '" + name + "': unknown child link '" + child + "'");
     if (parent == child)
       throw InputError(file, line, "joint '" + name + "' connects link '" + parent + "' to itself");
     if (parent_of.count(child))

@@ -164,7 +164,8 @@ GraphMetadata read_metadata(const Reader& r) {
   m.dwell_bin_width = r.positive(p / "dwell_bin_width", "\"dwell_bin_width\"");
   m.executions = static_cast<int>(r.integer(p / "executions", "\"executions\"", 0, INT_MAX));
   m.pruned = r.boolean(p / "pruned", "\"pruned\"");
-  if (r.at(p).contains("start_rpy")) m.start_rpy = r.vector(p / "start_rpy", "\"start_rpy\"", 3, "angles");
+  if (r.at(p).contains("start_rpy"))
+    m.start_rpy = r.vector(p / "start_rpy", "\"start_rpy\"", 3, "angles");
   return m;
 }
 

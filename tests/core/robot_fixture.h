@@ -12,7 +12,9 @@
 
 namespace sg::test {
 
-inline std::string asset(const std::string& relative) { return std::string(SG_SOURCE_DIR) + "/" + relative; }
+inline std::string asset(const std::string& relative) {
+  return std::string(SG_SOURCE_DIR) + "/" + relative;
+}
 
 inline const RobotModel& humanoid() {
   static const RobotModel robot = load_robot(asset("assets/robot/humanoid22.urdf"));
@@ -36,6 +38,8 @@ inline Eigen::VectorXd kneeling_pose(const RobotModel& r) {
   return q;
 }
 
-inline Eigen::Vector3d kneeling_rpy() { return Eigen::Vector3d(0, kKneelPitchDeg * kDeg, 0); }
+inline Eigen::Vector3d kneeling_rpy() {
+  return Eigen::Vector3d(0, kKneelPitchDeg * kDeg, 0);
+}
 
 }  // namespace sg::test

@@ -10,7 +10,8 @@ namespace sg {
 namespace {
 
 const Motion& crawl() {
-  static const Motion m = load_motion(test::asset("assets/motions/crawl.json"), test::humanoid().joint_limits());
+  static const Motion m =
+      load_motion(test::asset("assets/motions/crawl.json"), test::humanoid().joint_limits());
   return m;
 }
 
@@ -25,19 +26,22 @@ TEST(Crawl, ShortOpenLoopRunMovesForwardOnHandsAndKnees) {
   options.duration = 12;
   const RunResult r = run_open_loop(test::humanoid(), crawl(), Condition{}, SimConfig{}, options);
   ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_GT(r.forward_progress_m, 0.3);          // > 2.5 cm/s over 12 s
+  EXPECT_GT(r.forward_progress_m, 0.3);  // > 2.5 cm/s over 12 s
   EXPECT_GT(r.mean_velocity_cm_s, 3.0);
-  EXPECT_LT(std::abs(r.com_end.y() - r.com_start.y()), 0.5 * r.forward_progress_m);  // mostly straight
-  EXPECT_LT(r.fall_time_s, 0.0);                 // never rolled over
-  EXPECT_GT(r.mean_com_height_m, 0.08);          // not sliding on its belly
-  EXPECT_LT(r.mean_torso_elevation_rad, 0.6);    // prone, not sitting up
+  EXPECT_LT(std::abs(r.com_end.y() - r.com_start.y()),
+            0.5 * r.forward_progress_m);       // mostly straight
+  EXPECT_LT(r.fall_time_s, 0.0);               // never rolled over
+  EXPECT_GT(r.mean_com_height_m, 0.08);        // not sliding on its belly
+  EXPECT_LT(r.mean_torso_elevation_rad, 0.6);  // prone, not sitting up
 }
 
 TEST(Crawl, SameSeedSameResult) {
   RunOptions options;
   options.duration = 3;
-  const RunResult a = run_open_loop(test::humanoid(), crawl(), Condition::parse("rough"), SimConfig{}, options);
-  const RunResult b = run_open_loop(test::humanoid(), crawl(), Condition::parse("rough"), SimConfig{}, options);
+  const RunResult a =
+      run_open_loop(test::humanoid(), crawl(), Condition::parse("rough"), SimConfig{}, options);
+  const RunResult b =
+      run_open_loop(test::humanoid(), crawl(), Condition::parse("rough"), SimConfig{}, options);
   EXPECT_EQ(a.com_end, b.com_end);
 }
 

@@ -15,8 +15,8 @@ namespace {
 std::uint64_t hash_after(std::uint64_t seed, int steps, const char* condition = "rough") {
   SimConfig config;
   config.seed = seed;
-  Simulation sim(test::humanoid(), Condition::parse(condition), config, test::kneeling_pose(test::humanoid()),
-                 test::kneeling_rpy());
+  Simulation sim(test::humanoid(), Condition::parse(condition), config,
+                 test::kneeling_pose(test::humanoid()), test::kneeling_rpy());
   Eigen::VectorXd q = test::kneeling_pose(test::humanoid());
   for (int i = 0; i < steps; ++i) {
     // A little motion so the contacts change and the solver's ordering matters.

@@ -20,7 +20,8 @@ using test::kneeling_rpy;
 Simulation kneeling(const std::string& condition, std::uint64_t seed = 1) {
   SimConfig config;
   config.seed = seed;
-  return Simulation(humanoid(), Condition::parse(condition), config, kneeling_pose(humanoid()), kneeling_rpy());
+  return Simulation(humanoid(), Condition::parse(condition), config, kneeling_pose(humanoid()),
+                    kneeling_rpy());
 }
 
 void run_for(Simulation& sim, double seconds) {
@@ -55,7 +56,8 @@ TEST(Physics, KneelingRobotStaysPutOnFlatGround) {
   run_for(sim, 5.0);
   EXPECT_LT((sim.center_of_mass() - start).norm(), 1e-3);
   // Servos hold the posture: every joint within 1 degree of its target.
-  EXPECT_LT((sim.true_joint_angles() - kneeling_pose(humanoid())).cwiseAbs().maxCoeff(), 1.0 * test::kDeg);
+  EXPECT_LT((sim.true_joint_angles() - kneeling_pose(humanoid())).cwiseAbs().maxCoeff(),
+            1.0 * test::kDeg);
 }
 
 TEST(Physics, TouchSensorsCarryTheWholeWeight) {
@@ -70,7 +72,8 @@ TEST(Physics, TouchSensorsCarryTheWholeWeight) {
     const double f = sim.fsr_forces()[i];
     if (names[i].find("forearm") != std::string::npos) hands += f;
     if (names[i].find("shin") != std::string::npos) shins += f;
-    if (names[i].rfind("torso", 0) == 0 || names[i].rfind("pelvis", 0) == 0 || names[i].rfind("head", 0) == 0)
+    if (names[i].rfind("torso", 0) == 0 || names[i].rfind("pelvis", 0) == 0 ||
+        names[i].rfind("head", 0) == 0)
       trunk += f;
   }
   EXPECT_GT(hands, 0.2 * weight);
@@ -175,7 +178,8 @@ TEST(Physics, ABlowUpEndsTheRunWithAnErrorNotACrash) {
 }
 
 TEST(Physics, WrongPostureSizeIsRejected) {
-  EXPECT_THROW(Simulation(humanoid(), Condition{}, SimConfig{}, Eigen::VectorXd::Zero(3)), std::invalid_argument);
+  EXPECT_THROW(Simulation(humanoid(), Condition{}, SimConfig{}, Eigen::VectorXd::Zero(3)),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -19,7 +19,8 @@ TEST(RobotLoader, BuiltInHumanoidHas22JointsAndAVisionClassMass) {
   EXPECT_EQ(r.joints.size(), 22u);
   EXPECT_EQ(r.links.size(), 23u);
   EXPECT_NEAR(r.total_mass(), 2.62, 1e-9);
-  EXPECT_GE(r.fsr_count(), static_cast<int>(r.links.size()) - 8);  // every link with a shape is covered
+  EXPECT_GE(r.fsr_count(),
+            static_cast<int>(r.links.size()) - 8);  // every link with a shape is covered
   const RobotJoint& knee = r.joints[r.joint_index("l_knee_pitch")];
   EXPECT_NEAR(knee.lower, 0.0, 1e-6);
   EXPECT_NEAR(knee.upper, 150.0 * M_PI / 180.0, 1e-6);
@@ -116,16 +117,19 @@ TEST(RobotLoader, RejectsMalformedXml) {
 }
 
 TEST(RobotLoader, RejectsMeshCollisionNamingTheMeshFile) {
-  expect_rejected(with(R"(<cylinder radius="0.02" length="0.2"/>)", R"(<mesh filename="package://arm/tip.stl"/>)"), 9,
-                  "collision mesh 'package://arm/tip.stl' cannot be loaded");
+  expect_rejected(with(R"(<cylinder radius="0.02" length="0.2"/>)",
+                       R"(<mesh filename="package://arm/tip.stl"/>)"),
+                  9, "collision mesh 'package://arm/tip.stl' cannot be loaded");
 }
 
 TEST(RobotLoader, RejectsPrismaticJoints) {
-  expect_rejected(with(R"(type="revolute")", R"(type="prismatic")"), 12, "only revolute, continuous and fixed");
+  expect_rejected(with(R"(type="revolute")", R"(type="prismatic")"), 12,
+                  "only revolute, continuous and fixed");
 }
 
 TEST(RobotLoader, RejectsUnknownLinks) {
-  expect_rejected(with(R"(<child link="tip"/>)", R"(<child link="tipp"/>)"), 13, "unknown child link 'tipp'");
+  expect_rejected(with(R"(<child link="tip"/>)", R"(<child link="tipp"/>)"), 13,
+                  "unknown child link 'tipp'");
 }
 
 TEST(RobotLoader, RejectsDuplicateJointNames) {
@@ -134,7 +138,9 @@ TEST(RobotLoader, RejectsDuplicateJointNames) {
 
 TEST(RobotLoader, RejectsCycles) {
   // marker -> base closes the loop base -> tip -> marker -> base (base then has a parent).
-  std::string s = with("</robot>", R"(  <joint name="loop" type="fixed"><parent link="marker"/><child link="base"/></joint>
+  std::string s =
+      with("</robot>",
+           R"(  <joint name="loop" type="fixed"><parent link="marker"/><child link="base"/></joint>
 </robot>)");
   try {
     parse_robot_urdf(s, "bad.urdf");
@@ -146,11 +152,13 @@ TEST(RobotLoader, RejectsCycles) {
 
 TEST(RobotLoader, RejectsDisconnectedTrees) {
   expect_rejected(with(R"(<link name="marker"/>)", R"(<link name="marker"/>
-  <link name="stray"/>)"), 12, "not one tree");
+  <link name="stray"/>)"),
+                  12, "not one tree");
 }
 
 TEST(RobotLoader, RejectsInvertedLimits) {
-  expect_rejected(with(R"(lower="-1" upper="1")", R"(lower="1" upper="-1")"), 15, "lower limit must be below");
+  expect_rejected(with(R"(lower="-1" upper="1")", R"(lower="1" upper="-1")"), 15,
+                  "lower limit must be below");
 }
 
 TEST(RobotLoader, UnreadableFileNamesIt) {
@@ -173,16 +181,20 @@ TEST(RobotSideFile, RejectsUnknownJointsAndBadNumbers) {
       EXPECT_NE(e.reason().find(reason), std::string::npos) << e.what();
     }
   };
-  expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 1,\n \"servos\": {\"j9\": {}}}", 2,
-             "unknown joint 'j9'");
-  expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 1,\n \"servo_defaults\": {\n\"kp\": -3}}", 3,
-             "positive");
+  expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 1,\n \"servos\": {\"j9\": {}}}",
+             2, "unknown joint 'j9'");
+  expect_bad(
+      "{\"format\": \"sensegraph-robot-side\", \"version\": 1,\n \"servo_defaults\": {\n\"kp\": "
+      "-3}}",
+      3, "positive");
   expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 2}", 1, "unsupported version");
-  expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 1, \"sensor\": {}}", 1, "unknown field 'sensor'");
+  expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 1, \"sensor\": {}}", 1,
+             "unknown field 'sensor'");
   expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 1,", 1, "malformed JSON");
   apply_side_file_text(r, R"({"format": "sensegraph-robot-side", "version": 1,
       "servo_defaults": {"kp": 12}, "servos": {"j1": {"max_torque": 0.7}},
-      "sensors": {"encoder_sigma_rad": 0.01, "fsr_sigma_n": 0.2, "noise": true}})", "arm.json");
+      "sensors": {"encoder_sigma_rad": 0.01, "fsr_sigma_n": 0.2, "noise": true}})",
+                       "arm.json");
   EXPECT_DOUBLE_EQ(r.joints[0].servo.kp, 12);
   EXPECT_DOUBLE_EQ(r.joints[0].servo.max_torque, 0.7);
   EXPECT_DOUBLE_EQ(r.sensors.fsr_sigma, 0.2);
