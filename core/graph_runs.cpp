@@ -158,6 +158,7 @@ ReplayResult replay_graph(const RobotModel& robot, const MotionGraph& graph,
   g.edge_commands = player.stats().edge_commands;
   g.reach_commands = player.stats().reach_commands;
   g.hold_commands = player.stats().hold_commands;
+  g.stalled_edges = player.stats().stalled_edges;
   g.mean_transition_time_s = player.stats().mean_transition_time();
   if (const ReplayTrace* trace = player.trace()) {
     g.visited_offline_nodes = static_cast<long>(trace->visited_offline_nodes().size());

@@ -62,6 +62,10 @@ struct RobotJoint {
 struct SensorModel {
   double encoder_sigma = 0.0175;  // rad
   double fsr_sigma = 0.5;         // N
+  // FSR readings are low-passed with this time constant (s): a force-sensing resistor and
+  // its read-out (voltage divider, RC anti-aliasing filter before the ADC) do not follow the
+  // millisecond impact spikes of a rigid-body contact solver. 0 = raw contact forces.
+  double fsr_time_constant = 0.01;
   bool noise_enabled = false;
 };
 

@@ -32,6 +32,7 @@ nlohmann::json RunResult::to_json(bool with_series) const {
                   {"edge_commands", graph.edge_commands},
                   {"reach_commands", graph.reach_commands},
                   {"hold_commands", graph.hold_commands},
+                  {"stalled_edges", graph.stalled_edges},
                   {"mean_transition_time_s", graph.mean_transition_time_s}};
   }
   if (with_series) {

@@ -19,6 +19,7 @@ struct GraphReplayStats {
   long edge_commands = 0;             // inside Delta: heaviest edge taken
   long reach_commands = 0;            // outside Delta: reach the nearest later node over T_C
   long hold_commands = 0;             // no node satisfied the time rule
+  long stalled_edges = 0;  // edge commands after which the robot was still in the tail node
   double mean_transition_time_s = 0;  // t_T
 };
 

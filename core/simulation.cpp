@@ -51,7 +51,7 @@ struct Simulation::Impl {
   long steps = 0;
   double mu = 1.0;
 
-  Eigen::VectorXd targets, angles, true_angles, forces;
+  Eigen::VectorXd targets, angles, true_angles, forces, raw_forces, filtered_forces;
   std::vector<ActiveContact> active;
   std::vector<dJointFeedback> feedback;
   std::vector<ContactPoint> contact_points;
@@ -208,16 +208,24 @@ struct Simulation::Impl {
   void read_sensors() {
     for (size_t j = 0; j < robot.joints.size(); ++j)
       true_angles[j] = body.hinge_angle(static_cast<int>(j));
-    forces.setZero();
+    raw_forces.setZero();
     contact_points.clear();
     for (size_t i = 0; i < active.size(); ++i) {
       const ActiveContact& c = active[i];
       // feedback f1 is the force on body 1, the robot's body; its component along the
       // normal (environment -> robot) is what a pressure sensor on that surface feels.
       const double fn = std::max(0.0, to_eigen(feedback[i].f1).dot(c.normal));
-      forces[c.fsr] += fn;
+      raw_forces[c.fsr] += fn;
       contact_points.push_back({c.fsr, c.position, c.normal, fn});
     }
+    // The FSR's first-order response (robot_model.h: SensorModel::fsr_time_constant).
+    const double tau = robot.sensors.fsr_time_constant;
+    if (tau > 0) {
+      filtered_forces += (1.0 - std::exp(-config.dt / tau)) * (raw_forces - filtered_forces);
+    } else {
+      filtered_forces = raw_forces;
+    }
+    forces = filtered_forces;
     angles = true_angles;
     if (robot.sensors.noise_enabled) {
       std::normal_distribution<double> unit(0.0, 1.0);
@@ -297,7 +305,7 @@ Simulation::Simulation(const RobotModel& robot, const Condition& condition, cons
   s.create_world();
   s.targets = Eigen::VectorXd::Zero(n);
   s.angles = s.true_angles = Eigen::VectorXd::Zero(n);
-  s.forces = Eigen::VectorXd::Zero(robot.fsr_count());
+  s.forces = s.raw_forces = s.filtered_forces = Eigen::VectorXd::Zero(robot.fsr_count());
   s.place(q0, start_rpy);
   s.start_com = s.com();
   set_servo_targets(q0);

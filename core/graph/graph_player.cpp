@@ -86,8 +86,16 @@ void GraphPlayer::decide(const SensoryState& sensed, double now) {
   cmd.nearest_distance = c->distance;
   cmd.inside_delta = c->distance <= graph_.metadata().Delta;
 
+  // A transition that failed: the last command took an edge out of this very node and the
+  // robot is still in it. Taking the same edge again could repeat for ever (the time
+  // component is t* = the head's time, which is within Delta of the tail), so the state is
+  // treated as unknown and the virtual-time rule moves the motion on, the loop-avoidance the
+  // paper gives its else-branch (docs/interpretation.md, (3b)).
+  const bool stalled = cmd.inside_delta && has_command_ && command_.kind == CommandKind::Edge &&
+                       command_.edge && graph_.edge(*command_.edge).from == c->index;
+  if (stalled) ++stats_.stalled_edges;
   const std::optional<EdgeId> h =
-      cmd.inside_delta ? graph_.heaviest_out_edge(c->index) : std::nullopt;
+      cmd.inside_delta && !stalled ? graph_.heaviest_out_edge(c->index) : std::nullopt;
   if (h) {
     const Edge& edge = graph_.edge(*h);
     cmd.kind = CommandKind::Edge;

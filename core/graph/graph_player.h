@@ -16,6 +16,8 @@
 //  - a command runs to its end before the next decision: re-deciding at every 1-2 ms sample
 //    would restart the linear targets each time and the robot would never leave a node;
 //  - a node within Delta without a usable out-edge is treated like an unknown state;
+//  - so is the tail of the edge just executed, when the robot is still in it (a failed
+//    transition): taking the same edge again could loop for ever;
 //  - targets are held by the caller for one sample period, so step() returns where the
 //    linear reference is at the END of that period; the last sample of a command sends
 //    exactly the command's final posture.
@@ -56,6 +58,9 @@ struct PlayerStats {
   std::int64_t edge_commands = 0;
   std::int64_t reach_commands = 0;
   std::int64_t hold_commands = 0;
+  // Edge commands after which the robot was still in the edge's tail node (then the
+  // virtual-time rule chooses the next command).
+  std::int64_t stalled_edges = 0;
   // Completed Edge and Reach commands and the clock time from each one's issue to the next
   // decision (its duration rounded up to whole samples).
   std::int64_t transitions = 0;

@@ -42,6 +42,32 @@ EdgeId edge(MotionGraph& g, NodeId from, NodeId to, std::int64_t weight, std::in
   return e;
 }
 
+TEST(GraphPlayer, AFailedTransitionFallsBackToTheVirtualTimeRule) {
+  // n0 -> n1 is a small step (0.5 rad, 20 ms): inside n0's hypercube and n1's alike. If the
+  // robot stays at n0 after the command, n0 is still the nearest node; taking n0 -> n1 again
+  // would repeat for ever. Instead the nearest node later than t* (= n1's time) is reached.
+  MotionGraph g(metadata());
+  const NodeId n0 = node(g, 0.0, 0.0);
+  const NodeId n1 = node(g, 0.5, 0.02);
+  const NodeId n2 = node(g, 1.8, 0.12);
+  edge(g, n0, n1, 4, 2);
+  edge(g, n1, n2, 4, 2);
+  GraphPlayer player(g, {.index = IndexKind::LinearScan});
+  player.begin(q(0.0), kNoForce, 0.0);
+  player.step(q(0.0), kNoForce, 0.0);
+  EXPECT_EQ(player.command().kind, CommandKind::Edge);
+  EXPECT_EQ(player.command().target, n1);
+  player.step(q(0.0), kNoForce, 0.01);
+  // The command is over; the robot did not move: still nearest to n0 (time 0.02 is t*).
+  player.step(q(0.0), kNoForce, 0.02);
+  EXPECT_EQ(player.command().nearest, n0);
+  EXPECT_TRUE(player.command().inside_delta);
+  EXPECT_EQ(player.command().kind, CommandKind::Reach);
+  EXPECT_EQ(player.command().target, n2);  // n1's time is not after t*; n2's is
+  EXPECT_DOUBLE_EQ(player.virtual_time(), 0.12);
+  EXPECT_EQ(player.stats().stalled_edges, 1);
+}
+
 TEST(GraphPlayer, InsideDeltaTakesTheHeaviestEdgeLinearlyOverItsMode) {
   MotionGraph g(metadata());
   const NodeId n0 = node(g, 0.0, 0.0);
