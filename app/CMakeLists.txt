@@ -2,6 +2,7 @@
 add_executable(sensegraph
   cli_args.cpp
   cmd_inspect.cpp
+  cmd_paper.cpp
   cmd_play.cpp
   cmd_record.cpp
   cmd_replay.cpp

@@ -14,5 +14,6 @@ int cmd_play(const Arguments& args);
 int cmd_inspect(const Arguments& args);
 int cmd_record(const Arguments& args);
 int cmd_replay(const Arguments& args);
+int cmd_paper(const Arguments& args);
 
 }  // namespace sg

@@ -20,6 +20,7 @@ const Command kCommands[] = {
     {"play", sg::cmd_play, "play a key-frame motion open-loop in the simulation"},
     {"record", sg::cmd_record, "record a motion's sensory state-transition graph (Sec. II-A)"},
     {"replay", sg::cmd_replay, "replay a motion through its graph (Sec. II-B)"},
+    {"paper", sg::cmd_paper, "the paper's experiments (Sec. III): table, JSON and graph"},
     {"inspect", sg::cmd_inspect, "print the joints, limits, masses and sensors of a robot file"},
 };
 

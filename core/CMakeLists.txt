@@ -9,6 +9,8 @@ add_library(sensegraph_core STATIC
   ode_robot.cpp
   ode_runtime.cpp
   open_loop_run.cpp
+  paper_protocol.cpp
+  parallel_runs.cpp
   robot_loader.cpp
   robot_model.cpp
   robot_side_file.cpp
