@@ -1,14 +1,9 @@
 #!/usr/bin/env bash
-# The main job: set up, build, and run the built-in crawl open-loop for the paper's 4 minutes
-# on flat ground and under each of the paper's changed conditions, printing the velocities.
+# The main job: set up, build, and run the paper's experiments (Sec. III) on the built-in
+# robot and crawl: the graph from 100 open-loop executions, open-loop vs graph replay for
+# 4 minutes in each condition, the servo-noise study. Writes results/results.md (our numbers
+# beside the paper's), results/results.json and the graph files. Pass --quick for a short run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 .ci/setup.sh release
-out="${1:-results}"
-mkdir -p "$out"
-exe=build/release/app/sensegraph
-for condition in flat friction=0.1 mass=0.5 slope=20 rough; do
-  name="${condition//[=:,]/_}"
-  "$exe" play --motion assets/motions/crawl.json --condition "$condition" --duration 240 \
-    --json "$out/play_${name}.json"
-done
+build/release/app/sensegraph paper --out results "$@"

@@ -1,0 +1,119 @@
+// The graph driven by the simulation: recording the crawl's graph, replaying it, and the
+// paper's protocol giving the same numbers whatever the number of threads.
+#include <gtest/gtest.h>
+
+#include "core/graph/graph_pruning.h"
+#include "core/graph_runs.h"
+#include "core/paper_protocol.h"
+#include "core/parallel_runs.h"
+#include "keyframes/motion_file.h"
+#include "robot_fixture.h"
+
+namespace sg {
+namespace {
+
+const Motion& crawl() {
+  static const Motion m = load_motion(test::asset("assets/motions/crawl.json"), test::humanoid().joint_limits());
+  return m;
+}
+
+const MotionGraph& crawl_graph() {
+  static const std::unique_ptr<MotionGraph> g = [] {
+    RecordOptions o;
+    o.executions = 20;
+    RecordResult r = record_graph(test::humanoid(), crawl(), Condition{}, SimConfig{}, o);
+    EXPECT_TRUE(r.ok) << r.error;
+    return std::move(r.graph);
+  }();
+  return *g;
+}
+
+TEST(GraphRuns, RecordingTheCrawlGivesAPeriodicGraphWithoutSelfLoops) {
+  const MotionGraph& g = crawl_graph();
+  EXPECT_EQ(g.metadata().executions, 20);  // one execution per period
+  EXPECT_DOUBLE_EQ(g.metadata().period, crawl().period);
+  EXPECT_EQ(g.metadata().joint_names, test::humanoid().joint_names());
+  EXPECT_EQ(g.metadata().start_rpy, start_rpy(crawl()));
+  EXPECT_GT(g.node_count(), 20u);
+  EXPECT_DOUBLE_EQ(g.node(0).time, 0.0);
+  for (const Node& n : g.nodes()) {
+    EXPECT_GE(n.time, 0.0);
+    EXPECT_LT(n.time, crawl().period);
+  }
+  for (const Edge& e : g.edges()) {
+    EXPECT_NE(e.from, e.to);
+    EXPECT_GT(e.weight, 0);
+  }
+  // Every node but the last one made has somewhere to go.
+  size_t dead_ends = 0;
+  for (const Node& n : g.nodes()) dead_ends += g.out_edges(n.id).empty();
+  EXPECT_LE(dead_ends, 1u);
+}
+
+TEST(GraphRuns, ReplayInIdenticalConditionsKeepsCrawlingForward) {
+  const MotionGraph pruned = prune(crawl_graph());
+  RunOptions o;
+  o.duration = 16;
+  const ReplayResult r = replay_graph(test::humanoid(), pruned, Condition{}, SimConfig{}, o);
+  ASSERT_TRUE(r.run.ok) << r.run.error;
+  EXPECT_GT(r.run.forward_progress_m, 0.3);
+  EXPECT_LT(r.run.fall_time_s, 0.0);
+  EXPECT_GT(r.run.graph.visited_offline_nodes, static_cast<long>(pruned.node_count() / 4));
+  EXPECT_GT(r.run.graph.edge_commands, 100);
+  ASSERT_NE(r.trace, nullptr);
+  EXPECT_EQ(r.trace->node_count(), pruned.node_count() + static_cast<size_t>(r.run.graph.new_states));
+}
+
+TEST(GraphRuns, ParallelReplaysMatchSerialOnes) {
+  const MotionGraph pruned = prune(crawl_graph());
+  RunOptions o;
+  o.duration = 3;
+  std::vector<Job<RunResult>> jobs;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    jobs.push_back([&, seed] {
+      SimConfig c;
+      c.seed = seed;
+      ReplayOptions r;
+      r.noise_seed = seed;
+      return replay_graph(test::humanoid(), pruned, Condition::parse("rough:4,noise"), c, o, r).run;
+    });
+  }
+  const std::vector<RunResult> serial = run_in_parallel<RunResult>(jobs, 1);
+  const std::vector<RunResult> parallel = run_in_parallel<RunResult>(jobs, 3);
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    EXPECT_EQ(serial[i].com_end, parallel[i].com_end) << i;
+    EXPECT_EQ(serial[i].graph.edge_commands, parallel[i].graph.edge_commands);
+  }
+}
+
+TEST(GraphRuns, NoisyOpenLoopBaselineFollowsTheMotionInTransitions) {
+  // With noise but before v(t) exists (t < 8 s) the baseline is the motion's postures joined by
+  // linear transitions of t_T: the robot still crawls forward.
+  RunOptions o;
+  o.duration = 6;
+  o.transition_time = 0.045;
+  const RunResult r = run_open_loop(test::humanoid(), crawl(), Condition::parse("noise"), SimConfig{}, o);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_GT(r.forward_progress_m, 0.1);
+}
+
+TEST(PaperProtocol, SameNumbersWhateverTheThreadCount) {
+  PaperProtocol p{3, 2.0, 9.0, 1, 1, true};
+  const PaperResults one = run_paper_protocol(test::humanoid(), crawl(), p, 1);
+  const PaperResults two = run_paper_protocol(test::humanoid(), crawl(), p, 2);
+  ASSERT_TRUE(one.record_ok);
+  EXPECT_EQ(one.graph_nodes, two.graph_nodes);
+  ASSERT_EQ(one.conditions.size(), 5u);
+  for (size_t i = 0; i < one.conditions.size(); ++i) {
+    EXPECT_EQ(one.conditions[i].open_loop[0].mean_velocity_cm_s, two.conditions[i].open_loop[0].mean_velocity_cm_s);
+    EXPECT_EQ(one.conditions[i].graph[0].mean_velocity_cm_s, two.conditions[i].graph[0].mean_velocity_cm_s);
+  }
+  EXPECT_EQ(one.noise.graph[0].com_end, two.noise.graph[0].com_end);
+  const std::string md = paper_results_markdown(one);
+  EXPECT_NE(md.find("| identical conditions (`flat`) |"), std::string::npos);
+  EXPECT_NE(md.find("| 5.25 | 7.86 | 150 % |"), std::string::npos);  // the paper's numbers beside ours
+  EXPECT_EQ(one.traces.size(), 5u);
+}
+
+}  // namespace
+}  // namespace sg
