@@ -24,6 +24,10 @@ void RunMeter::sample(const Simulation& sim, double t) {
   height_.add(com.z());
   if (result_.fall_time_s < 0 && std::abs(r) > kRolledOver) result_.fall_time_s = t;
   if (keep_trajectory_) result_.com_trajectory.push_back(com);
+  // Unwrap: samples are 10 ms apart, far less than half a turn.
+  const double h = sim.torso_heading();
+  heading_turned_ += std::remainder(h - last_heading_, 2 * M_PI);
+  last_heading_ = h;
 }
 
 double RunMeter::velocity_cm_s() const {
@@ -33,6 +37,9 @@ double RunMeter::velocity_cm_s() const {
 void RunMeter::finish(const Simulation& sim) {
   result_.com_end = sim.center_of_mass();
   result_.forward_progress_m = result_.com_end.x() - result_.com_start.x();
+  result_.heading_change_rad = heading_turned_;
+  result_.final_posture = sim.true_joint_angles();
+  result_.final_torso_elevation_rad = sim.torso_elevation();
   const double v = velocity_.mean();
   result_.mean_velocity_cm_s = std::isnan(v) ? 0.0 : 100.0 * v;
   result_.roll_variance_rad2 = roll_.count() ? roll_.variance() : 0.0;

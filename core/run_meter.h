@@ -25,6 +25,7 @@ class RunMeter {
   RunningVariance roll_, elevation_, height_;
   RunResult& result_;
   bool keep_trajectory_;
+  double last_heading_ = 0, heading_turned_ = 0;  // unwrapped sum of heading changes
 };
 
 }  // namespace sg

@@ -21,6 +21,8 @@ nlohmann::json RunResult::to_json(bool with_series) const {
   j["com_start_m"] = {com_start.x(), com_start.y(), com_start.z()};
   j["com_end_m"] = {com_end.x(), com_end.y(), com_end.z()};
   j["forward_progress_m"] = forward_progress_m;
+  j["heading_change_rad"] = heading_change_rad;
+  j["final_torso_elevation_rad"] = final_torso_elevation_rad;
   j["fall_time_s"] = fall_time_s;
   j["wall_time_s"] = wall_time_s;
   if (graph.present) {

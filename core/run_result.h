@@ -39,6 +39,9 @@ struct RunResult {
   Eigen::Vector3d com_start = Eigen::Vector3d::Zero();
   Eigen::Vector3d com_end = Eigen::Vector3d::Zero();
   double forward_progress_m = 0;      // COM displacement along the crawl direction (+x)
+  double heading_change_rad = 0;  // torso heading at the end minus at the start (unwrapped)
+  Eigen::VectorXd final_posture;  // encoder angles at the end
+  double final_torso_elevation_rad = 0;
   double fall_time_s = -1;            // first time the torso rolled past 60 deg (-1: never)
   double sample_period_s = 0;         // spacing of the series below
   std::vector<double> velocity_cm_s;  // v(t) per metric sample from 2T on

@@ -386,6 +386,14 @@ double Simulation::torso_elevation() const {
   return std::asin(std::clamp(r(2, 2), -1.0, 1.0));
 }
 
+double Simulation::torso_heading() const {
+  const Eigen::Matrix3d r = rotation_to_eigen(dBodyGetRotation(impl_->body.bodies[0]));
+  // Front (x) plus long (z) axis: horizontal and forward both standing and prone, and
+  // continuous in between.
+  const Eigen::Vector3d axis = r.col(0) + r.col(2);
+  return std::atan2(axis.y(), axis.x());
+}
+
 double Simulation::total_mass() const {
   return impl_->body.total_mass;
 }

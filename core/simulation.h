@@ -81,6 +81,10 @@ class Simulation {
   double torso_roll() const;
   // Elevation of the torso's long (z) axis above the horizontal: +90 deg standing, ~0 prone.
   double torso_elevation() const;
+  // Direction the robot faces on the ground plane (rad, 0 = +x, counter-clockwise positive):
+  // the horizontal direction of the torso's front (x) plus long (z) axis, which points where
+  // the robot faces both standing upright and crawling prone, continuously in between.
+  double torso_heading() const;
   double total_mass() const;
   std::vector<Eigen::Isometry3d> link_poses() const;  // link frames, world
   const std::vector<ContactPoint>& contacts() const;
