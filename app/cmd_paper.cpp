@@ -6,8 +6,8 @@
 #include "app/commands.h"
 #include "app/progress_bar.h"
 #include "core/graph/graph_file.h"
-#include "core/parallel_runs.h"
 #include "core/paper_protocol.h"
+#include "core/parallel_runs.h"
 #include "core/robot_loader.h"
 #include "keyframes/atomic_file.h"
 #include "keyframes/input_error.h"
@@ -19,7 +19,8 @@ namespace {
 const std::vector<OptionSpec> kOptions = {
     {"out", true, "DIR", "folder for results.md, results.json, the graph and the replay traces"},
     {"quick", false, "", "fewer and shorter runs (20 executions, 60 s runs, 1 seed, 3 noise runs)"},
-    {"jobs", true, "N", "runs in parallel (default: all hardware threads); results do not depend on it"},
+    {"jobs", true, "N",
+     "runs in parallel (default: all hardware threads); results do not depend on it"},
     {"motion", true, "M", "motion (default: assets/motions/crawl.json next to the robot)"},
     {"robot", true, "URDF", "robot file (default: the built-in humanoid22)"},
 };
@@ -35,47 +36,58 @@ std::string file_name_for(const std::string& condition) {
 int cmd_paper(const Arguments& argv) {
   CliArgs args("paper", argv, kOptions);
   if (args.help_requested()) {
-    std::printf("%s", format_help("sensegraph paper [--quick] [--jobs N] --out DIR",
-                                  "Runs the paper's protocol: records the crawl's graph from open-loop executions on\n"
-                                  "flat ground (Delta = 2), compares open-loop and graph replay for 4 minutes in\n"
-                                  "identical conditions, friction 10 %, half weight, 20 deg slope and rough terrain,\n"
-                                  "and with servo noise on rough terrain (30 runs each way). Writes DIR/results.md\n"
-                                  "(our numbers beside the paper's), DIR/results.json and the graph.",
-                                  kOptions)
-                          .c_str());
+    std::printf(
+        "%s",
+        format_help(
+            "sensegraph paper [--quick] [--jobs N] --out DIR",
+            "Runs the paper's protocol: records the crawl's graph from open-loop executions on\n"
+            "flat ground (Delta = 2), compares open-loop and graph replay for 4 minutes in\n"
+            "identical conditions, friction 10 %, half weight, 20 deg slope and rough terrain,\n"
+            "and with servo noise on rough terrain (30 runs each way). Writes DIR/results.md\n"
+            "(our numbers beside the paper's), DIR/results.json and the graph.",
+            kOptions)
+            .c_str());
     return 0;
   }
   const std::filesystem::path out = args.require("out");
   const std::string robot_path = args.get("robot", builtin_robot_path());
   const RobotModel robot = load_robot(robot_path);
-  const std::string motion_path =
-      args.get("motion", (std::filesystem::path(robot_path).parent_path().parent_path() / "motions/crawl.json").string());
+  const std::string motion_path = args.get(
+      "motion",
+      (std::filesystem::path(robot_path).parent_path().parent_path() / "motions/crawl.json")
+          .string());
   const Motion motion = load_motion(motion_path, robot.joint_limits());
-  const int jobs = static_cast<int>(args.get_uint("jobs", static_cast<std::uint64_t>(available_threads())));
+  const int jobs =
+      static_cast<int>(args.get_uint("jobs", static_cast<std::uint64_t>(available_threads())));
   if (jobs < 1) throw InputError("sensegraph paper", 0, "--jobs must be at least 1");
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) throw InputError(out.string(), 0, "cannot create the output folder: " + ec.message());
-  const PaperProtocol protocol = args.has("quick") ? PaperProtocol::quick_version() : PaperProtocol::full();
+  const PaperProtocol protocol =
+      args.has("quick") ? PaperProtocol::quick_version() : PaperProtocol::full();
 
   std::string stage;
   std::unique_ptr<ProgressBar> bar;
-  const PaperResults results = run_paper_protocol(robot, motion, protocol, jobs, [&](const std::string& s, int d, int n) {
-    if (s != stage) {
-      if (bar) bar->finish();
-      stage = s;
-      bar = std::make_unique<ProgressBar>("paper: " + s);
-    }
-    bar->update(static_cast<double>(d) / n);
-  });
+  const PaperResults results =
+      run_paper_protocol(robot, motion, protocol, jobs, [&](const std::string& s, int d, int n) {
+        if (s != stage) {
+          if (bar) bar->finish();
+          stage = s;
+          bar = std::make_unique<ProgressBar>("paper: " + s);
+        }
+        bar->update(static_cast<double>(d) / n);
+      });
   if (bar) bar->finish();
   const std::string md = paper_results_markdown(results);
   write_file_atomically((out / "results.md").string(), md);
-  write_file_atomically((out / "results.json").string(), paper_results_json(results).dump(2) + "\n");
+  write_file_atomically((out / "results.json").string(),
+                        paper_results_json(results).dump(2) + "\n");
   save_graph(*results.graph, (out / "graph.json").string());
   if (results.pruned) save_graph(*results.pruned, (out / "graph_pruned.json").string());
   for (size_t i = 0; i < results.traces.size() && i < results.conditions.size(); ++i)
-    save_graph(*results.traces[i], (out / ("trace_" + file_name_for(results.conditions[i].condition) + ".json")).string());
+    save_graph(
+        *results.traces[i],
+        (out / ("trace_" + file_name_for(results.conditions[i].condition) + ".json")).string());
   std::printf("%s\nwritten to %s\n", md.c_str(), out.string().c_str());
   return results.record_ok ? 0 : 1;
 }

@@ -11,10 +11,8 @@ namespace sg {
 
 const std::vector<PaperReference>& paper_references() {
   static const std::vector<PaperReference> refs = {
-      {"flat", "identical conditions", 5.25, 7.86},
-      {"friction=0.1", "friction 10 %", 4.84, 8.12},
-      {"mass=0.5", "half weight", 4.62, 7.22},
-      {"slope=20", "20 deg slope", 2.81, 5.79},
+      {"flat", "identical conditions", 5.25, 7.86}, {"friction=0.1", "friction 10 %", 4.84, 8.12},
+      {"mass=0.5", "half weight", 4.62, 7.22},      {"slope=20", "20 deg slope", 2.81, 5.79},
       {"rough", "rough terrain", 0.54, 1.37},
   };
   return refs;
@@ -77,8 +75,9 @@ nlohmann::json runs_json(const std::vector<RunResult>& runs) {
 
 }  // namespace
 
-PaperResults run_paper_protocol(const RobotModel& robot, const Motion& motion, const PaperProtocol& protocol,
-                                int threads, const std::function<void(const std::string&, int, int)>& progress) {
+PaperResults run_paper_protocol(const RobotModel& robot, const Motion& motion,
+                                const PaperProtocol& protocol, int threads,
+                                const std::function<void(const std::string&, int, int)>& progress) {
   const auto wall_start = std::chrono::steady_clock::now();
   PaperResults out;
   out.protocol = protocol;
@@ -116,7 +115,9 @@ PaperResults run_paper_protocol(const RobotModel& robot, const Motion& motion, c
     for (int s = 1; s <= protocol.seeds; ++s) {
       SimConfig config = base;
       config.seed = static_cast<std::uint64_t>(s);
-      jobs.push_back([&, c, config] { return Replay{run_open_loop(robot, motion, c, config, run), nullptr}; });
+      jobs.push_back([&, c, config] {
+        return Replay{run_open_loop(robot, motion, c, config, run), nullptr};
+      });
       jobs.push_back([&, c, config, s] {
         ReplayOptions o;
         o.keep_trace = s == 1;
@@ -165,15 +166,17 @@ PaperResults run_paper_protocol(const RobotModel& robot, const Motion& motion, c
       return replay_graph(robot, pruned, noisy, config, run, r).run;
     });
   }
-  const std::vector<RunResult> noise_done = run_in_parallel<RunResult>(noise_jobs, threads, [&](int d, int m) {
-    if (progress) progress("noise", d, m);
-  });
+  const std::vector<RunResult> noise_done =
+      run_in_parallel<RunResult>(noise_jobs, threads, [&](int d, int m) {
+        if (progress) progress("noise", d, m);
+      });
   out.noise = {noisy.to_string(), "rough terrain + servo noise", {}, {}};
   for (size_t i = 0; i < noise_done.size(); i += 2) {
     out.noise.open_loop.push_back(noise_done[i]);
     out.noise.graph.push_back(noise_done[i + 1]);
   }
-  out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  out.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;
 }
 
@@ -183,15 +186,17 @@ std::string paper_results_markdown(const PaperResults& r) {
   const PaperProtocol& p = r.protocol;
   md += "# sensegraph: the paper's experiments (Sec. III)\n\n";
   std::snprintf(buf, sizeof buf,
-                "Protocol%s: graph from %d open-loop executions (periods) on flat ground, Delta = %g; runs of "
-                "%.0f s; %d seed(s) per condition and mode; %d noise runs each way. Mean velocity v (paper Sec. "
+                "Protocol%s: graph from %d open-loop executions (periods) on flat ground, Delta = "
+                "%g; runs of "
+                "%.0f s; %d seed(s) per condition and mode; %d noise runs each way. Mean velocity "
+                "v (paper Sec. "
                 "III, T = 4 s), cm/s, mean ± sd over seeds. Wall time %.0f s on %d thread(s).\n\n",
-                p.quick ? " (--quick)" : "", p.record_executions, p.Delta, p.duration, p.seeds, p.noise_runs,
-                r.wall_time_s, r.threads);
+                p.quick ? " (--quick)" : "", p.record_executions, p.Delta, p.duration, p.seeds,
+                p.noise_runs, r.wall_time_s, r.threads);
   md += buf;
   if (!r.record_ok) return md + "Recording failed: " + r.record_error + "\n";
-  std::snprintf(buf, sizeof buf, "Graph: **%zu nodes, %zu edges** (paper: %d nodes, %d edges).\n\n", r.graph_nodes,
-                r.graph_edges, kPaperNodes, kPaperEdges);
+  std::snprintf(buf, sizeof buf, "Graph: **%zu nodes, %zu edges** (paper: %d nodes, %d edges).\n\n",
+                r.graph_nodes, r.graph_edges, kPaperNodes, kPaperEdges);
   md += buf;
   md += "| condition | open-loop | graph | ratio | paper open-loop | paper graph | paper ratio |\n";
   md += "|---|---|---|---|---|---|---|\n";
@@ -200,30 +205,38 @@ std::string paper_results_markdown(const PaperResults& r) {
     const PaperReference& ref = paper_references()[i];
     const Stats o = stats_of(c.open_loop, &RunResult::mean_velocity_cm_s);
     const Stats g = stats_of(c.graph, &RunResult::mean_velocity_cm_s);
-    std::snprintf(buf, sizeof buf, "| %s (`%s`) | %s | %s | %s | %.2f | %.2f | %s |\n", c.label.c_str(),
-                  c.condition.c_str(), fmt(o).c_str(), fmt(g).c_str(), ratio(o.mean, g.mean).c_str(), ref.open_loop,
-                  ref.graph, ratio(ref.open_loop, ref.graph).c_str());
+    std::snprintf(buf, sizeof buf, "| %s (`%s`) | %s | %s | %s | %.2f | %.2f | %s |\n",
+                  c.label.c_str(), c.condition.c_str(), fmt(o).c_str(), fmt(g).c_str(),
+                  ratio(o.mean, g.mean).c_str(), ref.open_loop, ref.graph,
+                  ratio(ref.open_loop, ref.graph).c_str());
     md += buf;
   }
   {
     const Stats o = stats_of(r.noise.open_loop, &RunResult::mean_velocity_cm_s);
     const Stats g = stats_of(r.noise.graph, &RunResult::mean_velocity_cm_s);
-    std::snprintf(buf, sizeof buf, "| %s (`%s`, %d runs) | %s | %s | %s | %.2f ± %.2f | %.2f ± %.2f | %s |\n",
-                  r.noise.label.c_str(), r.noise.condition.c_str(), p.noise_runs, fmt(o).c_str(), fmt(g).c_str(),
-                  ratio(o.mean, g.mean).c_str(), kPaperNoiseOpenLoop, kPaperNoiseSd, kPaperNoiseGraph, kPaperNoiseSd,
-                  ratio(kPaperNoiseOpenLoop, kPaperNoiseGraph).c_str());
+    std::snprintf(
+        buf, sizeof buf, "| %s (`%s`, %d runs) | %s | %s | %s | %.2f ± %.2f | %.2f ± %.2f | %s |\n",
+        r.noise.label.c_str(), r.noise.condition.c_str(), p.noise_runs, fmt(o).c_str(),
+        fmt(g).c_str(), ratio(o.mean, g.mean).c_str(), kPaperNoiseOpenLoop, kPaperNoiseSd,
+        kPaperNoiseGraph, kPaperNoiseSd, ratio(kPaperNoiseOpenLoop, kPaperNoiseGraph).c_str());
     md += buf;
   }
   const Stats ro = stats_of(r.conditions[0].open_loop, &RunResult::roll_variance_rad2);
   const Stats rg = stats_of(r.conditions[0].graph, &RunResult::roll_variance_rad2);
-  std::snprintf(buf, sizeof buf, "\nTorso roll variance in identical conditions: open-loop %s, graph %s rad² "
-                "(paper: %.4f, %.4f).\n", fmt(ro, 4).c_str(), fmt(rg, 4).c_str(), kPaperRollOpenLoop, kPaperRollGraph);
+  std::snprintf(buf, sizeof buf,
+                "\nTorso roll variance in identical conditions: open-loop %s, graph %s rad² "
+                "(paper: %.4f, %.4f).\n",
+                fmt(ro, 4).c_str(), fmt(rg, 4).c_str(), kPaperRollOpenLoop, kPaperRollGraph);
   md += buf;
-  std::snprintf(buf, sizeof buf, "Mean state-transition time t_T in graph replay (identical conditions): %.1f ms "
-                "(paper: 45 ms); the noise experiment's open-loop baseline uses it.\n", 1000 * r.transition_time_s);
+  std::snprintf(buf, sizeof buf,
+                "Mean state-transition time t_T in graph replay (identical conditions): %.1f ms "
+                "(paper: 45 ms); the noise experiment's open-loop baseline uses it.\n",
+                1000 * r.transition_time_s);
   md += buf;
-  md += "\nForward progress (COM displacement along the crawl direction, m) — v is a norm, so sliding back "
-        "counts as speed:\n\n| condition | open-loop | graph |\n|---|---|---|\n";
+  md +=
+      "\nForward progress (COM displacement along the crawl direction, m) — v is a norm, so "
+      "sliding back "
+      "counts as speed:\n\n| condition | open-loop | graph |\n|---|---|---|\n";
   auto progress_row = [&](const ConditionRuns& c) {
     std::snprintf(buf, sizeof buf, "| %s | %s | %s |\n", c.label.c_str(),
                   fmt(stats_of(c.open_loop, &RunResult::forward_progress_m)).c_str(),
@@ -238,29 +251,46 @@ std::string paper_results_markdown(const PaperResults& r) {
 nlohmann::json paper_results_json(const PaperResults& r) {
   nlohmann::json j;
   const PaperProtocol& p = r.protocol;
-  j["protocol"] = {{"record_executions", p.record_executions}, {"delta", p.Delta}, {"duration_s", p.duration},
-                   {"seeds", p.seeds}, {"noise_runs", p.noise_runs}, {"quick", p.quick},
-                   {"sample_period_s", kSensorSamplePeriod}, {"time_step_s", SimConfig{}.dt}};
+  j["protocol"] = {{"record_executions", p.record_executions},
+                   {"delta", p.Delta},
+                   {"duration_s", p.duration},
+                   {"seeds", p.seeds},
+                   {"noise_runs", p.noise_runs},
+                   {"quick", p.quick},
+                   {"sample_period_s", kSensorSamplePeriod},
+                   {"time_step_s", SimConfig{}.dt}};
   j["threads"] = r.threads;
   j["wall_time_s"] = r.wall_time_s;
-  j["record"] = {{"ok", r.record_ok}, {"error", r.record_error}, {"wall_time_s", r.record_wall_s},
-                 {"nodes", r.graph_nodes}, {"edges", r.graph_edges},
+  j["record"] = {{"ok", r.record_ok},
+                 {"error", r.record_error},
+                 {"wall_time_s", r.record_wall_s},
+                 {"nodes", r.graph_nodes},
+                 {"edges", r.graph_edges},
                  {"pruned_edges", r.pruned ? r.pruned->edge_count() : 0}};
   j["transition_time_s"] = r.transition_time_s;
   nlohmann::json conditions = nlohmann::json::array();
   for (size_t i = 0; i < r.conditions.size(); ++i) {
     const ConditionRuns& c = r.conditions[i];
     const PaperReference& ref = paper_references()[i];
-    conditions.push_back({{"condition", c.condition}, {"label", c.label},
+    conditions.push_back({{"condition", c.condition},
+                          {"label", c.label},
                           {"paper", {{"open_loop_cm_s", ref.open_loop}, {"graph_cm_s", ref.graph}}},
-                          {"open_loop", runs_json(c.open_loop)}, {"graph", runs_json(c.graph)}});
+                          {"open_loop", runs_json(c.open_loop)},
+                          {"graph", runs_json(c.graph)}});
   }
   j["conditions"] = conditions;
   j["noise"] = {{"condition", r.noise.condition},
-                {"paper", {{"open_loop_cm_s", kPaperNoiseOpenLoop}, {"graph_cm_s", kPaperNoiseGraph}, {"sd_cm_s", kPaperNoiseSd}}},
-                {"open_loop", runs_json(r.noise.open_loop)}, {"graph", runs_json(r.noise.graph)}};
-  j["paper"] = {{"nodes", kPaperNodes}, {"edges", kPaperEdges}, {"roll_variance_open_loop", kPaperRollOpenLoop},
-                {"roll_variance_graph", kPaperRollGraph}, {"transition_time_s", kPaperTransitionTime}};
+                {"paper",
+                 {{"open_loop_cm_s", kPaperNoiseOpenLoop},
+                  {"graph_cm_s", kPaperNoiseGraph},
+                  {"sd_cm_s", kPaperNoiseSd}}},
+                {"open_loop", runs_json(r.noise.open_loop)},
+                {"graph", runs_json(r.noise.graph)}};
+  j["paper"] = {{"nodes", kPaperNodes},
+                {"edges", kPaperEdges},
+                {"roll_variance_open_loop", kPaperRollOpenLoop},
+                {"roll_variance_graph", kPaperRollGraph},
+                {"transition_time_s", kPaperTransitionTime}};
   return j;
 }
 

@@ -46,12 +46,12 @@ struct ConditionRuns {
 struct PaperResults {
   PaperProtocol protocol;
   std::size_t graph_nodes = 0, graph_edges = 0;
-  std::unique_ptr<MotionGraph> graph;    // as recorded
-  std::unique_ptr<MotionGraph> pruned;   // what the replays used
+  std::unique_ptr<MotionGraph> graph;   // as recorded
+  std::unique_ptr<MotionGraph> pruned;  // what the replays used
   std::vector<ConditionRuns> conditions;
-  ConditionRuns noise;                   // rough terrain with servo noise
+  ConditionRuns noise;                               // rough terrain with servo noise
   std::vector<std::unique_ptr<MotionGraph>> traces;  // seed-1 graph replay per condition (Fig. 4)
-  double transition_time_s = 0;          // t_T measured in the flat graph replays
+  double transition_time_s = 0;                      // t_T measured in the flat graph replays
   double record_wall_s = 0, wall_time_s = 0;
   int threads = 1;
   bool record_ok = true;
@@ -59,8 +59,9 @@ struct PaperResults {
 };
 
 // Runs the protocol with `threads` worker threads. progress(stage, done, total).
-PaperResults run_paper_protocol(const RobotModel& robot, const Motion& motion, const PaperProtocol& protocol,
-                                int threads, const std::function<void(const std::string&, int, int)>& progress = {});
+PaperResults run_paper_protocol(
+    const RobotModel& robot, const Motion& motion, const PaperProtocol& protocol, int threads,
+    const std::function<void(const std::string&, int, int)>& progress = {});
 
 std::string paper_results_markdown(const PaperResults& results);
 nlohmann::json paper_results_json(const PaperResults& results);

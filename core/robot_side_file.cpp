@@ -81,7 +81,8 @@ static void apply_side_document(RobotModel& model, const JsonDocument& doc) {
   if (top.contains("sensors")) {
     const Ptr at = root / "sensors";
     const Json& s = object_at(doc, at);
-    reject_unknown_fields(doc, at, s, {"encoder_sigma_rad", "fsr_sigma_n", "fsr_time_constant_s", "noise"});
+    reject_unknown_fields(doc, at, s,
+                          {"encoder_sigma_rad", "fsr_sigma_n", "fsr_time_constant_s", "noise"});
     if (s.contains("encoder_sigma_rad"))
       model.sensors.encoder_sigma = positive_number(doc, at / "encoder_sigma_rad");
     if (s.contains("fsr_sigma_n"))

@@ -14,12 +14,12 @@ namespace sg {
 struct GraphReplayStats {
   bool present = false;
   long offline_nodes = 0;
-  long visited_offline_nodes = 0;     // offline nodes the replay passed through
-  long new_states = 0;                // online-only nodes: states that matched no offline node
-  long edge_commands = 0;             // inside Delta: heaviest edge taken
-  long reach_commands = 0;            // outside Delta: reach the nearest later node over T_C
-  long hold_commands = 0;             // no node satisfied the time rule
-  long stalled_edges = 0;  // edge commands after which the robot was still in the tail node
+  long visited_offline_nodes = 0;  // offline nodes the replay passed through
+  long new_states = 0;             // online-only nodes: states that matched no offline node
+  long edge_commands = 0;          // inside Delta: heaviest edge taken
+  long reach_commands = 0;         // outside Delta: reach the nearest later node over T_C
+  long hold_commands = 0;          // no node satisfied the time rule
+  long stalled_edges = 0;          // edge commands after which the robot was still in the tail node
   double mean_transition_time_s = 0;  // t_T
 };
 
@@ -38,7 +38,7 @@ struct RunResult {
   double mean_com_height_m = 0;
   Eigen::Vector3d com_start = Eigen::Vector3d::Zero();
   Eigen::Vector3d com_end = Eigen::Vector3d::Zero();
-  double forward_progress_m = 0;      // COM displacement along the crawl direction (+x)
+  double forward_progress_m = 0;  // COM displacement along the crawl direction (+x)
   double heading_change_rad = 0;  // torso heading at the end minus at the start (unwrapped)
   Eigen::VectorXd final_posture;  // encoder angles at the end
   double final_torso_elevation_rad = 0;

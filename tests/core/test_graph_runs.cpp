@@ -13,7 +13,8 @@ namespace sg {
 namespace {
 
 const Motion& crawl() {
-  static const Motion m = load_motion(test::asset("assets/motions/crawl.json"), test::humanoid().joint_limits());
+  static const Motion m =
+      load_motion(test::asset("assets/motions/crawl.json"), test::humanoid().joint_limits());
   return m;
 }
 
@@ -61,7 +62,8 @@ TEST(GraphRuns, ReplayInIdenticalConditionsKeepsCrawlingForward) {
   EXPECT_GT(r.run.graph.visited_offline_nodes, static_cast<long>(pruned.node_count() / 4));
   EXPECT_GT(r.run.graph.edge_commands, 100);
   ASSERT_NE(r.trace, nullptr);
-  EXPECT_EQ(r.trace->node_count(), pruned.node_count() + static_cast<size_t>(r.run.graph.new_states));
+  EXPECT_EQ(r.trace->node_count(),
+            pruned.node_count() + static_cast<size_t>(r.run.graph.new_states));
 }
 
 TEST(GraphRuns, ParallelReplaysMatchSerialOnes) {
@@ -92,7 +94,8 @@ TEST(GraphRuns, NoisyOpenLoopBaselineFollowsTheMotionInTransitions) {
   RunOptions o;
   o.duration = 6;
   o.transition_time = 0.045;
-  const RunResult r = run_open_loop(test::humanoid(), crawl(), Condition::parse("noise"), SimConfig{}, o);
+  const RunResult r =
+      run_open_loop(test::humanoid(), crawl(), Condition::parse("noise"), SimConfig{}, o);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_GT(r.forward_progress_m, 0.1);
 }
@@ -105,13 +108,16 @@ TEST(PaperProtocol, SameNumbersWhateverTheThreadCount) {
   EXPECT_EQ(one.graph_nodes, two.graph_nodes);
   ASSERT_EQ(one.conditions.size(), 5u);
   for (size_t i = 0; i < one.conditions.size(); ++i) {
-    EXPECT_EQ(one.conditions[i].open_loop[0].mean_velocity_cm_s, two.conditions[i].open_loop[0].mean_velocity_cm_s);
-    EXPECT_EQ(one.conditions[i].graph[0].mean_velocity_cm_s, two.conditions[i].graph[0].mean_velocity_cm_s);
+    EXPECT_EQ(one.conditions[i].open_loop[0].mean_velocity_cm_s,
+              two.conditions[i].open_loop[0].mean_velocity_cm_s);
+    EXPECT_EQ(one.conditions[i].graph[0].mean_velocity_cm_s,
+              two.conditions[i].graph[0].mean_velocity_cm_s);
   }
   EXPECT_EQ(one.noise.graph[0].com_end, two.noise.graph[0].com_end);
   const std::string md = paper_results_markdown(one);
   EXPECT_NE(md.find("| identical conditions (`flat`) |"), std::string::npos);
-  EXPECT_NE(md.find("| 5.25 | 7.86 | 150 % |"), std::string::npos);  // the paper's numbers beside ours
+  EXPECT_NE(md.find("| 5.25 | 7.86 | 150 % |"),
+            std::string::npos);  // the paper's numbers beside ours
   EXPECT_EQ(one.traces.size(), 5u);
 }
 

@@ -14,7 +14,8 @@ namespace sg {
 namespace {
 
 Motion motion(const std::string& name) {
-  return load_motion(test::asset("assets/motions/" + name + ".json"), test::humanoid().joint_limits());
+  return load_motion(test::asset("assets/motions/" + name + ".json"),
+                     test::humanoid().joint_limits());
 }
 
 struct Both {
