@@ -9,6 +9,7 @@
 
 #include "core/robot_loader.h"
 #include "core/robot_model.h"
+#include "keyframes/motion_file.h"
 
 namespace sg::test {
 
@@ -19,6 +20,16 @@ inline std::string asset(const std::string& relative) {
 inline const RobotModel& humanoid() {
   static const RobotModel robot = load_robot(asset("assets/robot/humanoid22.urdf"));
   return robot;
+}
+
+// A motion of assets/motions (e.g. "crawl"), loaded against the built-in robot.
+inline Motion motion_asset(const std::string& name) {
+  return load_motion(asset("assets/motions/" + name + ".json"), humanoid().joint_limits());
+}
+
+inline const Motion& crawl_motion() {
+  static const Motion m = motion_asset("crawl");
+  return m;
 }
 
 constexpr double kDeg = M_PI / 180.0;

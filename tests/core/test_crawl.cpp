@@ -10,9 +10,7 @@ namespace sg {
 namespace {
 
 const Motion& crawl() {
-  static const Motion m =
-      load_motion(test::asset("assets/motions/crawl.json"), test::humanoid().joint_limits());
-  return m;
+  return test::crawl_motion();
 }
 
 TEST(Crawl, IsAPeriodicMotionOfTheBuiltInRobot) {

@@ -14,8 +14,7 @@ namespace sg {
 namespace {
 
 Motion motion(const std::string& name) {
-  return load_motion(test::asset("assets/motions/" + name + ".json"),
-                     test::humanoid().joint_limits());
+  return test::motion_asset(name);
 }
 
 struct Both {
