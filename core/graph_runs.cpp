@@ -56,7 +56,6 @@ RecordResult record_graph(const RobotModel& robot, const Motion& motion, const C
   MotionGraph& graph = *out.graph;
   GraphRecorder recorder(graph, RecorderOptions{options.index, Origin::Offline});
   const int k = steps_per_sample(options.sample_period, config.dt);
-  const long settle_steps = std::lround(options.settle_time / config.dt);
   // One continuous run of many periods, or one run per execution (see graph_runs.h).
   const int runs = motion.loop ? 1 : options.executions;
   const double run_length = motion.loop ? options.executions * motion.period : motion.duration();
@@ -67,7 +66,7 @@ RecordResult record_graph(const RobotModel& robot, const Motion& motion, const C
       SimConfig c = config;
       c.seed = config.seed + static_cast<std::uint64_t>(run);
       Simulation sim(robot, condition, c, start_posture(motion), start_rpy(motion));
-      for (long i = 0; i < settle_steps; ++i) sim.step();
+      sim.settle(options.settle_time);
       recorder.begin_execution(sense(sim, 0.0), clock);
       for (long s = 1; s <= samples; ++s) {
         const double t0 = static_cast<double>(s - 1) * options.sample_period;
@@ -129,8 +128,7 @@ ReplayResult replay_graph(const RobotModel& robot, const MotionGraph& graph,
   }
   try {
     Simulation sim(robot, condition, config, graph.node(0).angles, graph.metadata().start_rpy);
-    const long settle_steps = std::lround(run_options.settle_time / config.dt);
-    for (long i = 0; i < settle_steps; ++i) sim.step();
+    sim.settle(run_options.settle_time);
     meter.start(sim);
     double clock = 0;
     player.begin(sim.joint_angles(), sim.fsr_forces(), clock);

@@ -18,6 +18,7 @@ VelocityMeter::VelocityMeter(double sample_period, double window)
 
 void VelocityMeter::add(const Eigen::Vector3d& com) {
   prefix_.push_back(prefix_.back() + com);
+  if (prefix_.size() > static_cast<size_t>(2 * n_window_ + 1)) prefix_.pop_front();
   const double v = current();
   if (!std::isnan(v)) history_.push_back(v);
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <deque>
 #include <vector>
 
 namespace sg {
@@ -29,7 +30,8 @@ class VelocityMeter {
  private:
   double period_, window_;
   int n_window_;
-  std::vector<Eigen::Vector3d> prefix_;  // prefix sums of COM samples
+  // Prefix sums of the last 2T of COM samples (older ones are dropped: memory stays flat).
+  std::deque<Eigen::Vector3d> prefix_;
   std::vector<double> history_;
 };
 

@@ -66,8 +66,7 @@ RunResult run_open_loop(const RobotModel& robot, const Motion& motion, const Con
   NoisyTransitions noisy(motion, options.transition_time, options.noise_seed);
   try {
     Simulation sim(robot, condition, config, start_posture(motion), start_rpy(motion));
-    const long settle_steps = std::lround(options.settle_time / config.dt);
-    for (long i = 0; i < settle_steps; ++i) sim.step();
+    sim.settle(options.settle_time);
     meter.start(sim);
     const long steps = std::lround(options.duration / config.dt);
     const long progress_every = std::max(1L, steps / 200);

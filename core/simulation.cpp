@@ -330,6 +330,11 @@ void Simulation::step() {
   impl_->step();
 }
 
+void Simulation::settle(double seconds) {
+  const long n = std::lround(seconds / impl_->config.dt);
+  for (long i = 0; i < n; ++i) impl_->step();
+}
+
 void Simulation::step_physics_only() {
   Impl& s = *impl_;
   const std::uint32_t saved = ode_random_state();

@@ -62,6 +62,8 @@ class Simulation {
 
   // Advances by config().dt; throws SimulationError when the run has blown up.
   void step();
+  // Steps for `seconds` holding the current servo targets (the settling before a run).
+  void settle(double seconds);
   // Servo torques, collision and the ODE step only — no sensor readings or blow-up checks.
   // For the benchmark that measures what the whole loop costs over bare ODE stepping (the
   // servos stay: without them the robot would collapse onto another contact load).
