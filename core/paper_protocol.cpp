@@ -69,7 +69,14 @@ std::string ratio(double a, double b) {
 
 nlohmann::json runs_json(const std::vector<RunResult>& runs) {
   nlohmann::json a = nlohmann::json::array();
-  for (const RunResult& r : runs) a.push_back(r.to_json(false));
+  // v(t) of every run is kept (not the COM trajectory: 2,400 points per run is enough for the
+  // velocity plots, and results.json stays a few megabytes).
+  for (const RunResult& r : runs) {
+    nlohmann::json j = r.to_json(false);
+    j["sample_period_s"] = r.sample_period_s;
+    j["velocity_cm_s"] = r.velocity_cm_s;
+    a.push_back(std::move(j));
+  }
   return a;
 }
 
