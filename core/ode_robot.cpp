@@ -82,10 +82,25 @@ void OdeRobot::build(dWorldID world, dSpaceID space, const RobotModel& robot, do
       dJointSetHingeParam(h, dParamLoStop, j.lower);
       dJointSetHingeParam(h, dParamHiStop, j.upper);
     }
-    // Until the first servo update: the gearbox holds (a zero-velocity motor, friction-limited).
+    // The servo's motor (see Simulation::apply_servos): a velocity motor made soft by the
+    // back-EMF, CFM = 1 / b. Until the first servo update it holds still.
     dJointSetHingeParam(h, dParamVel, 0);
-    dJointSetHingeParam(h, dParamFMax, j.servo.friction);
+    dJointSetHingeParam(h, dParamFMax, j.servo.max_torque);
+    dJointSetHingeParam(h, dParamCFM, 1.0 / servo_damping(j.servo));
     hinges.push_back(h);
+    // The gearbox's Coulomb friction, as a second, hard motor on the same axis aiming at zero
+    // speed with the friction torque as its limit: ODE applies it implicitly, so a joint
+    // below the friction torque holds still rather than creeping.
+    if (j.servo.friction > 0) {
+      dJointID f = dJointCreateAMotor(world, nullptr);
+      dJointAttach(f, bodies[j.child_link], bodies[j.parent_link]);
+      dJointSetAMotorMode(f, dAMotorUser);
+      dJointSetAMotorNumAxes(f, 1);
+      dJointSetAMotorAxis(f, 0, 1, axis.x(), axis.y(), axis.z());
+      dJointSetAMotorParam(f, dParamVel, 0);
+      dJointSetAMotorParam(f, dParamFMax, j.servo.friction);
+      gearbox_friction.push_back(f);
+    }
   }
 }
 

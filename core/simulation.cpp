@@ -183,25 +183,19 @@ struct Simulation::Impl {
     for (size_t j = 0; j < robot.joints.size(); ++j) {
       const ServoParams& s = robot.joints[j].servo;
       const int i = static_cast<int>(j);
-      const double rate = body.hinge_rate(i);
-      double torque = s.kp * (targets[j] - body.hinge_angle(i)) - s.kd * rate;
-      // Torque-speed line of the motor: full torque at rest, none at the no-load speed.
-      const double along = torque >= 0 ? rate : -rate;
-      const double available = s.max_torque * std::clamp(1.0 - along / s.max_speed, 0.0, 1.0);
-      torque = std::clamp(torque, -available, available);
-      // The torque goes through ODE's hinge motor rather than as an applied torque: a motor
-      // aiming at the no-load speed with the torque as its force limit applies exactly that
-      // torque, but ODE solves it implicitly, so a light link cannot overshoot the speed
-      // limit within a step. Below the gearbox friction the motor holds still instead
-      // (the gearbox's static friction); above it, friction takes its share of the drive.
+      // A PWM-driven DC motor behind a P controller: duty u = kp * error / stall torque,
+      // saturated at +-1, and the motor torque max_torque * u - b * rate, where the back-EMF
+      // b = max_torque / max_speed (plus kd) damps the joint at every speed, not only at the
+      // torque-speed limit. Written as b * (v_d - rate) with v_d = max_torque * u / b, this is
+      // exactly ODE's hinge motor aiming at v_d with constraint softness CFM = 1 / b: ODE
+      // solves it implicitly, so the heavy damping stays stable on the lightest link at 1 ms.
+      // The force limit is the stall torque (the driver's current limit).
+      const double b = servo_damping(s);
+      const double error = targets[j] - body.hinge_angle(i);
+      const double u = std::clamp(s.kp * error / s.max_torque, -1.0, 1.0);
       const dJointID h = body.hinges[j];
-      if (std::abs(torque) <= s.friction) {
-        dJointSetHingeParam(h, dParamVel, 0.0);
-        dJointSetHingeParam(h, dParamFMax, s.friction);
-      } else {
-        dJointSetHingeParam(h, dParamVel, torque > 0 ? s.max_speed : -s.max_speed);
-        dJointSetHingeParam(h, dParamFMax, std::abs(torque) - s.friction);
-      }
+      dJointSetHingeParam(h, dParamVel, s.max_torque * u / b);
+      dJointSetHingeParam(h, dParamFMax, s.max_torque);
     }
   }
 

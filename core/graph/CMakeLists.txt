@@ -19,4 +19,5 @@ target_sources(sensegraph_core PRIVATE
   normaliser.cpp
   replay_trace.cpp
   state_metric.cpp
+  virtual_time_rule.cpp
 )

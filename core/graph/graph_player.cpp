@@ -1,5 +1,7 @@
 #include "core/graph/graph_player.h"
 
+#include "core/graph/virtual_time_rule.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,17 +15,12 @@ namespace {
 // n samples from lasting n + 1 because of rounding.
 constexpr double kClockTolerance = 1e-9;
 
-double default_Theta(const MotionGraph& graph) {
-  const double period = graph.metadata().period;
-  return period > 0.0 ? 0.9 * period : std::numeric_limits<double>::infinity();
-}
-
 }  // namespace
 
 GraphPlayer::GraphPlayer(const MotionGraph& graph, PlayerParams params)
     : graph_(graph),
       params_(params),
-      Theta_(params.Theta >= 0.0 ? params.Theta : default_Theta(graph)),
+      time_rule_(graph.metadata(), params.Theta),
       sample_period_(params.sample_period > 0.0 ? params.sample_period
                                                 : graph.metadata().sample_period),
       index_(make_nearest_node_index(params.index, graph.normaliser().metric())) {
@@ -52,6 +49,23 @@ void GraphPlayer::begin(const Eigen::VectorXd& angles, const Eigen::VectorXd& fo
   stats_ = PlayerStats{};
   started_ = true;
   if (trace_) trace_->begin(sensed, now);
+}
+
+// No node within the horizon of the time rule (a gap in the recorded times longer than the
+// horizon): the node that comes next in motion time, so the motion goes on instead of
+// holding for ever. None for a motion that is not periodic and has run past its last node.
+std::optional<NodeId> GraphPlayer::next_node_in_time(double t_star) const {
+  std::optional<NodeId> best;
+  double best_ahead = 0.0;
+  for (const Node& n : graph_.nodes()) {
+    const double ahead = time_rule_.time_ahead(n.time, t_star);
+    if (!(ahead > 0.0)) continue;
+    if (!best || ahead < best_ahead) {
+      best = n.id;
+      best_ahead = ahead;
+    }
+  }
+  return best;
 }
 
 bool GraphPlayer::command_finished(double now) const {
@@ -86,16 +100,16 @@ void GraphPlayer::decide(const SensoryState& sensed, double now) {
   cmd.nearest_distance = c->distance;
   cmd.inside_delta = c->distance <= graph_.metadata().Delta;
 
-  // A transition that failed: the last command took an edge out of this very node and the
-  // robot is still in it. Taking the same edge again could repeat for ever (the time
-  // component is t* = the head's time, which is within Delta of the tail), so the state is
-  // treated as unknown and the virtual-time rule moves the motion on, the loop-avoidance the
-  // paper gives its else-branch (docs/interpretation.md, (3b)).
+  // Inside Delta, the heaviest out-edge whose head is later than t* (the virtual-time rule,
+  // virtual_time_rule.h). This also covers a transition that failed: after an edge c -> b,
+  // t* is b's time, so if the robot is still in c the same edge is not taken again and the
+  // else-branch moves the motion on (docs/interpretation.md, (3b) and (10)).
   const bool stalled = cmd.inside_delta && has_command_ && command_.kind == CommandKind::Edge &&
                        command_.edge && graph_.edge(*command_.edge).from == c->index;
   if (stalled) ++stats_.stalled_edges;
   const std::optional<EdgeId> h =
-      cmd.inside_delta && !stalled ? graph_.heaviest_out_edge(c->index) : std::nullopt;
+      cmd.inside_delta ? heaviest_later_out_edge(graph_, c->index, virtual_time_, time_rule_)
+                       : std::nullopt;
   if (h) {
     const Edge& edge = graph_.edge(*h);
     cmd.kind = CommandKind::Edge;
@@ -107,16 +121,18 @@ void GraphPlayer::decide(const SensoryState& sensed, double now) {
     ++stats_.edge_commands;
   } else {
     const double t_star = virtual_time_;
-    const double Theta = Theta_;
     const auto& nodes = graph_.nodes();
-    const auto d = index_->nearest(s, [&](std::size_t i) {
-      return nodes[i].time > t_star || nodes[i].time - t_star < -Theta;
-    });
+    std::optional<NodeId> d;
+    if (const auto found = index_->nearest(
+            s, [&](std::size_t i) { return time_rule_.is_later(nodes[i].time, t_star); }))
+      d = found->index;
+    else
+      d = next_node_in_time(t_star);
     if (d) {
       cmd.kind = CommandKind::Reach;
-      cmd.target = d->index;
+      cmd.target = *d;
       cmd.from = sensed.angles;
-      cmd.to = graph_.node(d->index).angles;
+      cmd.to = graph_.node(*d).angles;
       ++stats_.reach_commands;
     } else {
       cmd.kind = CommandKind::Hold;

@@ -2,13 +2,13 @@
 // virtual time:
 //
 //   c <- arg min_i ||s_i - s||_inf
-//   if ||s_c - s|| <= Delta and c has a taken out-edge:
-//     e_h <- heaviest out-edge of c; targets go linearly from c's angles to the head's
-//     angles over the mode of e_h's dwell histogram; t* <- n_b^t (b = head of e_h)
+//   if ||s_c - s|| <= Delta and c has a taken out-edge to a node later than t*:
+//     e_h <- the heaviest such out-edge of c; targets go linearly from c's angles to the
+//     head's angles over the mode of e_h's dwell histogram; t* <- n_b^t (b = head of e_h)
 //   else:
-//     d <- arg min_i ||s_i - s|| such that n_i^t > t* or n_i^t - t* < -Theta
+//     d <- arg min_i ||s_i - s|| such that n_i is later than t* (virtual_time_rule.h)
 //     targets go linearly from the sensed angles to s_d's angles over T_C; t* <- n_d^t
-//     (no such d: hold the last targets for T_C)
+//     (no such d: the next node in motion time; none at all: hold the last targets for T_C)
 //
 // Decisions in this implementation (docs/interpretation.md):
 //  - the time component of the sensed state is the virtual time t*: during replay the motion
@@ -16,8 +16,10 @@
 //  - a command runs to its end before the next decision: re-deciding at every 1-2 ms sample
 //    would restart the linear targets each time and the robot would never leave a node;
 //  - a node within Delta without a usable out-edge is treated like an unknown state;
-//  - so is the tail of the edge just executed, when the robot is still in it (a failed
-//    transition): taking the same edge again could loop for ever;
+//  - "later than t*" is the paper's time rule read on the cycle, and it applies to the edge
+//    branch too: an edge back in time (learnt because a hypercube spans +-100 ms of motion
+//    time) would set t* back and loop; this also means the tail of the edge just executed,
+//    when the robot is still in it (a failed transition), does not take that edge again;
 //  - targets are held by the caller for one sample period, so step() returns where the
 //    linear reference is at the END of that period; the last sample of a command sends
 //    exactly the command's final posture.
@@ -41,6 +43,7 @@
 #include "core/graph/motor_command.h"
 #include "core/graph/nearest_node_index.h"
 #include "core/graph/replay_trace.h"
+#include "core/graph/virtual_time_rule.h"
 
 namespace sg {
 
@@ -99,7 +102,7 @@ class GraphPlayer {
   const MotorCommand& command() const { return command_; }
   const Eigen::VectorXd& targets() const { return targets_; }
   const PlayerStats& stats() const { return stats_; }
-  double Theta() const { return Theta_; }
+  double Theta() const { return time_rule_.Theta(); }
   double T_C() const { return params_.T_C; }
   double sample_period() const { return sample_period_; }
   // The Fig. 4 bookkeeping; null when record_trace is off.
@@ -108,10 +111,11 @@ class GraphPlayer {
  private:
   void decide(const SensoryState& sensed, double now);
   bool command_finished(double now) const;
+  std::optional<NodeId> next_node_in_time(double t_star) const;
 
   const MotionGraph& graph_;
   PlayerParams params_;
-  double Theta_;
+  VirtualTimeRule time_rule_;
   double sample_period_;
   std::unique_ptr<NearestNodeIndex> index_;
   std::unique_ptr<ReplayTrace> trace_;

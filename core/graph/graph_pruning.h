@@ -7,11 +7,13 @@
 
 namespace sg {
 
-// A copy of graph with, for every node, only its heaviest out-edge (MotionGraph::
-// heaviest_out_edge: ties go to the edge created first; edges never taken are dropped), whose
-// histogram is replaced by a single bin at its mode holding the edge's whole weight, so that
-// weight and histogram total still agree. Nodes are kept as they are, with their ids; edges
-// are renumbered in their original order. The result is marked pruned.
+// A copy of graph with, for every node, only its heaviest out-edge among those whose head is
+// later in the cycle than the node itself (the virtual-time rule, virtual_time_rule.h; ties go
+// to the edge created first; edges never taken are dropped). An edge back in time would be
+// refused by the player anyway, and keeping it could drop the forward edge the motion needs.
+// The kept edge's histogram is replaced by a single bin at its mode holding the edge's whole
+// weight, so that weight and histogram total still agree. Nodes are kept as they are, with their
+// ids; edges are renumbered in their original order. The result is marked pruned.
 MotionGraph prune(const MotionGraph& graph);
 
 }  // namespace sg

@@ -58,7 +58,10 @@ TEST(GraphRuns, ReplayInIdenticalConditionsKeepsCrawlingForward) {
   EXPECT_GT(r.run.forward_progress_m, 0.3);
   EXPECT_LT(r.run.fall_time_s, 0.0);
   EXPECT_GT(r.run.graph.visited_offline_nodes, static_cast<long>(pruned.node_count() / 4));
-  EXPECT_GT(r.run.graph.edge_commands, 100);
+  // Both branches of II-B are used; most commands are Reach commands (outside Delta), see
+  // docs/interpretation.md.
+  EXPECT_GT(r.run.graph.edge_commands, 10);
+  EXPECT_GT(r.run.graph.reach_commands, r.run.graph.edge_commands);
   ASSERT_NE(r.trace, nullptr);
   EXPECT_EQ(r.trace->node_count(),
             pruned.node_count() + static_cast<size_t>(r.run.graph.new_states));

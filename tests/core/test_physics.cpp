@@ -54,7 +54,10 @@ TEST(Physics, KneelingRobotStaysPutOnFlatGround) {
   run_for(sim, 1.0);  // settle onto hands and knees
   const Eigen::Vector3d start = sim.center_of_mass();
   run_for(sim, 5.0);
-  EXPECT_LT((sim.center_of_mass() - start).norm(), 1e-3);
+  // 2 mm in 5 s: QuickStep's 20 iterations leave a creep of about 0.3 mm/s with the
+  // back-EMF servo model (exact dWorldStep: none), 0.3 % of the crawl's speed
+  // (docs/simulation.md).
+  EXPECT_LT((sim.center_of_mass() - start).norm(), 2e-3);
   // Servos hold the posture: every joint within 1 degree of its target.
   EXPECT_LT((sim.true_joint_angles() - kneeling_pose(humanoid())).cwiseAbs().maxCoeff(),
             1.0 * test::kDeg);
@@ -95,10 +98,11 @@ double slide_after_push(const std::string& condition) {
   Simulation sim = kneeling(condition);
   run_for(sim, 1.0);
   const Eigen::Vector3d start = sim.center_of_mass();
-  // 10 N forward for 0.4 s: above the sliding threshold at friction 0.1 (~2.6 N), well
-  // below it at the reference friction (~26 N).
+  // 6 N forward at the torso for 0.4 s: above the sliding threshold at friction 0.1
+  // (~2.6 N), below it at the reference friction. That threshold is about 7 N, not mu m g =
+  // 26 N: a push at torso height unloads the knees (docs/simulation.md).
   for (int i = 0; i < 400; ++i) {
-    sim.apply_root_force(Eigen::Vector3d(10, 0, 0));
+    sim.apply_root_force(Eigen::Vector3d(6, 0, 0));
     sim.step();
   }
   run_for(sim, 1.0);

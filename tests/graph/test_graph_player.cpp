@@ -152,6 +152,57 @@ TEST(GraphPlayer, RestartsTheCycleThroughTheThetaRule) {
   EXPECT_DOUBLE_EQ(player.virtual_time(), 0.0);
 }
 
+TEST(GraphPlayer, AnEdgeBackInTimeIsNotTaken) {
+  // n1 (t = 0.05) has a heavy edge back to n0 (t = 0.02) and a light one forward to n2.
+  // Following the heavy one would set t* back and let the else-branch reach n1 again: the
+  // loop the virtual time prevents. So the forward edge is taken, even though lighter.
+  MotionGraph g(metadata());
+  const NodeId n0 = node(g, 0.0, 0.02);
+  const NodeId n1 = node(g, 0.5, 0.05);
+  const NodeId n2 = node(g, 1.0, 0.08);
+  edge(g, n0, n1, 1, 2);
+  edge(g, n1, n0, 9, 2);
+  edge(g, n1, n2, 2, 3);
+  GraphPlayer player(g, {.index = IndexKind::LinearScan});
+  player.begin(q(0.5), kNoForce, 0.0, 0.05);
+  player.step(q(0.5), kNoForce, 0.0);
+  EXPECT_EQ(player.command().kind, CommandKind::Edge);
+  EXPECT_EQ(player.command().target, n2);
+  EXPECT_DOUBLE_EQ(player.virtual_time(), 0.08);
+}
+
+TEST(GraphPlayer, OnTheCycleANodeJustBehindTheVirtualTimeIsNotLater) {
+  // Period 1 s, Theta 0.9 s: the horizon is max(1 - 0.9, 2 Delta * 50 ms) = 0.2 s. At
+  // t* = 0 the paper's literal n^t > t* would accept n3 at 0.95 s — 50 ms BEHIND in the
+  // cycle — and from there the restart case returns to 0: a loop. On the cycle only nodes
+  // up to 0.2 s ahead count, so n1 (0.15 s) is reached although n3 is nearer.
+  MotionGraph g(metadata(1.0));
+  node(g, 0.0, 0.0);
+  const NodeId n1 = node(g, 9.0, 0.15);
+  node(g, 14.0, 0.5);
+  const NodeId n3 = node(g, 5.5, 0.95);
+  GraphPlayer player(g, {.index = IndexKind::LinearScan});
+  player.begin(q(5.0), kNoForce, 0.0, 0.0);
+  player.step(q(5.0), kNoForce, 0.0);
+  EXPECT_EQ(player.command().nearest, n3);
+  EXPECT_EQ(player.command().kind, CommandKind::Reach);
+  EXPECT_EQ(player.command().target, n1);
+}
+
+TEST(GraphPlayer, BeyondTheHorizonTheNextNodeInTimeIsReached) {
+  // A gap in the recorded times longer than the 0.2 s horizon: from t* = 0.1 no node is
+  // "later", so the motion goes on to the node that comes next in time (0.6), not the nearer
+  // one at 0.0.
+  MotionGraph g(metadata(1.0));
+  node(g, 5.0, 0.0);
+  const NodeId n1 = node(g, 20.0, 0.6);
+  GraphPlayer player(g, {.index = IndexKind::LinearScan});
+  player.begin(q(5.0), kNoForce, 0.0, 0.1);
+  player.step(q(5.0), kNoForce, 0.0);
+  EXPECT_EQ(player.command().kind, CommandKind::Reach);
+  EXPECT_EQ(player.command().target, n1);
+}
+
 TEST(GraphPlayer, HoldsWhenNoNodeSatisfiesTheTimeRule) {
   // The same nodes in a motion that does not repeat: Theta is infinite, nothing is after
   // t* = 0.95, so the targets stay where they were (the sensed 6 at begin) for T_C.

@@ -26,7 +26,10 @@ EdgeId edge(MotionGraph& g, NodeId from, NodeId to, std::map<std::int64_t, std::
 }
 
 TEST(Prune, KeepsTheHeaviestEdgeOfEachNodeWithItsMode) {
-  MotionGraph g(metadata());
+  // A cycle of 50 ms, so that 4 -> 0 (0.04 s -> 0.00 s) closes it going forward.
+  GraphMetadata m = metadata();
+  m.period = 0.05;
+  MotionGraph g(m);
   for (int i = 0; i < 5; ++i) {
     const NodeId n =
         g.add_node({Eigen::VectorXd::Constant(1, 0.1 * i), Eigen::VectorXd(0), 0.01 * i}, 0.0, 0,
@@ -70,6 +73,28 @@ TEST(Prune, KeepsTheHeaviestEdgeOfEachNodeWithItsMode) {
   const MotionGraph twice = prune(p);
   ASSERT_EQ(twice.edge_count(), p.edge_count());
   for (EdgeId e = 0; e < p.edge_count(); ++e) EXPECT_EQ(twice.edge(e).dwell, p.edge(e).dwell);
+}
+
+TEST(Prune, PrefersALighterEdgeForwardInTimeToAHeavierOneBack) {
+  // Not periodic: node 1 (t = 0.02 s) has a heavy edge back to node 0 (t = 0.00 s) and a
+  // lighter one forward to node 2 (t = 0.04 s). The player would refuse the edge back (the
+  // virtual-time rule), so pruning keeps the forward one; node 2's only edge goes back and
+  // is dropped.
+  MotionGraph g(metadata());
+  for (int i = 0; i < 3; ++i)
+    g.add_node({Eigen::VectorXd::Constant(1, 0.1 * i), Eigen::VectorXd(0), 0.02 * i}, 0.0, 0,
+               Origin::Offline);
+  edge(g, 0, 1, {{2, 1}});
+  edge(g, 1, 0, {{3, 9}});
+  edge(g, 1, 2, {{4, 2}});
+  edge(g, 2, 1, {{5, 4}});
+  const MotionGraph p = prune(g);
+  ASSERT_EQ(p.edge_count(), 2u);
+  EXPECT_EQ(p.edge(0).from, 0u);
+  EXPECT_EQ(p.edge(0).to, 1u);
+  EXPECT_EQ(p.edge(1).from, 1u);
+  EXPECT_EQ(p.edge(1).to, 2u);
+  EXPECT_EQ(p.edge(1).weight, 2);
 }
 
 }  // namespace
