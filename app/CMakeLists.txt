@@ -1,4 +1,5 @@
 # app/: the sensegraph executable — command-line subcommands (and the desktop app, issue 5).
+add_subdirectory(gui)
 add_executable(sensegraph
   cli_args.cpp
   cmd_inspect.cpp
@@ -10,4 +11,4 @@ add_executable(sensegraph
   progress_bar.cpp
 )
 target_include_directories(sensegraph PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(sensegraph PRIVATE sensegraph_render sensegraph_core sensegraph_keyframes)
+target_link_libraries(sensegraph PRIVATE sensegraph_gui sensegraph_render sensegraph_core sensegraph_keyframes)

@@ -1,0 +1,155 @@
+#include "app/gui/ui_script.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "keyframes/input_error.h"
+
+namespace sg {
+
+namespace {
+
+// What each action takes after its name.
+enum class Args { None, Path, OptionalPath, Word, Number, WordNumber };
+
+struct Spec {
+  const char* name;
+  UiActionKind kind;
+  Args args;
+  double min = 0, max = 0;  // range of the number
+  bool integer = false;
+};
+
+constexpr double kBig = 1e6;
+
+const Spec kSpecs[] = {
+    {"load", UiActionKind::Load, Args::Path},
+    {"select", UiActionKind::Select, Args::WordNumber, 0, kBig, true},
+    {"set", UiActionKind::Set, Args::WordNumber, -360, 360},
+    {"insert", UiActionKind::Insert, Args::Number, 0, kBig},
+    {"delete", UiActionKind::Delete, Args::None},
+    {"undo", UiActionKind::Undo, Args::None},
+    {"redo", UiActionKind::Redo, Args::None},
+    {"save", UiActionKind::Save, Args::OptionalPath},
+    {"condition", UiActionKind::Condition, Args::Word},
+    {"play", UiActionKind::Play, Args::Number, 0, 3600},
+    {"record", UiActionKind::Record, Args::Number, 1, 1000, true},
+    {"replay", UiActionKind::Replay, Args::Number, 0, 3600},
+    {"wait", UiActionKind::Wait, Args::None},
+    {"frames", UiActionKind::Frames, Args::Number, 1, 10000, true},
+    {"view", UiActionKind::View, Args::Word},
+    {"screenshot", UiActionKind::Screenshot, Args::Path},
+};
+
+std::vector<std::string> split_words(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
+double parse_number(const std::string& word, const Spec& spec, const std::string& file, int line) {
+  const char* begin = word.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  if (end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    throw InputError(file, line, std::string(spec.name) + ": '" + word + "' is not a number");
+  if (spec.integer && v != std::floor(v))
+    throw InputError(file, line, std::string(spec.name) + ": '" + word + "' is not a whole number");
+  if (v < spec.min || v > spec.max) {
+    std::ostringstream msg;
+    msg << spec.name << ": " << word << " is outside [" << spec.min << ", " << spec.max << "]";
+    throw InputError(file, line, msg.str());
+  }
+  return v;
+}
+
+}  // namespace
+
+const char* ui_action_name(UiActionKind kind) {
+  for (const Spec& s : kSpecs)
+    if (s.kind == kind) return s.name;
+  return "?";
+}
+
+std::vector<UiAction> parse_ui_script(const std::string& text, const std::string& file) {
+  std::vector<UiAction> actions;
+  std::istringstream in(text);
+  std::string raw;
+  int line = 0;
+  while (std::getline(in, raw)) {
+    ++line;
+    std::string content = raw.substr(0, raw.find('#'));
+    const std::vector<std::string> words = split_words(content);
+    if (words.empty()) continue;
+    const Spec* spec = nullptr;
+    for (const Spec& s : kSpecs)
+      if (words[0] == s.name) spec = &s;
+    if (!spec) throw InputError(file, line, "unknown action '" + words[0] + "'");
+    const std::size_t given = words.size() - 1;
+    std::size_t wanted_min = 0, wanted_max = 0;
+    switch (spec->args) {
+      case Args::None:
+        break;
+      case Args::Path:
+      case Args::Word:
+      case Args::Number:
+        wanted_min = wanted_max = 1;
+        break;
+      case Args::OptionalPath:
+        wanted_max = 1;
+        break;
+      case Args::WordNumber:
+        wanted_min = wanted_max = 2;
+        break;
+    }
+    if (given < wanted_min || given > wanted_max) {
+      std::ostringstream msg;
+      msg << spec->name << " takes " << wanted_min;
+      if (wanted_max != wanted_min) msg << " or " << wanted_max;
+      msg << " argument" << (wanted_max == 1 && wanted_min == 1 ? "" : "s") << ", got " << given;
+      throw InputError(file, line, msg.str());
+    }
+    UiAction a{spec->kind, line, "", 0.0, raw};
+    switch (spec->args) {
+      case Args::None:
+        break;
+      case Args::Path:
+      case Args::Word:
+        a.text = words[1];
+        break;
+      case Args::OptionalPath:
+        if (given == 1) a.text = words[1];
+        break;
+      case Args::Number:
+        a.number = parse_number(words[1], *spec, file, line);
+        break;
+      case Args::WordNumber:
+        a.text = words[1];
+        a.number = parse_number(words[2], *spec, file, line);
+        break;
+    }
+    if (a.kind == UiActionKind::View && a.text != "viewport" && a.text != "graph" &&
+        a.text != "both")
+      throw InputError(file, line, "view: '" + a.text + "' is not viewport, graph or both");
+    actions.push_back(std::move(a));
+  }
+  return actions;
+}
+
+std::vector<UiAction> load_ui_script(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+  if (text.size() > (1u << 20)) throw InputError(path, 0, "script larger than 1 MiB");
+  if (text.find('\0') != std::string::npos) throw InputError(path, 0, "not a text file");
+  return parse_ui_script(text, path);
+}
+
+}  // namespace sg

@@ -1,0 +1,65 @@
+// The headless UI script (`sensegraph gui --headless --script S`): one action per line, the
+// same actions a user performs with the mouse and keyboard, so CI can drive the real UI and
+// look at its screenshots. Format (docs/gui_script.md):
+//
+//   # comment; blank lines are ignored
+//   load PATH                     open a motion (or a graph: *.graph.json / a graph file)
+//   select JOINT KEY              select key KEY (0-based) of joint JOINT in the dope sheet
+//   set JOINT DEGREES             set the selected key's value of JOINT (an undoable edit)
+//   insert TIME                   insert a key at TIME seconds (the pose sampled there)
+//   delete                        delete the selected key
+//   undo | redo
+//   save [PATH]                   save the motion (atomically); without PATH over its file
+//   condition SPEC                the experiment panel's condition (flat, friction=0.1, ...)
+//   play SECONDS                  play the motion open-loop for SECONDS of simulated time
+//   record RUNS                   record a graph from RUNS open-loop executions
+//   replay SECONDS                replay the current graph under the condition
+//   wait                          let the simulation thread finish what it is doing
+//   frames N                      render N frames
+//   view viewport|graph|both      which panels the screenshot emphasises
+//   screenshot PATH               write the current frame as PNG
+//
+// Parsing checks every line before anything runs, so a bad script fails with
+// `file:line: reason` and does nothing.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace sg {
+
+enum class UiActionKind {
+  Load,
+  Select,
+  Set,
+  Insert,
+  Delete,
+  Undo,
+  Redo,
+  Save,
+  Condition,
+  Play,
+  Record,
+  Replay,
+  Wait,
+  Frames,
+  View,
+  Screenshot,
+};
+
+struct UiAction {
+  UiActionKind kind;
+  int line = 0;         // 1-based line in the script
+  std::string text;     // PATH, JOINT, SPEC or view name
+  double number = 0;    // KEY, DEGREES, TIME, SECONDS, RUNS, N
+  std::string display;  // the line as written, for logs
+};
+
+// Throws InputError(file_label, line, reason) for an unknown action, a missing or extra
+// argument, a malformed or out-of-range number.
+std::vector<UiAction> parse_ui_script(const std::string& text, const std::string& file_label);
+std::vector<UiAction> load_ui_script(const std::string& path);
+
+const char* ui_action_name(UiActionKind kind);
+
+}  // namespace sg

@@ -1,0 +1,1 @@
+sg_add_test(test_app_ui_script test_ui_script.cpp LIBS sensegraph_gui)

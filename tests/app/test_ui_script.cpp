@@ -1,0 +1,92 @@
+// The headless UI script: every action parses to what it says, and every bad line is
+// rejected with its line number before anything runs.
+#include <gtest/gtest.h>
+
+#include "app/gui/ui_script.h"
+#include "keyframes/input_error.h"
+
+namespace sg {
+namespace {
+
+TEST(UiScript, ParsesEveryAction) {
+  const auto a = parse_ui_script(
+      "# edit a key, play, record, replay\n"
+      "load assets/motions/crawl.json\n"
+      "\n"
+      "select l_shoulder_pitch 3   # the fourth key\n"
+      "set l_shoulder_pitch -80.5\n"
+      "insert 0.25\n"
+      "delete\n"
+      "undo\n"
+      "redo\n"
+      "save\n"
+      "save /tmp/out.json\n"
+      "condition friction=0.1\n"
+      "play 2\n"
+      "record 5\n"
+      "replay 4.5\n"
+      "wait\n"
+      "frames 3\n"
+      "view graph\n"
+      "screenshot shot.png\n",
+      "s.txt");
+  ASSERT_EQ(a.size(), 17u);
+  EXPECT_EQ(a[0].kind, UiActionKind::Load);
+  EXPECT_EQ(a[0].text, "assets/motions/crawl.json");
+  EXPECT_EQ(a[0].line, 2);
+  EXPECT_EQ(a[1].kind, UiActionKind::Select);
+  EXPECT_EQ(a[1].text, "l_shoulder_pitch");
+  EXPECT_EQ(a[1].number, 3);
+  EXPECT_EQ(a[1].line, 4);
+  EXPECT_EQ(a[2].kind, UiActionKind::Set);
+  EXPECT_DOUBLE_EQ(a[2].number, -80.5);
+  EXPECT_EQ(a[3].kind, UiActionKind::Insert);
+  EXPECT_EQ(a[7].kind, UiActionKind::Save);
+  EXPECT_TRUE(a[7].text.empty());
+  EXPECT_EQ(a[8].text, "/tmp/out.json");
+  EXPECT_EQ(a[9].text, "friction=0.1");
+  EXPECT_EQ(a[11].number, 5);
+  EXPECT_DOUBLE_EQ(a[12].number, 4.5);
+  EXPECT_EQ(a[15].text, "graph");
+  EXPECT_EQ(a[16].kind, UiActionKind::Screenshot);
+  EXPECT_STREQ(ui_action_name(a[16].kind), "screenshot");
+}
+
+void expect_rejected(const std::string& text, int line, const std::string& fragment) {
+  try {
+    parse_ui_script(text, "bad.txt");
+    FAIL() << "accepted: " << text;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "bad.txt");
+    EXPECT_EQ(e.line(), line) << e.what();
+    EXPECT_NE(e.reason().find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST(UiScript, RejectsBadLinesWithTheirLineNumber) {
+  expect_rejected("load a\njump 3\n", 2, "unknown action 'jump'");
+  expect_rejected("select knee\n", 1, "takes 2 arguments, got 1");
+  expect_rejected("undo now\n", 1, "takes 0 arguments, got 1");
+  expect_rejected("play\n", 1, "takes 1 argument, got 0");
+  expect_rejected("\n\nplay fast\n", 3, "'fast' is not a number");
+  expect_rejected("play 1e999\n", 1, "not a number");
+  expect_rejected("play nan\n", 1, "not a number");
+  expect_rejected("play -1\n", 1, "outside");
+  expect_rejected("record 2.5\n", 1, "not a whole number");
+  expect_rejected("record 0\n", 1, "outside");
+  expect_rejected("set knee 720\n", 1, "outside");
+  expect_rejected("view sideways\n", 1, "not viewport, graph or both");
+  expect_rejected("save a b\n", 1, "takes 0 or 1 arguments, got 2");
+}
+
+TEST(UiScript, AnEmptyScriptIsNoActions) {
+  EXPECT_TRUE(parse_ui_script("", "e.txt").empty());
+  EXPECT_TRUE(parse_ui_script("# only a comment\n\n   \n", "e.txt").empty());
+}
+
+TEST(UiScript, AMissingFileIsAnInputError) {
+  EXPECT_THROW(load_ui_script("/nonexistent/script.txt"), InputError);
+}
+
+}  // namespace
+}  // namespace sg
