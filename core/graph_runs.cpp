@@ -82,10 +82,14 @@ RecordResult record_graph(const RobotModel& robot, const Motion& motion, const C
           graph.count_execution();
         recorder.observe(sense(sim, t), clock);
         out.simulated_s += options.sample_period;
-        if (options.on_sample) options.on_sample(graph);
+        if (options.on_sample && !options.on_sample(graph, sim)) {
+          out.stopped = true;
+          break;
+        }
         if (options.progress && s % 500 == 0)
           options.progress((run + static_cast<double>(s) / samples) / runs);
       }
+      if (out.stopped) break;
     }
   } catch (const SimulationError& e) {
     out.ok = false;
@@ -138,6 +142,7 @@ ReplayResult replay_graph(const RobotModel& robot, const MotionGraph& graph,
       if (i % k == 0) {
         sim.set_servo_targets(player.step(sim.joint_angles(), sim.fsr_forces(), clock));
         clock += sample_period;
+        if (options.on_sample && !options.on_sample(sim, player)) break;
       }
       sim.step();
       result.duration_s = static_cast<double>(i + 1) * config.dt;

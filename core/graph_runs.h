@@ -28,14 +28,16 @@ struct RecordOptions {
   double settle_time = 1.0;
   IndexKind index = IndexKind::KdTree;
   std::function<void(double)> progress;
-  // Called after every sample with the graph so far (the app's live view); may be empty.
-  std::function<void(const MotionGraph&)> on_sample;
+  // Called after every sample with the graph so far and the simulation (the app's live
+  // view); returning false ends the recording there. May be empty.
+  std::function<bool(const MotionGraph&, const Simulation&)> on_sample;
 };
 
 struct RecordResult {
   std::unique_ptr<MotionGraph> graph;  // never null, also when a run blew up
   bool ok = true;
   std::string error;
+  bool stopped = false;  // on_sample asked to stop before the last execution ended
   double simulated_s = 0;
   double wall_time_s = 0;
 };
@@ -54,6 +56,9 @@ struct ReplayOptions {
   IndexKind index = IndexKind::KdTree;
   std::uint64_t noise_seed = 0;  // servo noise stream (when the condition has `noise`)
   bool keep_trace = true;        // the Fig. 4 trace graph in the result
+  // Called after every sensor sample with the simulation and the player (current command,
+  // virtual time, trace); returning false ends the replay there. May be empty.
+  std::function<bool(const Simulation&, const GraphPlayer&)> on_sample;
 };
 
 struct ReplayResult {

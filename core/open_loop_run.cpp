@@ -79,6 +79,7 @@ RunResult run_open_loop(const RobotModel& robot, const Motion& motion, const Con
       if ((i + 1) % metric_every == 0) meter.sample(sim, result.duration_s);
       if (options.progress && (i + 1) % progress_every == 0)
         options.progress(static_cast<double>(i + 1) / steps);
+      if (options.on_step && !options.on_step(sim, result.duration_s)) break;
     }
     meter.finish(sim);
   } catch (const SimulationError& e) {

@@ -27,6 +27,10 @@ struct RunOptions {
   std::uint64_t noise_seed = 0;
   // Called now and then with the fraction done (0..1); may be empty.
   std::function<void(double)> progress;
+  // Called after every simulation step with the motion time; returning false ends the run
+  // there (the app's stop button). May be empty. It runs on the simulating thread: the app
+  // copies what it draws here, under its own lock.
+  std::function<bool(const Simulation&, double)> on_step;
 };
 
 // Never throws for a run that blows up: the result then has ok = false and the error.

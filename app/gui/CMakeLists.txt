@@ -1,5 +1,6 @@
 # app/gui/: the desktop app's parts that tests link against (issue 5).
 add_library(sensegraph_gui STATIC
+  sim_worker.cpp
   ui_script.cpp
 )
 target_include_directories(sensegraph_gui PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,1 +1,2 @@
 sg_add_test(test_app_ui_script test_ui_script.cpp LIBS sensegraph_gui)
+sg_add_test(test_app_sim_worker test_sim_worker.cpp LIBS sensegraph_gui)

@@ -1,0 +1,103 @@
+// The desktop app's simulation thread. The UI never blocks on physics: it queues requests
+// (play, record, replay, pause, stop) and, once per frame, copies the latest published state
+// at one sync point (MuJoCo simulate's pattern: one mutex, pending requests applied in one
+// place, rendering after the lock is released).
+//
+// The worker runs the same core functions as the command line (run_open_loop, record_graph,
+// replay_graph) and publishes from their per-step hooks, so what the app shows is exactly
+// what `sensegraph play/record/replay` computes.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/condition.h"
+#include "core/graph/motion_graph.h"
+#include "core/robot_model.h"
+#include "core/run_result.h"
+#include "core/terrain.h"
+#include "keyframes/motion.h"
+
+namespace sg {
+
+enum class SimJobKind { None, Play, Record, Replay };
+
+// What the UI draws, as of the last publication.
+struct SimView {
+  SimJobKind job = SimJobKind::None;
+  bool running = false;
+  bool paused = false;
+  std::string status;  // one line: what runs, or how the last job ended
+  double time = 0;     // simulated motion time of the job, s
+  double duration = 0;
+  std::vector<Eigen::Isometry3d> link_poses;  // empty before the first job
+  Eigen::VectorXd fsr_forces;
+  std::vector<Eigen::Vector3d> com_trail;  // one point per 20 ms
+  std::vector<float> velocity_cm_s;        // v(t) per 10 ms from 2T on (plot)
+  std::shared_ptr<const Terrain> terrain;
+  // Recording: the graph so far (nodes and edges appear as they are made). Replay: the
+  // trace (offline nodes with online visits, online-only states). version changes whenever
+  // the pointer does.
+  std::shared_ptr<const MotionGraph> graph;
+  std::uint64_t graph_version = 0;
+  std::optional<NodeId> current_node;  // replay: nearest node of the last decision
+  std::optional<RunResult> result;     // the finished job's metrics
+};
+
+struct SimRequest {
+  SimJobKind kind = SimJobKind::Play;
+  Motion motion;                             // Play, Record
+  std::shared_ptr<const MotionGraph> graph;  // Replay (pruned or not)
+  Condition condition;
+  std::uint64_t seed = 1;
+  double seconds = 10;  // Play, Replay
+  int runs = 5;         // Record: executions
+  double speed = 1.0;   // simulated seconds per wall second; 0 = as fast as possible
+};
+
+class SimWorker {
+ public:
+  explicit SimWorker(std::shared_ptr<const RobotModel> robot);
+  ~SimWorker();  // stops the job and joins the thread
+  SimWorker(const SimWorker&) = delete;
+  SimWorker& operator=(const SimWorker&) = delete;
+
+  // Starts a job; a job already running is stopped first. Returns at once.
+  void start(SimRequest request);
+  void set_paused(bool paused);
+  void stop();
+  void set_speed(double speed);
+  bool busy() const;
+  // Blocks until no job runs (the headless script's `wait`); false after timeout_s.
+  bool wait_idle(double timeout_s) const;
+
+  // The sync point: copies the published state into view (cheap: poses, new trail points,
+  // the graph pointer). Called once per UI frame.
+  void sync(SimView& view) const;
+
+ private:
+  void thread_main();
+  void run_job(const SimRequest& request);
+  // Called from the job's hooks: publish, honour pause, report whether to go on.
+  bool publish_and_continue(const class Simulation& sim, double time);
+
+  std::shared_ptr<const RobotModel> robot_;
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  std::optional<SimRequest> pending_;  // the next job, taken by the thread
+  SimView shared_;                     // published state, under mutex_
+  bool quit_ = false;
+  std::atomic<bool> stop_{false};
+  std::atomic<bool> paused_{false};
+  std::atomic<double> speed_{1.0};
+  std::thread thread_;
+};
+
+}  // namespace sg
