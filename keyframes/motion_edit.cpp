@@ -336,4 +336,17 @@ void SetLoop::revert(Motion& motion) const {
   motion.period = old_period_;
 }
 
+ReplaceMotion::ReplaceMotion(Motion motion, std::string label)
+    : new_(std::move(motion)), label_(std::move(label)) {}
+
+void ReplaceMotion::apply(Motion& motion, const std::vector<JointLimit>& limits) {
+  const std::vector<std::string> problems = validate_motion(new_, limits);
+  if (!problems.empty()) reject(label(), problems.front());
+  old_ = std::exchange(motion, new_);
+}
+
+void ReplaceMotion::revert(Motion& motion) const {
+  motion = old_;
+}
+
 }  // namespace sg

@@ -213,4 +213,18 @@ class SetLoop : public MotionEdit {
   double old_period_ = 0;
 };
 
+// Replaces the whole motion (recovering an autosave, reverting to a file): one undoable step.
+// The new motion is checked against the limits like any edit's result.
+class ReplaceMotion : public MotionEdit {
+ public:
+  ReplaceMotion(Motion motion, std::string label = "Replace motion");
+  std::string label() const override { return label_; }
+  void apply(Motion& motion, const std::vector<JointLimit>& limits) override;
+  void revert(Motion& motion) const override;
+
+ private:
+  Motion new_, old_;
+  std::string label_;
+};
+
 }  // namespace sg

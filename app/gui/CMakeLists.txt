@@ -1,5 +1,6 @@
 # app/gui/: the desktop app's parts that tests link against (issue 5).
 add_library(sensegraph_gui STATIC
+  motion_document.cpp
   sim_worker.cpp
   ui_script.cpp
 )

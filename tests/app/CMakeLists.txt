@@ -1,2 +1,3 @@
 sg_add_test(test_app_ui_script test_ui_script.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_sim_worker test_sim_worker.cpp LIBS sensegraph_gui)
+sg_add_test(test_app_motion_document test_motion_document.cpp LIBS sensegraph_gui)
