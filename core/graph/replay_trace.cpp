@@ -5,6 +5,10 @@ namespace sg {
 MotionGraph make_trace_graph(const MotionGraph& offline) {
   GraphMetadata metadata = offline.metadata();
   metadata.executions = 0;
+  // Replay runs on a pruned graph, but its trace is not one: online counting gives nodes
+  // several out-edges and edges several dwell bins, which a file marked pruned may not hold
+  // (graph_file_read.cpp rejects it), so a saved trace could not be loaded again.
+  metadata.pruned = false;
   MotionGraph trace(std::move(metadata));
   for (const Node& n : offline.nodes()) {
     trace.add_node(SensoryState{n.angles, n.forces, n.time}, n.created_at, n.execution, n.origin);

@@ -1,7 +1,9 @@
 // Online bookkeeping for Fig. 4: visited offline nodes, online-only nodes and edges.
 #include <gtest/gtest.h>
 
+#include "core/graph/graph_file.h"
 #include "core/graph/graph_player.h"
+#include "core/graph/graph_pruning.h"
 #include "core/graph/replay_trace.h"
 
 namespace sg {
@@ -90,6 +92,22 @@ TEST(ReplayTrace, ThePlayerFeedsItTheSensedStatesWithTheVirtualTime) {
   EXPECT_DOUBLE_EQ(player.trace()->graph().node(3).time, 0.05);
   GraphPlayer untraced(offline, {.record_trace = false});
   EXPECT_EQ(untraced.trace(), nullptr);
+}
+
+TEST(ReplayTrace, ATraceOfAPrunedGraphSavesAndLoadsAgain) {
+  // Replay always runs on a pruned graph; its trace then gains a second out-edge on n1 and a
+  // second dwell bin on 0->1, which a file marked pruned may not hold.
+  const MotionGraph pruned = prune(chain());
+  ReplayTrace trace(pruned);
+  trace.begin({q(0.0), kNone, 0.0}, 0.0);
+  trace.observe({q(3.1), kNone, 0.05}, 0.05);
+  trace.observe({q(20.0), kNone, 0.06}, 0.06);
+  trace.observe({q(0.0), kNone, 0.0}, 0.07);
+  trace.observe({q(3.1), kNone, 0.05}, 0.1);
+  EXPECT_FALSE(trace.graph().metadata().pruned);
+  const MotionGraph back = graph_from_json(graph_to_json(trace.graph()), "trace.json");
+  EXPECT_EQ(back.node_count(), trace.graph().node_count());
+  EXPECT_EQ(back.edge_count(), trace.graph().edge_count());
 }
 
 }  // namespace
