@@ -1,11 +1,18 @@
-# render/: drawing what core/ exposes — images and PNG files, graph colouring; the OpenGL robot
-# and terrain renderer, the OSMesa offscreen context, Graphviz figures and plots (issue 4).
+# render/: drawing what core/ exposes — images and PNG files, graph colouring, the paper's
+# figures (Graphviz for the graphs, cairo for the plots); the OpenGL robot and terrain renderer
+# and the OSMesa offscreen context come with issue 4.
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc libcgraph)
 
 add_library(sensegraph_render STATIC
+  graph_layout.cpp
+  graphviz_readback.cpp
+  graphviz_session.cpp
   hsv_color.cpp
   image.cpp
   png_io.cpp
 )
 target_include_directories(sensegraph_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sensegraph_render PUBLIC sensegraph_core PRIVATE PkgConfig::LIBPNG)
+target_link_libraries(sensegraph_render
+  PUBLIC sensegraph_core
+  PRIVATE PkgConfig::LIBPNG PkgConfig::GVC)
