@@ -5,12 +5,17 @@ pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc libcgraph)
 
 add_library(sensegraph_render STATIC
+  figure_legend.cpp
+  graph_figure_render.cpp
+  graph_figures.cpp
   graph_layout.cpp
   graphviz_readback.cpp
   graphviz_session.cpp
   hsv_color.cpp
   image.cpp
+  online_placement.cpp
   png_io.cpp
+  time_hue.cpp
 )
 target_include_directories(sensegraph_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sensegraph_render

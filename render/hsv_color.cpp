@@ -1,5 +1,6 @@
 #include "render/hsv_color.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -46,6 +47,23 @@ std::string graphviz_hsv(double h, double s, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.4f %.4f %.4f", h - std::floor(h), s, v);
   return buf;
+}
+
+std::string hex_rgb(Rgb c) {
+  auto byte = [](double x) {
+    return static_cast<int>(std::lround(255.0 * std::clamp(x, 0.0, 1.0)));
+  };
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+  return buf;
+}
+
+bool wants_light_text(Rgb c) {
+  auto linear = [](double x) {
+    return x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4);
+  };
+  const double luminance = 0.2126 * linear(c.r) + 0.7152 * linear(c.g) + 0.0722 * linear(c.b);
+  return luminance < 0.18;
 }
 
 }  // namespace sg

@@ -21,4 +21,11 @@ double hue_of_time(double t, double period);
 // Graphviz colour string "H S V" with values in [0, 1].
 std::string graphviz_hsv(double h, double s, double v);
 
+// "#rrggbb", for places that take no HSV (HTML-like labels, SVG).
+std::string hex_rgb(Rgb c);
+
+// True when white text reads better than black on this background (WCAG relative luminance
+// below 0.18: saturated blues and purples, dark colours).
+bool wants_light_text(Rgb background);
+
 }  // namespace sg

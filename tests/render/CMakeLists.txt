@@ -1,2 +1,4 @@
 sg_add_test(test_png_io test_png_io.cpp LIBS sensegraph_render)
 sg_add_test(test_graph_layout test_graph_layout.cpp LIBS sensegraph_render)
+sg_add_test(test_online_placement test_online_placement.cpp LIBS sensegraph_render)
+sg_add_test(test_graph_figures test_graph_figures.cpp LIBS sensegraph_render PkgConfig::TINYXML2)
