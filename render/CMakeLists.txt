@@ -3,8 +3,10 @@
 # and the OSMesa offscreen context come with issue 4.
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc libcgraph)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_library(sensegraph_render STATIC
+  cairo_output.cpp
   figure_legend.cpp
   graph_figure_render.cpp
   graph_figures.cpp
@@ -14,10 +16,14 @@ add_library(sensegraph_render STATIC
   hsv_color.cpp
   image.cpp
   online_placement.cpp
+  plot_axes.cpp
   png_io.cpp
   time_hue.cpp
+  velocity_bars.cpp
+  velocity_results.cpp
+  velocity_series.cpp
 )
 target_include_directories(sensegraph_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sensegraph_render
   PUBLIC sensegraph_core
-  PRIVATE PkgConfig::LIBPNG PkgConfig::GVC)
+  PRIVATE PkgConfig::LIBPNG PkgConfig::GVC PkgConfig::CAIRO)
