@@ -8,6 +8,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_library(sensegraph_render STATIC
   cairo_output.cpp
   figure_legend.cpp
+  figure_region.cpp
   graph_figure_render.cpp
   graph_figures.cpp
   graph_layout.cpp
@@ -16,8 +17,10 @@ add_library(sensegraph_render STATIC
   hsv_color.cpp
   image.cpp
   online_placement.cpp
+  path_figure.cpp
   plot_axes.cpp
   png_io.cpp
+  posture_sketch.cpp
   time_hue.cpp
   velocity_bars.cpp
   velocity_results.cpp
