@@ -1,6 +1,7 @@
 # app/: the sensegraph executable — command-line subcommands (and the desktop app, issue 5).
 add_executable(sensegraph
   cli_args.cpp
+  cmd_figures.cpp
   cmd_inspect.cpp
   cmd_paper.cpp
   cmd_play.cpp

@@ -12,12 +12,16 @@
 #include "keyframes/atomic_file.h"
 #include "keyframes/input_error.h"
 #include "keyframes/motion_file.h"
+#include "render/paper_figures.h"
+#include "render/posture_sketch.h"
+#include "render/velocity_results.h"
 
 namespace sg {
 
 namespace {
 const std::vector<OptionSpec> kOptions = {
-    {"out", true, "DIR", "folder for results.md, results.json, the graph and the replay traces"},
+    {"out", true, "DIR",
+     "folder for results.md, results.json, the graph, the replay traces and the figures"},
     {"quick", false, "", "fewer and shorter runs (20 executions, 60 s runs, 1 seed, 3 noise runs)"},
     {"jobs", true, "N",
      "runs in parallel (default: all hardware threads); results do not depend on it"},
@@ -44,7 +48,8 @@ int cmd_paper(const Arguments& argv) {
             "flat ground (Delta = 2), compares open-loop and graph replay for 4 minutes in\n"
             "identical conditions, friction 10 %, half weight, 20 deg slope and rough terrain,\n"
             "and with servo noise on rough terrain (30 runs each way). Writes DIR/results.md\n"
-            "(our numbers beside the paper's), DIR/results.json and the graph.",
+            "(our numbers beside the paper's), DIR/results.json, the graph, the replay traces\n"
+            "and the paper's figures (as `sensegraph figures` draws them).",
             kOptions)
             .c_str());
     return 0;
@@ -89,6 +94,23 @@ int cmd_paper(const Arguments& argv) {
         *results.traces[i],
         (out / ("trace_" + file_name_for(results.conditions[i].condition) + ".json")).string());
   std::printf("%s\nwritten to %s\n", md.c_str(), out.string().c_str());
+  if (results.graph && results.graph->node_count() > 0) {
+    // The figures come last: results.md/json, the graph and the traces are already safe on
+    // disk if drawing fails.
+    std::vector<ConditionTrace> traces;
+    for (size_t i = 0; i < results.traces.size() && i < results.conditions.size(); ++i)
+      if (results.traces[i])
+        traces.push_back({results.conditions[i].condition, results.traces[i].get()});
+    const VelocityResults velocities =
+        velocity_results_from_json(paper_results_json(results), (out / "results.json").string());
+    const std::vector<std::string> figures =
+        write_paper_figures(out.string(), *results.graph, traces, &velocities, {},
+                            posture_sketches(*results.graph, robot, posture_folder(out.string())));
+    std::printf("figures (%zu files):", figures.size());
+    for (const std::string& f : figures)
+      std::printf(" %s", std::filesystem::path(f).filename().string().c_str());
+    std::printf("\n");
+  }
   return results.record_ok ? 0 : 1;
 }
 

@@ -21,6 +21,7 @@ const Command kCommands[] = {
     {"record", sg::cmd_record, "record a motion's sensory state-transition graph (Sec. II-A)"},
     {"replay", sg::cmd_replay, "replay a motion through its graph (Sec. II-B)"},
     {"paper", sg::cmd_paper, "the paper's experiments (Sec. III): table, JSON and graph"},
+    {"figures", sg::cmd_figures, "the paper's Figs. 2-4 and velocity plots, as PNG and SVG"},
     {"inspect", sg::cmd_inspect, "print the joints, limits, masses and sensors of a robot file"},
 };
 

@@ -17,6 +17,7 @@ add_library(sensegraph_render STATIC
   hsv_color.cpp
   image.cpp
   online_placement.cpp
+  paper_figures.cpp
   path_figure.cpp
   plot_axes.cpp
   png_io.cpp

@@ -4,3 +4,8 @@ sg_add_test(test_online_placement test_online_placement.cpp LIBS sensegraph_rend
 sg_add_test(test_graph_figures test_graph_figures.cpp LIBS sensegraph_render PkgConfig::TINYXML2)
 sg_add_test(test_figure_region test_figure_region.cpp LIBS sensegraph_render)
 sg_add_test(test_plots test_plots.cpp LIBS sensegraph_render PkgConfig::TINYXML2)
+sg_add_test(test_paper_figures test_paper_figures.cpp LIBS sensegraph_render)
+# Runs the sensegraph executable itself.
+sg_add_test(test_figures_command test_figures_command.cpp LIBS sensegraph_render)
+target_compile_definitions(test_figures_command PRIVATE SG_SENSEGRAPH="$<TARGET_FILE:sensegraph>")
+add_dependencies(test_figures_command sensegraph)
