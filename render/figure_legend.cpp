@@ -62,17 +62,24 @@ std::string figure_heading_label(const FigureHeading& heading, const TimeHue& hu
                            seconds(hue.span()) + " s)"
                      : "colour (hue) = motion time of the node, s";
   full_row(font(font_size, scale));
+  const std::string swatch_width = std::to_string(static_cast<int>(4.6 * font_size));
+  const std::string swatch_height = std::to_string(static_cast<int>(2.0 * font_size));
   html += "<TR>";
   // Each swatch shows the hue of the time at its middle, and is labelled with that time.
   for (int k = 0; k < swatches; ++k) {
     const double t = (k + 0.5) * hue.span() / swatches;
     const Rgb c = hsv_to_rgb(hue.hue(t), 1.0, 1.0);
-    html += "<TD BGCOLOR=\"" + hex_rgb(c) + "\" WIDTH=\"46\" HEIGHT=\"20\">";
+    html += "<TD BGCOLOR=\"" + hex_rgb(c) + "\" WIDTH=\"" + swatch_width + "\" HEIGHT=\"" +
+            swatch_height + "\">";
     html += "<FONT POINT-SIZE=\"" + std::to_string(static_cast<int>(font_size)) + "\" COLOR=\"" +
             (wants_light_text(c) ? "white" : "black") + "\">" + seconds(t) + "</FONT></TD>";
   }
   html += "</TR></TABLE>";
   return html;
+}
+
+double heading_font_size(double drawing_width_pt, double node_font_size) {
+  return std::clamp(drawing_width_pt / 100.0, node_font_size, 2.4 * node_font_size);
 }
 
 }  // namespace sg

@@ -20,8 +20,13 @@ struct FigureHeading {
 std::string html_escaped(const std::string& text);
 
 // The label's HTML (a <TABLE>, without the outer <> of DOT syntax) for set_html_attribute.
-// swatches >= 2.
+// swatches >= 2; font_size (points) sets the notes, the title is 1.6 times it, the swatches
+// scale with it.
 std::string figure_heading_label(const FigureHeading& heading, const TimeHue& hue, int swatches,
                                  double font_size);
+
+// A heading size that stays readable when a wide figure is scaled down to fit the PNG: about
+// a hundredth of the drawing's width, never below the node font nor above 2.4 times it.
+double heading_font_size(double drawing_width_pt, double node_font_size);
 
 }  // namespace sg

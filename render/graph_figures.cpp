@@ -86,10 +86,12 @@ GraphFigure draw_graph_figure(const MotionGraph& graph, const GraphLayout& layou
   char counts[160];
   std::snprintf(counts, sizeof counts, "%zu nodes, %zu edges; \u0394 = %g; %d recorded executions",
                 graph.node_count(), graph.edge_count(), m.Delta, m.executions);
-  set_html_attribute(gv.graph(), "label",
-                     figure_heading_label({"Graph of the motion '" + m.motion_name + "'",
-                                           {counts, "edge width: times the transition was taken"}},
-                                          hue, style.legend_swatches, style.font_size));
+  set_html_attribute(
+      gv.graph(), "label",
+      figure_heading_label({"Fig. 2: graph of the motion '" + m.motion_name + "'",
+                            {counts, "edge width: times the transition was taken"}},
+                           hue, style.legend_swatches,
+                           heading_font_size(layout.bounds.width(), style.font_size)));
 
   std::vector<std::pair<NodeId, Agnode_t*>> nodes;
   for (const Node& n : graph.nodes()) {
@@ -144,7 +146,8 @@ GraphFigure draw_trace_figure(const MotionGraph& trace, const GraphLayout& offli
                              "empty: state met only online",
                              "solid edge: offline transition; dashed: transition new online; "
                              "transitions not taken are not drawn"}},
-                           hue, style.legend_swatches, style.font_size));
+                           hue, style.legend_swatches,
+                           heading_font_size(layout.bounds.width(), style.font_size)));
 
   std::vector<std::pair<NodeId, Agnode_t*>> nodes;
   for (const Node& n : trace.nodes()) {

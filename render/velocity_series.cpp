@@ -62,7 +62,8 @@ void reference_line(cairo_t* cr, const PlotArea& a, double value, unsigned colou
   cairo_line_to(cr, a.right, y);
   cairo_stroke(cr);
   cairo_set_dash(cr, nullptr, 0, 0);
-  draw_text(cr, a.right - 4, y - 4, text, 11, Align::Right);
+  // At the left end: v(t) only starts after 2T, so no run's line is there.
+  draw_text(cr, a.left + 4, y - 4, text, 11, Align::Left);
 }
 
 std::string legend_text(const char* mode, const std::vector<VelocityRun>& runs) {
@@ -93,8 +94,8 @@ void draw_series(cairo_t* cr, double w, double h, const ConditionVelocities& c) 
   a.y_max = nice_ceiling(1.05 * v_max);
   set_colour(cr, 0x000000);
   draw_text(cr, w / 2, 26,
-            "v(t) - " + (c.label.empty() ? c.condition : c.label) + " (" + c.condition + ")", 18,
-            Align::Centre, true);
+            "v(t) \u2013 " + (c.label.empty() ? c.condition : c.label) + " (" + c.condition + ")",
+            18, Align::Centre, true);
   draw_y_axis(cr, a, "v(t) (cm/s)");
   draw_x_axis(cr, a, "time (s)");
 
