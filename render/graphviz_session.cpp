@@ -27,6 +27,12 @@ char* mutable_c_str(const std::string& s) {
   return const_cast<char*>(s.c_str());
 }
 
+// Made on first use under the mutex, kept until the process ends (see the header).
+GVC_t* shared_context() {
+  static GVC_t* context = gvContext();
+  return context;
+}
+
 }  // namespace
 
 void set_attribute(void* object, const char* name, const std::string& value) {
@@ -50,10 +56,9 @@ void set_default_attribute(Agraph_t* graph, int kind, const char* name, const st
 GraphvizSession::GraphvizSession(const std::string& name) : lock_(graphviz_mutex()) {
   collected_messages().clear();
   agseterrf(collect_message);
-  context_ = gvContext();
+  context_ = shared_context();
   if (context_) graph_ = agopen(mutable_c_str(name), Agdirected, nullptr);
   if (!graph_) {
-    if (context_) gvFreeContext(context_);
     agseterrf(nullptr);
     throw std::runtime_error("Graphviz: cannot create a graph context");
   }
@@ -62,7 +67,6 @@ GraphvizSession::GraphvizSession(const std::string& name) : lock_(graphviz_mutex
 GraphvizSession::~GraphvizSession() {
   if (laid_out_) gvFreeLayout(context_, graph_);
   agclose(graph_);
-  gvFreeContext(context_);
   agseterrf(nullptr);
 }
 

@@ -7,6 +7,10 @@
 // other even with separate GVC_t contexts. A GraphvizSession therefore holds a process-wide
 // mutex for its whole life: layouts may run on any worker thread (never the UI thread: they
 // can take seconds), one at a time.
+//
+// One context for the whole process, never freed: the pango text plugin of 2.43 caches a
+// pointer to the last font name it measured, a string the context owns, so a second context
+// made after the first was freed reads freed memory (AddressSanitizer caught it in our tests).
 #pragma once
 
 #include <gvc.h>
@@ -18,8 +22,8 @@ namespace sg {
 
 class GraphvizSession {
  public:
-  // A new, empty directed graph named name in a fresh context. Errors Graphviz reports from
-  // now on are collected (not printed) and returned by errors().
+  // A new, empty directed graph named name. Errors Graphviz reports from now on are collected
+  // (not printed) and returned by errors().
   explicit GraphvizSession(const std::string& name);
   ~GraphvizSession();
   GraphvizSession(const GraphvizSession&) = delete;

@@ -1,12 +1,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-# sg_add_test(name sources... LIBS libs...) : one gtest executable registered with ctest.
+# sg_add_test(name sources... LIBS libs... [ENVIRONMENT VAR=value...]) : one gtest executable
+# registered with ctest; ENVIRONMENT is set for each of its tests.
 function(sg_add_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "LIBS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(ARG_ENVIRONMENT)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${ARG_ENVIRONMENT}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 add_subdirectory(keyframes)
 add_subdirectory(core)
