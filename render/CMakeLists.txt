@@ -1,11 +1,34 @@
 # render/: drawing what core/ exposes — images and PNG files, graph colouring; the OpenGL robot
 # and terrain renderer, the OSMesa offscreen context, Graphviz figures and plots (issue 4).
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+# The OpenGL 3.3 core loader, generated at build time by Debian's python3-glad (glad 2) from
+# the Khronos XML it ships (--reproducible: no download). Every GL call in render/ goes through
+# it: one executable links libGL (GLFW window) and libOSMesa (headless), and direct GL calls
+# then reach the wrong library (STACK.md, "One binary, two kinds of context"). Extensions:
+# only KHR_debug (core in 4.3, handy to diagnose a context); add here what a backend needs.
+find_program(GLAD_EXECUTABLE glad REQUIRED)
+set(SG_GLAD_DIR ${CMAKE_CURRENT_BINARY_DIR}/glad)
+add_custom_command(
+  OUTPUT ${SG_GLAD_DIR}/src/gl.c ${SG_GLAD_DIR}/include/glad/gl.h
+         ${SG_GLAD_DIR}/include/KHR/khrplatform.h
+  COMMAND ${GLAD_EXECUTABLE} --api gl:core=3.3 --extensions GL_KHR_debug --out-path ${SG_GLAD_DIR}
+          --reproducible --quiet c
+  COMMENT "Generating the OpenGL 3.3 core loader (glad)"
+  VERBATIM)
+add_library(sensegraph_gl STATIC ${SG_GLAD_DIR}/src/gl.c)
+target_include_directories(sensegraph_gl PUBLIC ${SG_GLAD_DIR}/include)
+set_target_properties(sensegraph_gl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(sensegraph_render STATIC
+  gl_loader.cpp
   hsv_color.cpp
   image.cpp
+  osmesa_context.cpp
   png_io.cpp
 )
 target_include_directories(sensegraph_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sensegraph_render PUBLIC sensegraph_core PRIVATE PkgConfig::LIBPNG)
+target_link_libraries(sensegraph_render
+  PUBLIC sensegraph_core sensegraph_gl
+  PRIVATE PkgConfig::LIBPNG PkgConfig::OSMESA)

@@ -1,1 +1,2 @@
 sg_add_test(test_png_io test_png_io.cpp LIBS sensegraph_render)
+sg_add_test(test_osmesa_context test_osmesa_context.cpp LIBS sensegraph_render)
