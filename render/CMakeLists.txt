@@ -22,11 +22,16 @@ target_include_directories(sensegraph_gl PUBLIC ${SG_GLAD_DIR}/include)
 set_target_properties(sensegraph_gl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(sensegraph_render STATIC
+  camera.cpp
   gl_loader.cpp
   hsv_color.cpp
   image.cpp
+  mesh_data.cpp
   osmesa_context.cpp
   png_io.cpp
+  scene_colors.cpp
+  shape_bounds.cpp
+  terrain_geometry.cpp
 )
 target_include_directories(sensegraph_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sensegraph_render

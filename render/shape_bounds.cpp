@@ -1,0 +1,75 @@
+#include "render/shape_bounds.h"
+
+#include <cmath>
+#include <limits>
+
+namespace sg {
+
+namespace {
+
+// Half extents of a shape's bounding box in its own frame.
+Eigen::Vector3d half_extents(const CollisionShape& shape) {
+  switch (shape.kind) {
+    case CollisionShape::Kind::Box:
+      return 0.5 * shape.size;
+    case CollisionShape::Kind::Sphere:
+      return Eigen::Vector3d::Constant(shape.size.x());
+    case CollisionShape::Kind::Cylinder:
+      return Eigen::Vector3d(shape.size.x(), shape.size.x(), 0.5 * shape.size.z());
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+}  // namespace
+
+Eigen::Isometry3d shape_world_pose(const CollisionShape& shape,
+                                   const Eigen::Isometry3d& link_pose) {
+  return link_pose * shape.origin;
+}
+
+double lowest_point_z(const CollisionShape& shape, const Eigen::Isometry3d& link_pose) {
+  const Eigen::Isometry3d pose = shape_world_pose(shape, link_pose);
+  const double centre_z = pose.translation().z();
+  // Row 2 of the rotation: how much each local axis contributes to world z.
+  const Eigen::Vector3d z_row = pose.linear().row(2).transpose();
+  switch (shape.kind) {
+    case CollisionShape::Kind::Box:
+      return centre_z - 0.5 * (z_row.cwiseAbs().dot(shape.size));
+    case CollisionShape::Kind::Sphere:
+      return centre_z - shape.size.x();
+    case CollisionShape::Kind::Cylinder: {
+      // The lowest cap point: down the axis by half the length, then down the cap's rim.
+      const double axis_z = std::abs(z_row.z());
+      const double rim = std::sqrt(std::max(0.0, 1 - axis_z * axis_z));
+      return centre_z - 0.5 * shape.size.z() * axis_z - shape.size.x() * rim;
+    }
+  }
+  return centre_z;
+}
+
+double lowest_point_z(const RobotModel& robot, const std::vector<Eigen::Isometry3d>& link_poses) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < robot.links.size() && i < link_poses.size(); ++i)
+    for (const CollisionShape& s : robot.links[i].shapes)
+      lowest = std::min(lowest, lowest_point_z(s, link_poses[i]));
+  return lowest;
+}
+
+std::vector<Eigen::Vector3d> shape_corner_points(const RobotModel& robot,
+                                                 const std::vector<Eigen::Isometry3d>& link_poses) {
+  std::vector<Eigen::Vector3d> points;
+  for (size_t i = 0; i < robot.links.size() && i < link_poses.size(); ++i) {
+    for (const CollisionShape& s : robot.links[i].shapes) {
+      const Eigen::Isometry3d pose = shape_world_pose(s, link_poses[i]);
+      const Eigen::Vector3d h = half_extents(s);
+      for (int corner = 0; corner < 8; ++corner) {
+        const Eigen::Vector3d local((corner & 1) ? h.x() : -h.x(), (corner & 2) ? h.y() : -h.y(),
+                                    (corner & 4) ? h.z() : -h.z());
+        points.push_back(pose * local);
+      }
+    }
+  }
+  return points;
+}
+
+}  // namespace sg
