@@ -24,13 +24,22 @@ set_target_properties(sensegraph_gl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(sensegraph_render STATIC
   camera.cpp
   gl_loader.cpp
+  gpu_mesh.cpp
   hsv_color.cpp
   image.cpp
+  limb_chains.cpp
   mesh_data.cpp
   osmesa_context.cpp
   png_io.cpp
+  posture_image.cpp
+  render_target.cpp
+  robot_camera.cpp
+  robot_renderer.cpp
   scene_colors.cpp
+  shader_program.cpp
+  shadow_map.cpp
   shape_bounds.cpp
+  simulation_scene.cpp
   terrain_geometry.cpp
 )
 target_include_directories(sensegraph_render PUBLIC ${PROJECT_SOURCE_DIR})

@@ -23,10 +23,14 @@ Eigen::Vector3d OrbitCamera::eye() const {
 }
 
 Eigen::Matrix4d OrbitCamera::view_matrix() const {
-  // The classic look-at: camera axes right, up, back (-forward) as rows.
-  const Eigen::Vector3d e = eye();
+  return look_at(eye(), target, Eigen::Vector3d::UnitZ());
+}
+
+Eigen::Matrix4d look_at(const Eigen::Vector3d& e, const Eigen::Vector3d& target,
+                        const Eigen::Vector3d& roughly_up) {
+  // Camera axes right, up and back (-forward) as rows.
   const Eigen::Vector3d forward = (target - e).normalized();
-  const Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d right = forward.cross(roughly_up).normalized();
   const Eigen::Vector3d up = right.cross(forward);
   Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
   view.block<1, 3>(0, 0) = right.transpose();

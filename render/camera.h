@@ -26,6 +26,10 @@ struct OrbitCamera {
   Eigen::Matrix4d view_projection(int width, int height) const;
 };
 
+// World-to-camera matrix of a camera at eye looking at target, `up` roughly up on screen.
+Eigen::Matrix4d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                        const Eigen::Vector3d& up);
+
 // Named views. The robot crawls along +x: `front` looks at it from ahead, `side` from its
 // right (-y), `three_quarter` from ahead and to the right, a little above, `top` from above.
 enum class CameraPreset { ThreeQuarter, Side, Front, Top };

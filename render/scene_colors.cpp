@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "render/limb_chains.h"
+
 namespace sg {
 
 namespace {
@@ -27,38 +29,12 @@ Rgb scaled(const Rgb& c, double f) {
 }  // namespace
 
 std::vector<Rgb> link_colors(const RobotModel& robot) {
-  const size_t n = robot.links.size();
-  std::vector<int> parent(n, -1), children(n, 0), limb(n, -1);
-  for (size_t i = 0; i < n; ++i) {
-    const int j = robot.links[i].parent_joint;
-    if (j >= 0) parent[i] = robot.joints[j].parent_link;
-    if (parent[i] >= 0) ++children[parent[i]];
-  }
-  // Links are stored parents first: a child continues its parent's limb when it is the only
-  // child, and starts a new one at a branch point.
-  int limbs = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const int p = parent[i];
-    if (p < 0) {
-      limb[i] = -1;  // the root's chain
-    } else if (children[p] == 1) {
-      limb[i] = limb[p];
-    } else {
-      limb[i] = limbs++;
-    }
-  }
-  // Links without shapes (servo brackets merged in URDF as empty links) do not count for the
-  // light/dark alternation: it is about the segments one sees.
-  std::vector<int> visible_depth(n, 0);
-  for (size_t i = 0; i < n; ++i) {
-    const int p = parent[i];
-    if (p < 0 || limb[p] != limb[i]) continue;
-    visible_depth[i] = visible_depth[p] + (robot.links[p].shapes.empty() ? 0 : 1);
-  }
+  const std::vector<LimbPosition> limbs = limb_positions(robot);
   std::vector<Rgb> colors;
-  for (size_t i = 0; i < n; ++i) {
-    const Rgb base = limb[i] < 0 ? kRootColor : kLimbPalette[limb[i] % std::size(kLimbPalette)];
-    const Rgb c = scaled(base, visible_depth[i] % 2 ? 0.78 : 1.0);
+  for (size_t i = 0; i < robot.links.size(); ++i) {
+    const int limb = limbs[i].limb;
+    const Rgb base = limb < 0 ? kRootColor : kLimbPalette[limb % std::size(kLimbPalette)];
+    const Rgb c = scaled(base, limbs[i].segment % 2 ? 0.78 : 1.0);
     for (size_t s = 0; s < robot.links[i].shapes.size(); ++s) colors.push_back(c);
   }
   return colors;

@@ -45,18 +45,6 @@ GridLines make_grid_lines(const Eigen::Vector3d& plane_normal, const Eigen::Vect
   return grid;
 }
 
-Eigen::Matrix4d planar_shadow_matrix(const Eigen::Vector3d& plane_normal, double offset,
-                                     const Eigen::Vector3d& direction_to_light) {
-  // x' = x - L (n.x - d) / (n.L): slide each point along the light onto the plane.
-  const Eigen::Vector3d n = plane_normal.normalized();
-  const Eigen::Vector3d l = direction_to_light.normalized();
-  const double nl = n.dot(l);
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m.block<3, 3>(0, 0) -= l * n.transpose() / nl;
-  m.block<3, 1>(0, 3) = l * offset / nl;
-  return m;
-}
-
 std::vector<Eigen::Vector3d> ribbon_strip(const std::vector<Eigen::Vector3d>& points,
                                           const Eigen::Vector3d& eye, double width) {
   std::vector<Eigen::Vector3d> strip;

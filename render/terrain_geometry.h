@@ -1,6 +1,6 @@
 // Geometry the renderer builds each frame from the Terrain and the scene, as plain numbers (no
-// GL): where the ground plane and its grid go, the matrix that flattens the robot into its
-// shadow, and the camera-facing ribbon the centre-of-mass trail is drawn as.
+// GL): where the ground plane and its grid go, and the camera-facing ribbon the centre-of-mass
+// trail is drawn as.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -25,10 +25,6 @@ struct GridLines {
 GridLines make_grid_lines(const Eigen::Vector3d& plane_normal, const Eigen::Vector3d& around,
                           double spacing, double half_extent, int major_every = 5,
                           double lift = 0.001);
-
-// Projects points along direction_to_light onto the plane n.x = offset (planar shadows).
-Eigen::Matrix4d planar_shadow_matrix(const Eigen::Vector3d& plane_normal, double offset,
-                                     const Eigen::Vector3d& direction_to_light);
 
 // A strip of triangles (two per point, as GL_TRIANGLE_STRIP) of the given width along the
 // polyline, turned to face the eye. Fewer than two points: empty.

@@ -1,3 +1,4 @@
 sg_add_test(test_png_io test_png_io.cpp LIBS sensegraph_render)
 sg_add_test(test_osmesa_context test_osmesa_context.cpp LIBS sensegraph_render)
 sg_add_test(test_render_geometry test_render_geometry.cpp LIBS sensegraph_render)
+sg_add_test(test_robot_render test_robot_render.cpp LIBS sensegraph_render)

@@ -144,11 +144,8 @@ TEST(ShapeBounds, LowestPointOfTurnedShapes) {
   EXPECT_NEAR(lowest_point_z(cylinder, Eigen::Isometry3d::Identity()), -0.2, 1e-12);  // upright
 }
 
-TEST(TerrainGeometry, ShadowAndGridLieOnThePlane) {
+TEST(TerrainGeometry, GridLiesOnThePlane) {
   const Eigen::Vector3d n(-std::sin(0.3), 0, std::cos(0.3));  // a slope
-  const Eigen::Matrix4d shadow = planar_shadow_matrix(n, 0.002, Eigen::Vector3d(0.3, 0.2, 1));
-  const Eigen::Vector4d p = shadow * Eigen::Vector4d(0.4, -0.1, 0.7, 1);
-  EXPECT_NEAR(n.dot(p.head<3>() / p.w()), 0.002, 1e-12);
   const GridLines grid = make_grid_lines(n, Eigen::Vector3d(1, 0.5, 2), 0.1, 1.0);
   ASSERT_FALSE(grid.minor.empty());
   ASSERT_FALSE(grid.major.empty());

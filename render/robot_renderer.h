@@ -1,0 +1,40 @@
+// Draws a Scene (scene.h) — robot, terrain, grid, the robot's shadow, centre-of-mass trail — with
+// OpenGL 3.3 core into the framebuffer that is bound when draw() is called, at the given size. It
+// knows nothing of the platform: the offscreen context (snapshot, figures, tests) and the desktop
+// app's window use it alike. It draws into its own multisampled target first and then copies
+// the frame over the bound framebuffer's (0, 0, width, height).
+#pragma once
+
+#include <memory>
+
+#include "render/camera.h"
+#include "render/scene.h"
+
+namespace sg {
+
+struct RendererOptions {
+  int msaa_samples = 4;        // clamped to what the driver offers; 0 = none
+  int shadow_map_size = 2048;  // texels a side, over a sphere around the robot
+};
+
+class RobotRenderer {
+ public:
+  // Compiles the shaders and uploads the unit meshes: a context must be current with GL
+  // loaded (GlContext::make_current) now and whenever the renderer is used or destroyed.
+  explicit RobotRenderer(const RendererOptions& options = {});
+  ~RobotRenderer();
+  RobotRenderer(const RobotRenderer&) = delete;
+  RobotRenderer& operator=(const RobotRenderer&) = delete;
+
+  void draw(const Scene& scene, const OrbitCamera& camera, int width, int height);
+  int msaa_samples() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The direction towards the renderer's sun (world, unit): the shadow falls the other way.
+Eigen::Vector3d sun_direction();
+
+}  // namespace sg

@@ -1,0 +1,40 @@
+// What the 3D renderer draws, as plain data: the robot in a posture, the ground, a grid on it
+// and the centre-of-mass trail. Filled from a Simulation (simulation_scene.h), from forward
+// kinematics (a posture thumbnail) or by the desktop app; the renderer reads nothing else.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <vector>
+
+#include "core/robot_model.h"
+#include "core/terrain.h"
+#include "render/hsv_color.h"
+
+namespace sg {
+
+struct Scene {
+  // The robot: not owned, may be null (terrain only). link_poses: world pose of each link.
+  const RobotModel* robot = nullptr;
+  std::vector<Eigen::Isometry3d> link_poses;
+  // One colour per collision shape in FSR order (scene_colors.h); empty: link_colors().
+  std::vector<Rgb> shape_colors;
+
+  // The ground: not owned; null draws no ground, grid or shadow.
+  const Terrain* terrain = nullptr;
+  // Without the plane (a thumbnail on a white or transparent background) the shadow still
+  // shows where the ground is; the grid needs the plane.
+  bool draw_ground_plane = true;
+  bool draw_grid = true;
+  double grid_spacing = 0.1;  // m; every fifth line is darker
+  // The robot's shadow from the sun, on the terrain and on itself (shadow_map.h).
+  bool draw_shadow = true;
+
+  std::vector<Eigen::Vector3d> com_trail;  // world points, oldest first; drawn as a ribbon
+  Rgb trail_color{0.10, 0.35, 0.95};
+
+  // RGBA in [0, 1]; alpha 0 gives a transparent background in the read-back image.
+  std::array<float, 4> background{0.84f, 0.88f, 0.93f, 1.0f};
+};
+
+}  // namespace sg

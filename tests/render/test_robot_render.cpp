@@ -1,0 +1,292 @@
+// Headless pixel checks of the 3D renderer through the offscreen (OSMesa) context: the robot is
+// drawn where the camera projects it, a changed posture changes the image where the moved
+// links are and nowhere else, FSR colouring reddens a loaded shape, terrain kinds differ,
+// posture thumbnails stand on the ground. No display, no GPU. Set SG_TEST_IMAGE_DIR to keep
+// the images for a look.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <memory>
+
+#include "core/kinematics.h"
+#include "core/robot_loader.h"
+#include "core/terrain.h"
+#include "render/osmesa_context.h"
+#include "render/png_io.h"
+#include "render/posture_image.h"
+#include "render/robot_camera.h"
+#include "render/robot_renderer.h"
+#include "render/scene_colors.h"
+#include "render/shape_bounds.h"
+
+namespace sg {
+namespace {
+
+constexpr int kWidth = 320, kHeight = 240;
+
+const RobotModel& humanoid() {
+  static const RobotModel robot =
+      load_robot(std::string(SG_SOURCE_DIR) + "/assets/robot/humanoid22.urdf");
+  return robot;
+}
+
+Eigen::VectorXd zero_posture() {
+  return Eigen::VectorXd::Zero(static_cast<Eigen::Index>(humanoid().joints.size()));
+}
+
+void keep(const Image& image, const std::string& name) {
+  if (const char* dir = std::getenv("SG_TEST_IMAGE_DIR"))
+    write_png(image, std::string(dir) + "/" + name + ".png");
+}
+
+int channel_difference(const std::array<std::uint8_t, 4>& a, const std::array<std::uint8_t, 4>& b) {
+  return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
+}
+
+std::array<std::uint8_t, 4> pixel_at(const Image& image, const Eigen::Vector2d& p) {
+  return image.at(static_cast<int>(p.x()), static_cast<int>(p.y()));
+}
+
+int redness(const std::array<std::uint8_t, 4>& c) {
+  return c[0] - (c[1] + c[2]) / 2;
+}
+
+// One context and renderer for the whole suite: creating them (shader compilation) is most of
+// the cost of a frame.
+class RobotRender : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    context_ = std::make_unique<OsMesaContext>(kWidth, kHeight);
+    renderer_ = std::make_unique<RobotRenderer>();
+  }
+  static void TearDownTestSuite() {
+    renderer_.reset();
+    context_.reset();
+  }
+
+  Image render(const Scene& scene, const OrbitCamera& camera) {
+    context_->make_current();
+    renderer_->draw(scene, camera, kWidth, kHeight);
+    return context_->read_pixels();
+  }
+
+  // The robot standing in posture q on flat ground (or with no ground).
+  Scene standing(const Eigen::VectorXd& q, const Terrain* terrain) {
+    Scene scene;
+    scene.robot = &humanoid();
+    scene.link_poses = grounded_posture(humanoid(), q, Eigen::Vector3d::Zero());
+    scene.terrain = terrain;
+    return scene;
+  }
+
+  OrbitCamera camera_for(const Scene& scene, CameraPreset preset = CameraPreset::ThreeQuarter) {
+    return camera_on_robot(preset, *scene.robot, scene.link_poses,
+                           robot_box_center(*scene.robot, scene.link_poses), kWidth, kHeight);
+  }
+
+  static std::unique_ptr<OsMesaContext> context_;
+  static std::unique_ptr<RobotRenderer> renderer_;
+  Terrain flat_ = make_terrain(Condition{}, 1);
+};
+
+std::unique_ptr<OsMesaContext> RobotRender::context_;
+std::unique_ptr<RobotRenderer> RobotRender::renderer_;
+
+TEST_F(RobotRender, RobotIsDrawnWhereTheCameraProjectsIt) {
+  const Scene with_robot = standing(zero_posture(), &flat_);
+  Scene ground_only = with_robot;
+  ground_only.robot = nullptr;
+  const OrbitCamera camera = camera_for(with_robot);
+  const Image robot = render(with_robot, camera);
+  const Image ground = render(ground_only, camera);
+  keep(robot, "robot_standing");
+  // The torso (root link) and the head, projected with the camera's own matrices.
+  const RobotModel& r = humanoid();
+  for (const char* link : {"torso", "head", "l_shin"}) {
+    const int i = r.link_index(link);
+    ASSERT_GE(i, 0) << link;
+    const Eigen::Vector3d centre =
+        shape_world_pose(r.links[i].shapes.at(0), with_robot.link_poses[i]).translation();
+    const auto px = project_to_pixel(camera, kWidth, kHeight, centre);
+    ASSERT_TRUE(px) << link;
+    EXPECT_GT(channel_difference(pixel_at(robot, *px), pixel_at(ground, *px)), 30)
+        << link << " at " << px->transpose();
+  }
+  // The corners show the ground (or sky), as without the robot.
+  for (auto [x, y] : {std::pair{0, 0}, std::pair{kWidth - 1, 0}, std::pair{0, kHeight - 1},
+                      std::pair{kWidth - 1, kHeight - 1}})
+    EXPECT_EQ(robot.at(x, y), ground.at(x, y)) << x << "," << y;
+}
+
+TEST_F(RobotRender, EmptySceneIsTheBackgroundColour) {
+  Scene scene;
+  scene.background = {0.2f, 0.4f, 0.6f, 1.0f};
+  const Image image = render(scene, OrbitCamera{});
+  EXPECT_EQ(image.at(0, 0), (std::array<std::uint8_t, 4>{51, 102, 153, 255}));
+  EXPECT_EQ(image.at(kWidth / 2, kHeight / 2), image.at(0, 0));
+}
+
+TEST_F(RobotRender, RaisingAnArmChangesTheImageOnlyAroundThatArm) {
+  const RobotModel& r = humanoid();
+  Eigen::VectorXd raised = zero_posture();
+  raised[r.joint_index("r_shoulder_pitch")] = -M_PI / 2;  // arm forward
+  // No ground and no shadows: the arm's shadow would move too. Same camera for both.
+  Scene before = standing(zero_posture(), nullptr), after = standing(raised, nullptr);
+  before.draw_shadow = after.draw_shadow = false;
+  const OrbitCamera camera = camera_for(before);
+  const Image a = render(before, camera), b = render(after, camera);
+  keep(b, "robot_arm_raised");
+  // Where the links that moved project to, in either posture (plus a margin for edges).
+  Eigen::AlignedBox2d arm;
+  for (size_t i = 0; i < r.links.size(); ++i) {
+    if (before.link_poses[i].isApprox(after.link_poses[i], 1e-9)) continue;
+    for (const auto* poses : {&before.link_poses, &after.link_poses}) {
+      std::vector<Eigen::Isometry3d> only(poses->size(), Eigen::Isometry3d::Identity());
+      only[i] = (*poses)[i];
+      RobotModel one_link = r;
+      for (size_t k = 0; k < one_link.links.size(); ++k)
+        if (k != i) one_link.links[k].shapes.clear();
+      for (const auto& p : shape_corner_points(one_link, only))
+        arm.extend(*project_to_pixel(camera, kWidth, kHeight, p));
+    }
+  }
+  ASSERT_FALSE(arm.isEmpty());
+  arm.extend(arm.min() - Eigen::Vector2d(3, 3));
+  arm.extend(arm.max() + Eigen::Vector2d(3, 3));
+  int inside = 0, outside = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      if (channel_difference(a.at(x, y), b.at(x, y)) < 10) continue;
+      (arm.contains(Eigen::Vector2d(x + 0.5, y + 0.5)) ? inside : outside)++;
+    }
+  }
+  EXPECT_GT(inside, 200);
+  EXPECT_EQ(outside, 0);
+}
+
+TEST_F(RobotRender, FsrColouringMakesALoadedShapeRedder) {
+  const RobotModel& r = humanoid();
+  Scene scene = standing(zero_posture(), nullptr);
+  const OrbitCamera camera = camera_for(scene);
+  Eigen::VectorXd forces = Eigen::VectorXd::Zero(r.fsr_count());
+  scene.shape_colors = fsr_force_colors(r, forces, 10);
+  const Image unloaded = render(scene, camera);
+  const auto names = r.fsr_names();
+  const int torso =
+      static_cast<int>(std::find(names.begin(), names.end(), "torso_0") - names.begin());
+  ASSERT_LT(torso, r.fsr_count());
+  forces[torso] = 12;
+  scene.shape_colors = fsr_force_colors(r, forces, 10);
+  const Image loaded = render(scene, camera);
+  keep(loaded, "robot_torso_loaded");
+  const auto torso_px = project_to_pixel(camera, kWidth, kHeight,
+                                         scene.link_poses[r.link_index("torso")].translation());
+  const auto head_px = project_to_pixel(camera, kWidth, kHeight,
+                                        shape_world_pose(r.links[r.link_index("head")].shapes[0],
+                                                         scene.link_poses[r.link_index("head")])
+                                            .translation());
+  ASSERT_TRUE(torso_px && head_px);
+  EXPECT_GT(redness(pixel_at(loaded, *torso_px)), redness(pixel_at(unloaded, *torso_px)) + 60);
+  EXPECT_GT(redness(pixel_at(loaded, *torso_px)), redness(pixel_at(loaded, *head_px)) + 60);
+  EXPECT_EQ(pixel_at(loaded, *head_px), pixel_at(unloaded, *head_px));  // unloaded stays grey
+}
+
+TEST_F(RobotRender, SlopeAndRoughTerrainLookDifferentFromFlat) {
+  const Terrain slope = make_terrain(Condition::parse("slope=20"), 1);
+  const Terrain rough = make_terrain(Condition::parse("rough:3"), 1);
+  OrbitCamera camera = camera_from_preset(CameraPreset::ThreeQuarter);
+  camera.target = Eigen::Vector3d(0.5, 0, 0);
+  camera.distance = 2.0;
+  auto image_of = [&](const Terrain& t) {
+    Scene scene;
+    scene.terrain = &t;
+    return render(scene, camera);
+  };
+  const Image f = image_of(flat_), s = image_of(slope), g = image_of(rough);
+  keep(s, "terrain_slope");
+  keep(g, "terrain_rough");
+  auto changed_fraction = [](const Image& a, const Image& b) {
+    int n = 0;
+    for (int y = 0; y < a.height; ++y)
+      for (int x = 0; x < a.width; ++x) n += channel_difference(a.at(x, y), b.at(x, y)) > 12;
+    return static_cast<double>(n) / (a.width * a.height);
+  };
+  EXPECT_GT(changed_fraction(f, s), 0.3);
+  EXPECT_GT(changed_fraction(f, g), 0.3);
+  EXPECT_GT(changed_fraction(s, g), 0.3);
+}
+
+TEST_F(RobotRender, GridAndShadowAreDrawnOnTheGround) {
+  const Scene full = standing(zero_posture(), &flat_);
+  Scene no_grid = full, no_shadow = full;
+  no_grid.draw_grid = false;
+  no_shadow.draw_shadow = false;
+  const OrbitCamera camera = camera_for(full);
+  const Image a = render(full, camera), b = render(no_grid, camera), c = render(no_shadow, camera);
+  int grid_pixels = 0, darker_with_shadow = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      grid_pixels += channel_difference(a.at(x, y), b.at(x, y)) > 20;
+      darker_with_shadow += a.at(x, y)[1] + 20 < c.at(x, y)[1];
+    }
+  }
+  EXPECT_GT(grid_pixels, 500);
+  EXPECT_GT(darker_with_shadow, 300);
+}
+
+TEST_F(RobotRender, TrailIsDrawnInItsColour) {
+  Scene scene;
+  scene.terrain = &flat_;
+  scene.com_trail = {{-0.3, 0, 0.1}, {0, 0, 0.1}, {0.3, 0, 0.1}};
+  scene.trail_color = {0, 0, 1};
+  OrbitCamera camera = camera_from_preset(CameraPreset::Side);
+  camera.target = Eigen::Vector3d(0, 0, 0.1);
+  camera.distance = 1;
+  const Image image = render(scene, camera);
+  const auto px = project_to_pixel(camera, kWidth, kHeight, Eigen::Vector3d(0.1, 0, 0.1));
+  ASSERT_TRUE(px);
+  const auto c = pixel_at(image, *px);
+  EXPECT_GT(c[2], 200);
+  EXPECT_LT(c[0], 60);
+}
+
+TEST(PostureImage, StandsOnTheGround) {
+  const auto poses = grounded_posture(humanoid(), zero_posture(), Eigen::Vector3d(0, 0.3, 0));
+  EXPECT_NEAR(lowest_point_z(humanoid(), poses), 0, 1e-12);
+}
+
+TEST(PostureImage, TransparentThumbnailHasTheRobotInTheMiddle) {
+  PostureImageOptions options;
+  options.transparent = true;
+  const Image image =
+      render_posture(humanoid(), zero_posture(), Eigen::Vector3d::Zero(), 96, 128, options);
+  keep(image, "posture_thumbnail");
+  ASSERT_EQ(image.width, 96);
+  ASSERT_EQ(image.height, 128);
+  EXPECT_EQ(image.at(0, 0)[3], 0);
+  EXPECT_EQ(image.at(95, 127)[3], 0);
+  EXPECT_EQ(image.at(48, 64)[3], 255);
+  // The shadow: translucent black pixels under the robot.
+  int shadow = 0;
+  for (int y = 64; y < 128; ++y)
+    for (int x = 0; x < 96; ++x) {
+      const auto c = image.at(x, y);
+      shadow += c[3] > 20 && c[3] < 200 && c[0] < 10;
+    }
+  EXPECT_GT(shadow, 20);
+}
+
+TEST(PostureImage, OneRendererServesManyPostures) {
+  PostureRenderer renderer;
+  const Image white = renderer.render(humanoid(), zero_posture(), Eigen::Vector3d::Zero(), 64, 64);
+  EXPECT_EQ(white.at(0, 0), (std::array<std::uint8_t, 4>{255, 255, 255, 255}));
+  Eigen::VectorXd crouch = zero_posture();
+  crouch[humanoid().joint_index("l_knee_pitch")] = 1.2;
+  crouch[humanoid().joint_index("r_knee_pitch")] = 1.2;
+  const Image other = renderer.render(humanoid(), crouch, Eigen::Vector3d::Zero(), 80, 60);
+  EXPECT_EQ(other.width, 80);
+  EXPECT_NE(white.rgba, renderer.render(humanoid(), crouch, Eigen::Vector3d::Zero(), 64, 64).rgba);
+}
+
+}  // namespace
+}  // namespace sg
