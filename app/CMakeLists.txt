@@ -6,6 +6,7 @@ add_executable(sensegraph
   cmd_play.cpp
   cmd_record.cpp
   cmd_replay.cpp
+  cmd_snapshot.cpp
   main.cpp
   progress_bar.cpp
 )

@@ -15,5 +15,6 @@ int cmd_inspect(const Arguments& args);
 int cmd_record(const Arguments& args);
 int cmd_replay(const Arguments& args);
 int cmd_paper(const Arguments& args);
+int cmd_snapshot(const Arguments& args);
 
 }  // namespace sg

@@ -21,6 +21,7 @@ const Command kCommands[] = {
     {"record", sg::cmd_record, "record a motion's sensory state-transition graph (Sec. II-A)"},
     {"replay", sg::cmd_replay, "replay a motion through its graph (Sec. II-B)"},
     {"paper", sg::cmd_paper, "the paper's experiments (Sec. III): table, JSON and graph"},
+    {"snapshot", sg::cmd_snapshot, "render the robot at one moment of an open-loop run to PNG"},
     {"inspect", sg::cmd_inspect, "print the joints, limits, masses and sensors of a robot file"},
 };
 

@@ -1,0 +1,132 @@
+// sensegraph snapshot --motion M --out PNG: the robot at one moment of an open-loop run,
+// rendered offscreen (OSMesa) with its terrain, the ground grid and the centre-of-mass trail.
+#include <cmath>
+#include <cstdio>
+
+#include "app/cli_args.h"
+#include "app/commands.h"
+#include "app/progress_bar.h"
+#include "core/open_loop_run.h"
+#include "core/robot_loader.h"
+#include "keyframes/input_error.h"
+#include "keyframes/motion_file.h"
+#include "render/osmesa_context.h"
+#include "render/png_io.h"
+#include "render/robot_camera.h"
+#include "render/robot_renderer.h"
+#include "render/simulation_scene.h"
+
+namespace sg {
+
+namespace {
+
+const std::vector<OptionSpec> kOptions = {
+    {"motion", true, "M", "key-frame motion file (JSON), e.g. assets/motions/crawl.json"},
+    {"condition", true, "C",
+     "environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], combined with commas"},
+    {"time", true, "T",
+     "seconds of motion before the picture (default 0: the start posture after settling)"},
+    {"seed", true, "N", "random seed: ODE constraint order, rough terrain (default 1)"},
+    {"camera", true, "PRESET", "three_quarter (default), side, front or top"},
+    {"width", true, "W", "image width in pixels (default 1280)"},
+    {"height", true, "H", "image height in pixels (default 720)"},
+    {"color", true, "MODE",
+     "links (a colour per limb, default) or fsr (grey to red by touch-sensor force)"},
+    {"fsr-max", true, "N", "force in newtons drawn fully red with --color fsr (default 10)"},
+    {"robot", true, "URDF", "robot file (default: the built-in humanoid22)"},
+    {"out", true, "PNG", "the image to write (written atomically)"},
+};
+
+constexpr double kSettleTime = 1.0;    // s, as run_open_loop settles before the motion starts
+constexpr double kTrailPeriod = 0.02;  // s between centre-of-mass trail points
+
+int image_size(const CliArgs& args, const char* name, int fallback) {
+  const std::uint64_t v = args.get_uint(name, static_cast<std::uint64_t>(fallback));
+  if (v < 16 || v > 8192)
+    throw InputError("sensegraph snapshot", 0,
+                     std::string("--") + name + " must be between 16 and 8192 pixels");
+  return static_cast<int>(v);
+}
+
+CameraPreset camera_preset(const CliArgs& args) {
+  const std::string name = args.get("camera", "three_quarter");
+  if (const auto preset = camera_preset_from_name(name)) return *preset;
+  std::string known;
+  for (const std::string& n : camera_preset_names()) known += (known.empty() ? "" : ", ") + n;
+  throw InputError("sensegraph snapshot", 0,
+                   "unknown --camera '" + name + "' (known: " + known + ")");
+}
+
+ShapeColoring coloring(const CliArgs& args) {
+  const std::string mode = args.get("color", "links");
+  if (mode == "links") return ShapeColoring::Links;
+  if (mode == "fsr") return ShapeColoring::FsrForce;
+  throw InputError("sensegraph snapshot", 0,
+                   "--color must be 'links' or 'fsr', got '" + mode + "'");
+}
+
+}  // namespace
+
+int cmd_snapshot(const Arguments& argv) {
+  CliArgs args("snapshot", argv, kOptions);
+  if (args.help_requested()) {
+    std::printf("%s", format_help("sensegraph snapshot --motion M [--condition C] [--time T] "
+                                  "[--seed N] [--camera PRESET]\n"
+                                  "                   [--width W] [--height H] [--color "
+                                  "links|fsr] [--robot URDF] --out PNG",
+                                  "Plays a motion open-loop in the simulation up to time T and "
+                                  "renders the robot, terrain,\nground grid and centre-of-mass "
+                                  "trail at that moment, headlessly (OSMesa).",
+                                  kOptions)
+                          .c_str());
+    return 0;
+  }
+  // Every option is checked before the (possibly long) simulation starts.
+  const std::string out = args.require("out");
+  const RobotModel robot = load_robot(args.get("robot", builtin_robot_path()));
+  const Motion motion = load_motion(args.require("motion"), robot.joint_limits());
+  const Condition condition = Condition::parse(args.get("condition", "flat"));
+  if (condition.servo_noise)
+    throw InputError("--condition", 0,
+                     "'noise' applies to graph replay (sensegraph paper); a snapshot of an "
+                     "open-loop run has no servo noise");
+  const double time = args.get_double("time", 0);
+  if (time < 0) throw InputError("sensegraph snapshot", 0, "--time must not be negative");
+  SimConfig config;
+  config.seed = args.get_uint("seed", 1);
+  const int width = image_size(args, "width", 1280), height = image_size(args, "height", 720);
+  const CameraPreset preset = camera_preset(args);
+  SimulationSceneOptions scene_options;
+  scene_options.coloring = coloring(args);
+  scene_options.max_fsr_force = args.get_double("fsr-max", 10);
+  if (!(scene_options.max_fsr_force > 0))
+    throw InputError("sensegraph snapshot", 0, "--fsr-max must be positive");
+
+  // The run, as run_open_loop plays it: settle in the start posture, then q(t) to the servos.
+  Simulation sim(robot, condition, config, start_posture(motion), start_rpy(motion));
+  sim.settle(kSettleTime);
+  std::vector<Eigen::Vector3d> trail = {sim.center_of_mass()};
+  const long steps = std::lround(time / config.dt);
+  const int trail_every = std::max(1, static_cast<int>(std::lround(kTrailPeriod / config.dt)));
+  ProgressBar bar("snapshot " + motion.name);
+  for (long i = 0; i < steps; ++i) {
+    sim.set_servo_targets(motion.sample(static_cast<double>(i) * config.dt));
+    sim.step();
+    if ((i + 1) % trail_every == 0) trail.push_back(sim.center_of_mass());
+    if ((i + 1) % 1000 == 0) bar.update(static_cast<double>(i + 1) / steps);
+  }
+  bar.finish();
+
+  const Scene scene = simulation_scene(sim, scene_options, std::move(trail));
+  const OrbitCamera camera =
+      camera_on_robot(preset, robot, scene.link_poses, sim.center_of_mass(), width, height);
+  OsMesaContext context(width, height);
+  RobotRenderer renderer;
+  renderer.draw(scene, camera, width, height);
+  write_png(context.read_pixels(), out, 6);
+  std::printf("wrote %s (%dx%d, %s, %s, t = %g s)\n", out.c_str(), width, height,
+              motion.name.c_str(), condition.to_string().c_str(), time);
+  return 0;
+}
+
+}  // namespace sg
