@@ -87,6 +87,7 @@ struct RobotRenderer::Impl {
   StreamedGeometry lines;
   RenderTarget target;
   ShadowMap shadow_map;
+  std::vector<std::pair<double, size_t>> tile_order;  // reused every frame
 
   explicit Impl(const RendererOptions& options)
       : target(options.msaa_samples), shadow_map(options.shadow_map_size) {}
@@ -154,8 +155,22 @@ struct RobotRenderer::Impl {
     return pose;
   }
 
-  void draw_ground(const Scene& scene, const OrbitCamera& camera) const {
+  // Tiles nearest first, then the plane: on llvmpipe shading fragments is the cost of a
+  // frame, and front to back the depth test rejects hidden ones before they are shaded.
+  void draw_ground(const Scene& scene, const OrbitCamera& camera) {
     const Terrain& terrain = *scene.terrain;
+    const Eigen::Vector3d eye = camera.eye();
+    tile_order.resize(terrain.tiles.size());
+    for (size_t i = 0; i < tile_order.size(); ++i)
+      tile_order[i] = {(terrain.tiles[i].center - eye).squaredNorm(), i};
+    std::sort(tile_order.begin(), tile_order.end());
+    for (const auto& [distance, i] : tile_order) {
+      const TerrainBox& t = terrain.tiles[i];
+      Eigen::Isometry3d tile = Eigen::Isometry3d::Identity();
+      tile.linear() = t.rotation;
+      tile.translation() = t.center;
+      draw_lit(box, scaled(tile, t.size), tile_color(i));
+    }
     if (scene.draw_ground_plane) {
       // Pushed back in depth so the grid, lifted a millimetre, wins over it.
       glEnable(GL_POLYGON_OFFSET_FILL);
@@ -164,13 +179,6 @@ struct RobotRenderer::Impl {
                scaled(ground_pose(terrain, camera), Eigen::Vector3d(kGroundSize, kGroundSize, 1)),
                kGroundColor);
       glDisable(GL_POLYGON_OFFSET_FILL);
-    }
-    for (size_t i = 0; i < terrain.tiles.size(); ++i) {
-      const TerrainBox& t = terrain.tiles[i];
-      Eigen::Isometry3d tile = Eigen::Isometry3d::Identity();
-      tile.linear() = t.rotation;
-      tile.translation() = t.center;
-      draw_lit(box, scaled(tile, t.size), tile_color(i));
     }
   }
 
@@ -288,8 +296,8 @@ void RobotRenderer::draw(const Scene& scene, const OrbitCamera& camera, int widt
   r.shadow_map.bind_texture(0);
   r.lit.set_sampler("u_shadow_map", 0);
   r.lit.set("u_shadow_catcher", 0.0f);
+  if (scene.robot) r.draw_robot(scene);  // in front of the ground: drawn first
   if (scene.terrain) r.draw_ground(scene, camera);
-  if (scene.robot) r.draw_robot(scene);
 
   // Translucent overlays: they test depth but do not write it. Alpha is blended so that a
   // transparent background stays transparent where nothing is drawn.

@@ -14,7 +14,7 @@ namespace sg {
 
 struct RendererOptions {
   int msaa_samples = 4;        // clamped to what the driver offers; 0 = none
-  int shadow_map_size = 2048;  // texels a side, over a sphere around the robot
+  int shadow_map_size = 1024;  // texels a side, over a sphere around the robot
 };
 
 class RobotRenderer {

@@ -1,7 +1,8 @@
 // Shadows of the robot from the sun: its depth seen along the sun's direction, rendered into a
 // depth texture that the lit shader compares against (sampler2DShadow, filtered). Covers a
-// sphere around the robot only — nothing else casts shadows — so the texels stay small (under
-// a millimetre) whatever the terrain. Needs a current context with GL loaded for its life.
+// sphere around the robot only — nothing else casts shadows — so the texels stay small (about
+// half a millimetre at 1024 texels) whatever the terrain. Needs a current context with GL loaded
+// for its life.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -16,7 +17,7 @@ Eigen::Matrix4d sun_view_projection(const Eigen::Vector3d& to_sun, const Eigen::
 
 class ShadowMap {
  public:
-  explicit ShadowMap(int size = 2048);
+  explicit ShadowMap(int size = 1024);
   ~ShadowMap();
   ShadowMap(const ShadowMap&) = delete;
   ShadowMap& operator=(const ShadowMap&) = delete;
