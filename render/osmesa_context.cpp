@@ -11,6 +11,23 @@
 
 #include "render/gl_loader.h"
 
+// Mesa's OSMesa keeps the framebuffer record OSMesaMakeCurrent creates for each buffer and size
+// until the process ends (there is no call to free it), which LeakSanitizer reports at exit.
+// That is Mesa's, not ours: under AddressSanitizer, suppress leaks allocated inside libOSMesa
+// only. (The hook is found by the sanitizer runtime in any executable that uses this file.)
+#if defined(__SANITIZE_ADDRESS__)
+#define SG_WITH_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SG_WITH_ASAN 1
+#endif
+#endif
+#ifdef SG_WITH_ASAN
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\n";
+}
+#endif
+
 namespace sg {
 
 namespace {
