@@ -13,9 +13,14 @@
 namespace sg {
 
 struct RendererOptions {
-  int msaa_samples = 4;        // clamped to what the driver offers; 0 = none
+  // Multisampling, clamped to what the driver offers; 0 = none. Off by default: on llvmpipe
+  // 4x costs two to four times the frame (docs/rendering.md). Still images (snapshot,
+  // thumbnails) ask for kStillImageSamples; on a GPU it is nearly free.
+  int msaa_samples = 0;
   int shadow_map_size = 1024;  // texels a side, over a sphere around the robot
 };
+
+inline constexpr int kStillImageSamples = 4;
 
 class RobotRenderer {
  public:

@@ -83,26 +83,35 @@ void render_frames(benchmark::State& state, int msaa_samples) {
   state.counters["tiles"] = static_cast<double>(s.scene.terrain->tiles.size());
 }
 
+// The renderer's default: no multisampling (what an interactive view on llvmpipe uses).
 void BM_FrameRoughTerrain(benchmark::State& state) {
-  render_frames(state, 4);
+  render_frames(state, 0);
 }
 BENCHMARK(BM_FrameRoughTerrain)->Apply(repeated);
 
-// The same frame on flat ground: what the 800-odd tiles cost.
-void BM_FrameFlat(benchmark::State& state) {
+// With the 4x multisampling of still images (snapshot, thumbnails).
+void BM_FrameRoughTerrainMsaa4(benchmark::State& state) {
+  render_frames(state, sg::kStillImageSamples);
+}
+BENCHMARK(BM_FrameRoughTerrainMsaa4)->Apply(repeated);
+
+// The same frames on flat ground: what the 800-odd tiles cost.
+void flat_frames(benchmark::State& state, int msaa_samples) {
   Setup& s = setup();
   const sg::Terrain flat;
   const sg::Terrain* rough = s.scene.terrain;
   s.scene.terrain = &flat;
-  render_frames(state, 4);
+  render_frames(state, msaa_samples);
   s.scene.terrain = rough;
 }
-BENCHMARK(BM_FrameFlat)->Apply(repeated);
-
-void BM_FrameRoughTerrainNoMsaa(benchmark::State& state) {
-  render_frames(state, 0);
+void BM_FrameFlat(benchmark::State& state) {
+  flat_frames(state, 0);
 }
-BENCHMARK(BM_FrameRoughTerrainNoMsaa)->Apply(repeated);
+BENCHMARK(BM_FrameFlat)->Apply(repeated);
+void BM_FrameFlatMsaa4(benchmark::State& state) {
+  flat_frames(state, sg::kStillImageSamples);
+}
+BENCHMARK(BM_FrameFlatMsaa4)->Apply(repeated);
 
 // The first frame of a new renderer: shaders compiled and meshes uploaded, then one frame.
 void BM_FirstFrame(benchmark::State& state) {
