@@ -28,7 +28,8 @@ std::vector<Eigen::Isometry3d> grounded_posture(const RobotModel& robot, const E
                                                 const Eigen::Vector3d& start_rpy);
 
 // Renders many postures with one offscreen context and one set of shaders (creating those is
-// most of the cost of a single image). Not thread-safe; one per thread.
+// most of the cost of a single image). Not thread-safe; one per thread. render() leaves its own
+// offscreen context current: make yours current again afterwards.
 class PostureRenderer {
  public:
   PostureRenderer();
