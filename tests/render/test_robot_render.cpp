@@ -18,6 +18,7 @@
 #include "render/robot_renderer.h"
 #include "render/scene_colors.h"
 #include "render/shape_bounds.h"
+#include "tests/core/robot_fixture.h"
 
 namespace sg {
 namespace {
@@ -274,6 +275,29 @@ TEST(PostureImage, TransparentThumbnailHasTheRobotInTheMiddle) {
       shadow += c[3] > 20 && c[3] < 200 && c[0] < 10;
     }
   EXPECT_GT(shadow, 20);
+}
+
+TEST(PostureImage, KneelingThumbnailOnWhiteShowsItsShadow) {
+  PostureRenderer renderer;
+  const Eigen::VectorXd q = test::kneeling_pose(humanoid());
+  const Image image = renderer.render(humanoid(), q, test::kneeling_rpy(), 160, 120);
+  PostureImageOptions no_shadow;
+  no_shadow.shadow = false;
+  const Image bare = renderer.render(humanoid(), q, test::kneeling_rpy(), 160, 120, no_shadow);
+  keep(image, "posture_kneeling");
+  int robot = 0, shadow = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const auto c = image.at(x, y), b = bare.at(x, y);
+      if (b != std::array<std::uint8_t, 4>{255, 255, 255, 255}) ++robot;
+      // Background without the shadow, grey with it: the shadow on the undrawn ground.
+      if (b == std::array<std::uint8_t, 4>{255, 255, 255, 255} && c[0] < 220 &&
+          std::abs(c[0] - c[2]) < 3)
+        ++shadow;
+    }
+  }
+  EXPECT_GT(robot, 1500);
+  EXPECT_GT(shadow, 100);
 }
 
 TEST(PostureImage, OneRendererServesManyPostures) {
