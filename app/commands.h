@@ -16,5 +16,6 @@ int cmd_record(const Arguments& args);
 int cmd_replay(const Arguments& args);
 int cmd_paper(const Arguments& args);
 int cmd_figures(const Arguments& args);
+int cmd_snapshot(const Arguments& args);
 
 }  // namespace sg

@@ -22,6 +22,7 @@ const Command kCommands[] = {
     {"replay", sg::cmd_replay, "replay a motion through its graph (Sec. II-B)"},
     {"paper", sg::cmd_paper, "the paper's experiments (Sec. III): table, JSON and graph"},
     {"figures", sg::cmd_figures, "the paper's Figs. 2-4 and velocity plots, as PNG and SVG"},
+    {"snapshot", sg::cmd_snapshot, "render the robot at one moment of an open-loop run to PNG"},
     {"inspect", sg::cmd_inspect, "print the joints, limits, masses and sensors of a robot file"},
 };
 

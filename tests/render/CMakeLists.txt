@@ -17,3 +17,10 @@ sg_add_test(test_figures_command test_figures_command.cpp LIBS sensegraph_render
   ENVIRONMENT ${SG_RENDER_TEST_ENV})
 target_compile_definitions(test_figures_command PRIVATE SG_SENSEGRAPH="$<TARGET_FILE:sensegraph>")
 add_dependencies(test_figures_command sensegraph)
+sg_add_test(test_osmesa_context test_osmesa_context.cpp LIBS sensegraph_render)
+sg_add_test(test_render_geometry test_render_geometry.cpp LIBS sensegraph_render)
+sg_add_test(test_robot_render test_robot_render.cpp LIBS sensegraph_render)
+# Runs the sensegraph executable itself.
+sg_add_test(test_snapshot_command test_snapshot_command.cpp LIBS sensegraph_render)
+target_compile_definitions(test_snapshot_command PRIVATE SG_SENSEGRAPH_EXE="$<TARGET_FILE:sensegraph>")
+add_dependencies(test_snapshot_command sensegraph)
