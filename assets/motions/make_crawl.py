@@ -11,8 +11,9 @@ over nor drags the torso (tune_crawl.py). The result is written as ordinary key-
 per period, cubic interpolation) that the editor can open and change like any other motion.
 
 Usage: make_crawl.py [--name NAME] [--param name=value ...] > crawl.json
-The turning crawls: crawl_left.json and crawl_right.json are the same parameters with
---param turn=0.3 / turn=-0.3 (see docs/motions.md).
+The turning crawls: crawl_left.json and crawl_right.json are crawl.json's parameters with
+--param hip_yaw_sweep=13 / hip_yaw_sweep=-13 (see docs/motions.md). The older mechanism,
+--param turn (a stride asymmetry), barely turns with the back-EMF servos.
 """
 
 import json
@@ -40,6 +41,11 @@ DEFAULTS = {
     "lean": 0.0,          # deg of waist yaw toward the stance side
     "ankle": 80.0,        # deg: foot pointed back along the shin
     "turn": 0.0,          # > 0 turns left: the right limbs stride (1 + turn) times, the left (1 - turn)
+    # deg: > 0 turns left. Each leg's hip yaw goes from -hip_yaw_sweep to +hip_yaw_sweep while
+    # its knee is on the floor (and back during the swing): prone, the hip yaw axis is the
+    # body's long axis, so the supporting knee sweeps toward the robot's left and pushes the
+    # hips to the right, yawing the body counter-clockwise, every step, with either leg.
+    "hip_yaw_sweep": 0.0,
 }
 
 
@@ -67,6 +73,9 @@ def pose_at(t, p):
         q[side + "_knee_pitch"] = p["pitch"] + p["knee_offset"] - stride * p["hip_swing"] * leg_c
         q[side + "_hip_roll"] = s * p["hip_lift"] * leg_lift
         q[side + "_ankle_pitch"] = p["ankle"]
+        # leg_c is -1 at touch-down (phase 0.5) and +1 at lift-off (phase 1). Added to the 0.0
+        # already there, so that a zero sweep writes 0.0, not -0.0, as crawl.json has it.
+        q[side + "_hip_yaw"] += p["hip_yaw_sweep"] * leg_c
     q["waist_yaw"] = p["lean"] * math.cos(2 * math.pi * t / T)
     return q
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/graph/graph_pruning.h"
 #include "core/graph_runs.h"
@@ -21,6 +22,8 @@ struct Both {
   RunResult open_loop, graph;
 };
 
+constexpr double kDeg = M_PI / 180.0;
+
 Both open_loop_and_graph(const Motion& m, int executions, double duration) {
   RecordOptions record;
   record.executions = executions;
@@ -33,29 +36,37 @@ Both open_loop_and_graph(const Motion& m, int executions, double duration) {
   b.open_loop = run_open_loop(test::humanoid(), m, Condition{}, SimConfig{}, run);
   b.graph = replay_graph(test::humanoid(), pruned, Condition{}, SimConfig{}, run).run;
   EXPECT_TRUE(b.open_loop.ok && b.graph.ok);
+  // The numbers docs/motions.md quotes, printed so that they can be checked against it.
+  std::printf(
+      "%s: graph %zu nodes, %zu edges (pruned %zu); heading open-loop %+.1f deg, "
+      "graph %+.1f deg; final torso elevation %.1f / %.1f deg\n",
+      m.name.c_str(), rec.graph->node_count(), rec.graph->edge_count(), pruned.edge_count(),
+      b.open_loop.heading_change_rad / kDeg, b.graph.heading_change_rad / kDeg,
+      b.open_loop.final_torso_elevation_rad / kDeg, b.graph.final_torso_elevation_rad / kDeg);
   return b;
 }
 
-constexpr double kDeg = M_PI / 180.0;
-
-// Tolerance: the replay turns the same way, by at least 10 degrees in 20 s. (Replays of the
-// straight crawl's graph drift in heading by tens of degrees too; docs/motions.md.)
-// Disabled since the servo model gained its back-EMF damping (docs/robot.md): the turning
-// crawls were tuned for the old servos and now turn only 13 degrees in 20 s open-loop; they
-// are being re-authored (issue 3).
-TEST(MoreMotions, DISABLED_CrawlTurningLeftTurnsLeftThroughItsGraph) {
+// Tolerance: open-loop, the turning crawls turn 84 and -99 degrees in 20 s (hip_yaw_sweep
+// = +-13, docs/motions.md); seeds 1-3 give 81 to 102 either way, so 30 is a clear margin. The
+// replays turn further, +208 and -247 degrees (shortcuts speed the gait up, as on the straight
+// crawl), but the straight crawl's own replay drifts +27 degrees in 20 s: the replay is asked
+// to turn the same way by 60 degrees, beyond that drift, not to match the open-loop angle.
+TEST(MoreMotions, CrawlTurningLeftTurnsLeftThroughItsGraph) {
   const Both b = open_loop_and_graph(motion("crawl_left"), 20, 20);
   EXPECT_GT(b.open_loop.heading_change_rad, 30 * kDeg);
-  EXPECT_GT(b.graph.heading_change_rad, 10 * kDeg);
+  EXPECT_LT(b.open_loop.fall_time_s, 0.0);
+  EXPECT_GT(b.open_loop.forward_progress_m, 0.5);  // crawls on an arc, does not spin in place
+  EXPECT_GT(b.graph.heading_change_rad, 60 * kDeg);
+  EXPECT_LT(b.graph.fall_time_s, 0.0);
 }
 
-// Known not to hold yet: replays of crawl_right's graph (20 executions) turned LEFT, +25.6 deg
-// in 20 s, while the motion turns right open-loop (-67 deg); the straight crawl's replay also
-// drifts left (+49 deg). Kept, disabled, as the specification the replay must meet (issue 3).
-TEST(MoreMotions, DISABLED_CrawlTurningRightTurnsRightThroughItsGraph) {
+TEST(MoreMotions, CrawlTurningRightTurnsRightThroughItsGraph) {
   const Both b = open_loop_and_graph(motion("crawl_right"), 20, 20);
   EXPECT_LT(b.open_loop.heading_change_rad, -30 * kDeg);
-  EXPECT_LT(b.graph.heading_change_rad, -10 * kDeg);
+  EXPECT_LT(b.open_loop.fall_time_s, 0.0);
+  EXPECT_GT(b.open_loop.forward_progress_m, 0.5);
+  EXPECT_LT(b.graph.heading_change_rad, -60 * kDeg);
+  EXPECT_LT(b.graph.fall_time_s, 0.0);
 }
 
 // Tolerance: final torso elevation within 10 degrees, COM within 2 cm of the open-loop run.
