@@ -40,6 +40,7 @@ void RunMeter::finish(const Simulation& sim) {
   result_.heading_change_rad = heading_turned_;
   result_.final_posture = sim.true_joint_angles();
   result_.final_torso_elevation_rad = sim.torso_elevation();
+  result_.final_torso_front_z = sim.torso_front_z();
   const double v = velocity_.mean();
   result_.mean_velocity_cm_s = std::isnan(v) ? 0.0 : 100.0 * v;
   result_.roll_variance_rad2 = roll_.count() ? roll_.variance() : 0.0;

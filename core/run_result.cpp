@@ -23,6 +23,7 @@ nlohmann::json RunResult::to_json(bool with_series) const {
   j["forward_progress_m"] = forward_progress_m;
   j["heading_change_rad"] = heading_change_rad;
   j["final_torso_elevation_rad"] = final_torso_elevation_rad;
+  j["final_torso_front_z"] = final_torso_front_z;
   j["fall_time_s"] = fall_time_s;
   j["wall_time_s"] = wall_time_s;
   if (graph.present) {

@@ -42,6 +42,7 @@ struct RunResult {
   double heading_change_rad = 0;  // torso heading at the end minus at the start (unwrapped)
   Eigen::VectorXd final_posture;  // encoder angles at the end
   double final_torso_elevation_rad = 0;
+  double final_torso_front_z = 0;     // Simulation::torso_front_z: -1 prone, +1 on its back
   double fall_time_s = -1;            // first time the torso rolled past 60 deg (-1: never)
   double sample_period_s = 0;         // spacing of the series below
   std::vector<double> velocity_cm_s;  // v(t) per metric sample from 2T on

@@ -385,6 +385,10 @@ double Simulation::torso_elevation() const {
   return std::asin(std::clamp(r(2, 2), -1.0, 1.0));
 }
 
+double Simulation::torso_front_z() const {
+  return rotation_to_eigen(dBodyGetRotation(impl_->body.bodies[0]))(2, 0);
+}
+
 double Simulation::torso_heading() const {
   const Eigen::Matrix3d r = rotation_to_eigen(dBodyGetRotation(impl_->body.bodies[0]));
   // Front (x) plus long (z) axis: horizontal and forward both standing and prone, and

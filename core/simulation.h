@@ -83,6 +83,9 @@ class Simulation {
   double torso_roll() const;
   // Elevation of the torso's long (z) axis above the horizontal: +90 deg standing, ~0 prone.
   double torso_elevation() const;
+  // Vertical component of the torso's front (chest, x) axis: -1 lying prone, +1 lying on its
+  // back, 0 upright or on its side. Roll cannot tell prone from supine (both are level).
+  double torso_front_z() const;
   // Direction the robot faces on the ground plane (rad, 0 = +x, counter-clockwise positive):
   // the horizontal direction of the torso's front (x) plus long (z) axis, which points where
   // the robot faces both standing upright and crawling prone, continuously in between.

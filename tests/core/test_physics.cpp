@@ -49,6 +49,20 @@ TEST(Physics, PlacementPutsTheJointsAtTheStartPostureAndClearOfTheGround) {
   for (const Eigen::Isometry3d& p : sim.link_poses()) EXPECT_GT(p.translation().z(), 0.0);
 }
 
+// Turning over is measured by where the chest faces: roll is level both prone and supine.
+TEST(Physics, TorsoFrontZTellsProneFromSupine) {
+  const Eigen::VectorXd q =
+      Eigen::VectorXd::Zero(static_cast<Eigen::Index>(humanoid().joints.size()));
+  const Simulation prone(humanoid(), Condition{}, SimConfig{}, q, Eigen::Vector3d(0, M_PI / 2, 0));
+  const Simulation supine(humanoid(), Condition{}, SimConfig{}, q,
+                          Eigen::Vector3d(0, -M_PI / 2, 0));
+  const Simulation upright(humanoid(), Condition{}, SimConfig{}, q);
+  EXPECT_NEAR(prone.torso_front_z(), -1.0, 1e-9);
+  EXPECT_NEAR(supine.torso_front_z(), 1.0, 1e-9);
+  EXPECT_NEAR(upright.torso_front_z(), 0.0, 1e-9);
+  EXPECT_NEAR(prone.torso_roll(), supine.torso_roll(), 1e-9);
+}
+
 TEST(Physics, KneelingRobotStaysPutOnFlatGround) {
   Simulation sim = kneeling("flat");
   run_for(sim, 1.0);  // settle onto hands and knees
