@@ -1,6 +1,7 @@
 // Sec. III-A: the graph also stores motions other than the straight crawl. Each motion's
 // graph, replayed in identical conditions, must reproduce what the motion does open-loop:
-// the turning crawls turn the same way, sitting down ends in the same place and posture.
+// the turning crawls turn the same way, sitting down ends in the same place and posture,
+// turning over ends on the back in the same posture.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,10 +40,14 @@ Both open_loop_and_graph(const Motion& m, int executions, double duration) {
   // The numbers docs/motions.md quotes, printed so that they can be checked against it.
   std::printf(
       "%s: graph %zu nodes, %zu edges (pruned %zu); heading open-loop %+.1f deg, "
-      "graph %+.1f deg; final torso elevation %.1f / %.1f deg\n",
+      "graph %+.1f deg; final torso elevation %.1f / %.1f deg, front z %+.3f / %+.3f; COM "
+      "%.3f m apart, joints at most %.1f deg apart\n",
       m.name.c_str(), rec.graph->node_count(), rec.graph->edge_count(), pruned.edge_count(),
       b.open_loop.heading_change_rad / kDeg, b.graph.heading_change_rad / kDeg,
-      b.open_loop.final_torso_elevation_rad / kDeg, b.graph.final_torso_elevation_rad / kDeg);
+      b.open_loop.final_torso_elevation_rad / kDeg, b.graph.final_torso_elevation_rad / kDeg,
+      b.open_loop.final_torso_front_z, b.graph.final_torso_front_z,
+      (b.graph.com_end - b.open_loop.com_end).norm(),
+      (b.graph.final_posture - b.open_loop.final_posture).cwiseAbs().maxCoeff() / kDeg);
   return b;
 }
 
@@ -77,6 +82,28 @@ TEST(MoreMotions, SittingDownEndsInTheSamePostureThroughItsGraph) {
   EXPECT_NEAR(b.graph.final_torso_elevation_rad, b.open_loop.final_torso_elevation_rad, 10 * kDeg);
   EXPECT_LT((b.graph.com_end - b.open_loop.com_end).norm(), 0.02);
   EXPECT_LT(b.open_loop.com_end.z(), 0.09);  // down on the floor, not standing (COM ~20 cm)
+}
+
+// The robot starts prone on hands and knees (torso front axis pointing down, front z = -0.95)
+// and rolls over its left side onto its back (front z +0.975 open-loop, docs/motions.md).
+// Tolerance: both runs end chest up, front z > 0.9 (the chest within 26 degrees of straight
+// up), the replay within 0.05 of the open-loop front z, 10 degrees of its torso elevation and
+// heading and 5 degrees in every joint. Its COM only within 10 cm: the roll carries the COM
+// 32 cm sideways, and the replay, slower through the graph's nodes, rolls past 60 degrees
+// 0.47 s later than the open-loop run and lands 5 cm from it (3.8 cm in x, 3.3 cm in y).
+TEST(MoreMotions, TurningOverEndsOnItsBackThroughItsGraph) {
+  const Motion m = motion("turn_over");
+  EXPECT_FALSE(m.loop);
+  const Both b = open_loop_and_graph(m, 10, 8);
+  EXPECT_GT(b.open_loop.final_torso_front_z, 0.9);
+  EXPECT_GT(b.graph.final_torso_front_z, 0.9);
+  EXPECT_NEAR(b.graph.final_torso_front_z, b.open_loop.final_torso_front_z, 0.05);
+  EXPECT_NEAR(b.graph.final_torso_elevation_rad, b.open_loop.final_torso_elevation_rad, 10 * kDeg);
+  EXPECT_NEAR(b.graph.heading_change_rad, b.open_loop.heading_change_rad, 10 * kDeg);
+  EXPECT_LT((b.graph.final_posture - b.open_loop.final_posture).cwiseAbs().maxCoeff(), 5 * kDeg);
+  EXPECT_GE(b.graph.fall_time_s, 0.0);  // it did roll over, through the side
+  EXPECT_NEAR(b.graph.fall_time_s, b.open_loop.fall_time_s, 1.0);
+  EXPECT_LT((b.graph.com_end - b.open_loop.com_end).norm(), 0.10);
 }
 
 }  // namespace
