@@ -12,7 +12,7 @@
 #include "core/robot_loader.h"
 #include "keyframes/input_error.h"
 #include "render/paper_figures.h"
-#include "render/posture_sketch.h"
+#include "render/posture_thumbnails.h"
 #include "render/velocity_results.h"
 
 namespace sg {
@@ -117,7 +117,7 @@ int cmd_figures(const Arguments& argv) {
     traces.push_back({condition_of_trace_file(trace_paths[i]), &trace_graphs[i]});
   const std::vector<std::string> written =
       write_paper_figures(out.string(), graph, traces, results ? &*results : nullptr, fig3,
-                          posture_sketches(graph, robot, posture_folder(out.string())));
+                          rendered_postures(graph, robot, posture_folder(out.string())));
   for (const std::string& f : written) std::printf("%s\n", f.c_str());
   return 0;
 }

@@ -13,7 +13,7 @@
 #include "keyframes/input_error.h"
 #include "keyframes/motion_file.h"
 #include "render/paper_figures.h"
-#include "render/posture_sketch.h"
+#include "render/posture_thumbnails.h"
 #include "render/velocity_results.h"
 
 namespace sg {
@@ -105,7 +105,7 @@ int cmd_paper(const Arguments& argv) {
         velocity_results_from_json(paper_results_json(results), (out / "results.json").string());
     const std::vector<std::string> figures =
         write_paper_figures(out.string(), *results.graph, traces, &velocities, {},
-                            posture_sketches(*results.graph, robot, posture_folder(out.string())));
+                            rendered_postures(*results.graph, robot, posture_folder(out.string())));
     std::printf("figures (%zu files):", figures.size());
     for (const std::string& f : figures)
       std::printf(" %s", std::filesystem::path(f).filename().string().c_str());

@@ -38,6 +38,7 @@ add_library(sensegraph_render STATIC
   mesh_data.cpp
   osmesa_context.cpp
   posture_image.cpp
+  posture_thumbnails.cpp
   render_target.cpp
   robot_camera.cpp
   robot_renderer.cpp
