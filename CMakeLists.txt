@@ -12,6 +12,7 @@ endif()
 option(SENSEGRAPH_WERROR "Treat compiler warnings as errors" OFF)
 option(SENSEGRAPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SENSEGRAPH_BUILD_TESTS "Build the tests and benchmarks" ON)
+option(SENSEGRAPH_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
 # -ffp-contract=off: no fused multiply-add, so a seed gives the same floating-point
 # results whichever compiler flags or machine built the binary.
@@ -21,6 +22,21 @@ if(SENSEGRAPH_WERROR)
 endif()
 if(SENSEGRAPH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SENSEGRAPH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang" OR NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SENSEGRAPH_FUZZ needs clang and clang++ (libFuzzer): use the 'fuzz' preset")
+  endif()
+  # Every library the fuzz targets link gets coverage instrumentation (fuzzer-no-link: the
+  # libFuzzer main is linked into the targets only, tests/fuzz/CMakeLists.txt) and the
+  # sanitizers, so that a bug deep in a loader is both found and reported where it happens.
+  # No recovery: a UBSan report must end the run, or libFuzzer would not keep the input.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  # Bounds checks in std::vector::operator[] and friends: an index off by one inside a
+  # vector's capacity is invisible to ASan.
+  add_compile_definitions(_GLIBCXX_ASSERTIONS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -37,7 +53,12 @@ add_subdirectory(core)
 add_subdirectory(render)
 add_subdirectory(app)
 
-if(SENSEGRAPH_BUILD_TESTS)
+if(SENSEGRAPH_BUILD_TESTS OR SENSEGRAPH_FUZZ)
   enable_testing()
+endif()
+if(SENSEGRAPH_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(SENSEGRAPH_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,0 +1,31 @@
+// Fuzzes the headless UI script parser, parse_ui_script(). Bad input must end in
+// sg::InputError; every accepted action must carry what the runner reads without checking
+// again (a 1-based line in order, a finite number, a non-empty word where one is required).
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include "app/gui/ui_script.h"
+#include "keyframes/input_error.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  std::vector<sg::UiAction> actions;
+  try {
+    actions = sg::parse_ui_script(text, "fuzz.script");
+  } catch (const sg::InputError&) {
+    return 0;
+  }
+  int previous_line = 0;
+  for (const sg::UiAction& a : actions) {
+    if (a.line <= previous_line || !std::isfinite(a.number)) std::abort();
+    previous_line = a.line;
+    using K = sg::UiActionKind;
+    const bool needs_text = a.kind == K::Load || a.kind == K::Select || a.kind == K::Set ||
+                            a.kind == K::Condition || a.kind == K::View || a.kind == K::Screenshot;
+    if (needs_text && a.text.empty()) std::abort();
+  }
+  return 0;
+}

@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# The CI-sized fuzzing run (docs/fuzzing.md): every target of a SENSEGRAPH_FUZZ build executes
+# its whole seed corpus once (a reproducer of a fixed finding that crashes again fails the
+# run), then mutates it for a bounded time. New inputs and any crash go to a scratch directory,
+# never into tests/fuzz/corpus; a crash's input is kept in $FUZZ_ARTIFACTS (default: a temp
+# directory, printed) so CI can upload it.
+#
+#   tests/fuzz/run_corpus.sh BUILD_DIR [SECONDS_PER_TARGET]   (default 20; 0: corpus only)
+set -euo pipefail
+
+build="${1:?usage: $0 BUILD_DIR [SECONDS_PER_TARGET]}"
+seconds="${2:-20}"
+here="$(cd "$(dirname "$0")" && pwd)"
+artifacts="${FUZZ_ARTIFACTS:-$(mktemp -d -t sensegraph-fuzz.XXXXXX)}"
+mkdir -p "$artifacts"
+
+# target max_len: JSON and XML files up to 64 KiB, one-line specs and scripts up to 16 KiB.
+targets=(
+  "motion 65536"
+  "robot_urdf 65536"
+  "robot_side_file 65536"
+  "graph 65536"
+  "condition 16384"
+  "ui_script 16384"
+)
+
+# Leaks are findings too; a UBSan report must fail the run (the build already makes it fatal).
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+
+failed=()
+for entry in "${targets[@]}"; do
+  read -r name max_len <<<"$entry"
+  exe="$build/tests/fuzz/fuzz_$name"
+  corpus="$here/corpus/$name"
+  dict="$here/fuzz_$name.dict"
+  [ -x "$exe" ] || { echo "missing $exe (configure with the 'fuzz' preset)" >&2; exit 2; }
+  common=(-max_len="$max_len" -timeout=10 -rss_limit_mb=2048 -artifact_prefix="$artifacts/$name-"
+          -print_final_stats=1)
+  echo "== fuzz_$name: corpus"
+  if ! "$exe" "${common[@]}" -runs=0 "$corpus" >"$artifacts/$name-corpus.log" 2>&1; then
+    tail -n 40 "$artifacts/$name-corpus.log"
+    failed+=("$name (corpus)")
+    continue
+  fi
+  grep -E '^#[0-9]+ +(INITED|DONE)' "$artifacts/$name-corpus.log" | tail -n 1
+  if [ "$seconds" -gt 0 ]; then
+    echo "== fuzz_$name: ${seconds}s of mutation"
+    scratch="$(mktemp -d -t "sensegraph-fuzz-$name.XXXXXX")"
+    # The scratch directory comes first: libFuzzer adds new inputs to the first corpus only.
+    if ! "$exe" "${common[@]}" -dict="$dict" -max_total_time="$seconds" "$scratch" "$corpus" \
+        >"$artifacts/$name-fuzz.log" 2>&1; then
+      tail -n 40 "$artifacts/$name-fuzz.log"
+      failed+=("$name (mutation)")
+    else
+      grep -E '^#[0-9]+ +DONE' "$artifacts/$name-fuzz.log" | tail -n 1
+    fi
+    rm -rf "$scratch"
+  fi
+done
+
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "fuzzing found problems in: ${failed[*]}; inputs and logs in $artifacts" >&2
+  exit 1
+fi
+echo "all fuzz targets passed; logs in $artifacts"
