@@ -1,6 +1,7 @@
 #include "core/robot_side_file.h"
 
 #include <cmath>
+#include <cstdint>
 #include <set>
 
 #include "keyframes/input_error.h"
@@ -60,13 +61,17 @@ static void apply_side_document(RobotModel& model, const JsonDocument& doc) {
   const Json& top = object_at(doc, root);
   reject_unknown_fields(
       doc, root, top, {"format", "version", "description", "servo_defaults", "servos", "sensors"});
-  if (top.value("format", "") != "sensegraph-robot-side")
+  // Type checks before any get<>(): nlohmann throws its own type_error for a number read as a
+  // string, and get<int>() of a 64-bit number wraps (4294967297 would read as version 1).
+  const auto format = top.find("format");
+  if (format == top.end() || !format->is_string() || *format != "sensegraph-robot-side")
     doc.fail(root / "format", "'format' must be \"sensegraph-robot-side\"");
-  if (!top.contains("version") || !top["version"].is_number_integer())
+  const auto version = top.find("version");
+  if (version == top.end() || !version->is_number_integer())
     doc.fail(root / "version", "'version' must be an integer");
-  if (top["version"].get<int>() != 1)
+  if (!version->is_number_unsigned() || version->get<std::uint64_t>() != 1)
     doc.fail(root / "version",
-             "unsupported version " + top["version"].dump() + " (this build reads version 1)");
+             "unsupported version " + version->dump() + " (this build reads version 1)");
 
   if (top.contains("servo_defaults"))
     for (RobotJoint& j : model.joints) apply_servo(doc, root / "servo_defaults", j.servo);

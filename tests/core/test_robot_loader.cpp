@@ -201,5 +201,28 @@ TEST(RobotSideFile, RejectsUnknownJointsAndBadNumbers) {
   EXPECT_TRUE(r.sensors.noise_enabled);
 }
 
+// Found by fuzz_robot_side_file (tests/fuzz/corpus/robot_side_file/regression-*): a "format"
+// that is not a string escaped as nlohmann's type_error instead of an InputError, and a
+// version beyond 32 bits wrapped to 1 and was accepted.
+TEST(RobotSideFile, RejectsAFormatOrVersionOfTheWrongType) {
+  RobotModel r = parse_robot_urdf(kTwoLinks, "arm.urdf");
+  auto expect_bad = [&](const std::string& text, const std::string& reason) {
+    try {
+      apply_side_file_text(r, text, "arm.json");
+      FAIL() << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), 1) << e.what();
+      EXPECT_NE(e.reason().find(reason), std::string::npos) << e.what();
+    }
+  };
+  expect_bad(R"({"format": 7, "version": 1})", "'format' must be");
+  expect_bad(R"({"format": null, "version": 1})", "'format' must be");
+  expect_bad(R"({"version": 1})", "'format' must be");
+  expect_bad(R"({"format": "sensegraph-robot-side", "version": 4294967297})",
+             "unsupported version 4294967297");
+  expect_bad(R"({"format": "sensegraph-robot-side", "version": -1})", "unsupported version -1");
+  expect_bad(R"({"format": "sensegraph-robot-side", "version": 1.0})", "must be an integer");
+}
+
 }  // namespace
 }  // namespace sg

@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "core/robot_side_file.h"
 #include "fuzz_robot.h"
 #include "keyframes/input_error.h"
@@ -19,6 +21,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const sg::InputError&) {
     return 0;
   }
+  // Accepted means a well-formed file of this format and exactly version 1 (not one that
+  // merely converts to 1).
+  const nlohmann::json root = nlohmann::json::parse(text);
+  if (root.at("format") != "sensegraph-robot-side" || root.at("version") != 1) std::abort();
   for (const sg::RobotJoint& j : model.joints) {
     const sg::ServoParams& s = j.servo;
     if (!(s.kp > 0) || !(s.kd >= 0) || !(s.friction >= 0) || !(s.max_torque > 0) ||
