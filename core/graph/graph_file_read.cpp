@@ -233,6 +233,7 @@ void read_edges(const Reader& r, MotionGraph& g) {
     const Pointer dp = p / "dwell";
     const std::size_t bins = r.array(dp, what + " \"dwell\"");
     std::int64_t previous = -1;
+    std::int64_t total = 0;
     for (std::size_t b = 0; b < bins; ++b) {
       const Pointer bp = dp / b;
       if (r.array(bp, what + " dwell entries") != 2) {
@@ -242,11 +243,16 @@ void read_edges(const Reader& r, MotionGraph& g) {
       const std::int64_t count = r.integer(bp / 1, what + " dwell count", 1);
       if (bin <= previous) r.fail(bp, what + " dwell bins must be strictly increasing");
       previous = bin;
+      // Counts up to INT64_MAX each are valid on their own; their sum must not overflow.
+      if (count > INT64_MAX - total) {
+        r.fail(bp, what + " dwell counts add up to more than " + std::to_string(INT64_MAX));
+      }
+      total += count;
       edge.dwell.add(bin, count);
     }
-    if (edge.dwell.total() != weight) {
-      r.fail(dp, what + " dwell counts add up to " + std::to_string(edge.dwell.total()) +
-                     " but the weight is " + std::to_string(weight));
+    if (total != weight) {
+      r.fail(dp, what + " dwell counts add up to " + std::to_string(total) + " but the weight is " +
+                     std::to_string(weight));
     }
     if (g.metadata().pruned && bins > 1) {
       r.fail(dp, what + " has " + std::to_string(bins) +

@@ -239,6 +239,18 @@ TEST(GraphFile, RejectsBadEdges) {
       "second out-edge of node 0");
 }
 
+// Found by fuzz_graph (tests/fuzz/corpus/graph/seed-big-dwell.graph.json): dwell counts that
+// are each valid but add up beyond INT64_MAX overflowed a signed sum (undefined behaviour)
+// before the weight check could reject them.
+TEST(GraphFile, RejectsDwellCountsWhoseSumOverflows) {
+  const std::string good = graph_to_json(small_graph());
+  expect_rejected(replaced(good, "[[3,1],[5,1]]", "[[3,9223372036854775807],[5,1]]"), 26,
+                  "dwell counts add up to more than 9223372036854775807");
+  expect_rejected(replaced(replaced(good, "\"weight\":2", "\"weight\":9223372036854775807"),
+                           "[[3,1],[5,1]]", "[[3,9223372036854775806],[5,1],[6,1]]"),
+                  26, "dwell counts add up to more than 9223372036854775807");
+}
+
 TEST(GraphFile, CheckCompatibleComparesJointsAndFsrsInOrder) {
   const MotionGraph g = small_graph();
   EXPECT_NO_THROW(check_compatible(g, {"knee"}, {"foot"}, "g.json"));
