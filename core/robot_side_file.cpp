@@ -92,6 +92,9 @@ static void apply_side_document(RobotModel& model, const JsonDocument& doc) {
       model.sensors.encoder_sigma = positive_number(doc, at / "encoder_sigma_rad");
     if (s.contains("fsr_sigma_n"))
       model.sensors.fsr_sigma = positive_number(doc, at / "fsr_sigma_n");
+    // 0 is allowed: raw contact forces (docs/robot.md, "FSR response").
+    if (s.contains("fsr_time_constant_s"))
+      model.sensors.fsr_time_constant = non_negative_number(doc, at / "fsr_time_constant_s");
     if (s.contains("noise")) {
       if (!s["noise"].is_boolean()) doc.fail(at / "noise", "'noise' must be true or false");
       model.sensors.noise_enabled = s["noise"].get<bool>();

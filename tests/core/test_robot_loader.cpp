@@ -201,6 +201,30 @@ TEST(RobotSideFile, RejectsUnknownJointsAndBadNumbers) {
   EXPECT_TRUE(r.sensors.noise_enabled);
 }
 
+// "fsr_time_constant_s" was accepted as a known field but never applied, so a side file could
+// not change the FSR response docs/robot.md describes (found reading the reader while writing
+// its fuzz target).
+TEST(RobotSideFile, AppliesTheFsrTimeConstant) {
+  RobotModel r = parse_robot_urdf(kTwoLinks, "arm.urdf");
+  apply_side_file_text(r, R"({"format": "sensegraph-robot-side", "version": 1,
+      "sensors": {"fsr_time_constant_s": 0.025}})",
+                       "arm.json");
+  EXPECT_DOUBLE_EQ(r.sensors.fsr_time_constant, 0.025);
+  apply_side_file_text(r, R"({"format": "sensegraph-robot-side", "version": 1,
+      "sensors": {"fsr_time_constant_s": 0}})",
+                       "arm.json");
+  EXPECT_EQ(r.sensors.fsr_time_constant, 0.0);  // raw contact forces
+  try {
+    apply_side_file_text(r, R"({"format": "sensegraph-robot-side", "version": 1,
+      "sensors": {"fsr_time_constant_s": -0.01}})",
+                         "arm.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2) << e.what();
+    EXPECT_NE(e.reason().find("non-negative"), std::string::npos) << e.what();
+  }
+}
+
 // Found by fuzz_robot_side_file (tests/fuzz/corpus/robot_side_file/regression-*): a "format"
 // that is not a string escaped as nlohmann's type_error instead of an InputError, and a
 // version beyond 32 bits wrapped to 1 and was accepted.
