@@ -34,10 +34,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!valid_link(model, j.parent_link) || !valid_link(model, j.child_link)) std::abort();
     if (model.links[j.child_link].parent_joint != static_cast<int>(i)) std::abort();
     if (std::abs(j.axis.norm() - 1.0) > 1e-9) std::abort();
-    if (j.limited && !(j.lower < j.upper)) std::abort();
+    if (j.limited && !(j.lower < j.upper && std::isfinite(j.lower) && std::isfinite(j.upper))) {
+      std::abort();
+    }
+    if (!j.origin.matrix().allFinite()) std::abort();
   }
+  // A non-finite number anywhere in the model becomes a NaN body in ODE on the first step.
   for (const sg::RobotLink& l : model.links) {
-    if (!(l.mass > 0) || !l.inertia.allFinite()) std::abort();
+    if (!(l.mass > 0) || !std::isfinite(l.mass) || !l.inertia.allFinite() || !l.com.allFinite()) {
+      std::abort();
+    }
+    for (const sg::CollisionShape& c : l.shapes) {
+      if (!c.size.allFinite() || !c.origin.matrix().allFinite()) std::abort();
+    }
   }
   // What the editor and the graph recorder ask of every robot.
   if (model.joint_limits().size() != model.joints.size()) std::abort();

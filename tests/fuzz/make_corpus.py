@@ -7,8 +7,9 @@ to rediscover the format from scratch. Regenerate with
 
     tests/fuzz/make_corpus.py [--graph RECORDED.graph.json]
 
-where RECORDED is a graph file from `sensegraph record` (the graph seeds are cut down from it
-so that they stay under the 64 KiB -max_len). Files named crash-* or regression-* in a corpus
+where RECORDED is a graph file from `sensegraph record`, e.g. `sensegraph record --motion
+assets/motions/crawl.json --runs 2 --out crawl.graph.json` (37 KB); it is kept whole if it
+fits under the 64 KiB -max_len, and a 10-node cut of it is added. Files named crash-* or regression-* in a corpus
 are reproducers of fixed findings: this script never deletes them.
 """
 
@@ -239,10 +240,11 @@ def graphs(recorded_path):
     write(d, "truncated.graph.json", small[: len(small) // 2])
     if recorded_path:
         recorded = pathlib.Path(recorded_path).read_text()
-        for n in (40, 150):
-            text = cut_graph(recorded, n)
-            assert len(text) < 60000, (n, len(text))
-            write(d, "crawl-%d-nodes.graph.json" % n, text)
+        if len(recorded) < 60000:
+            write(d, "crawl.graph.json", recorded)
+        text = cut_graph(recorded, 10)
+        assert len(text) < 60000, len(text)
+        write(d, "crawl-10-nodes.graph.json", text)
 
 
 def conditions():
