@@ -210,6 +210,74 @@ struct Converter {
   }
 };
 
+// A name for a one-line message: control characters and bytes outside ASCII as \xNN.
+std::string printable(const std::string& name) {
+  std::string out;
+  for (const char c : name) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte < 0x7f) {
+      out += c;
+    } else {
+      static const char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[byte >> 4];
+      out += kHex[byte & 15];
+    }
+  }
+  return out;
+}
+
+const char* joint_type_name(int type) {
+  switch (type) {
+    case urdf::Joint::REVOLUTE:
+      return "revolute";
+    case urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case urdf::Joint::FIXED:
+      return "fixed";
+    default:
+      return "other";
+  }
+}
+
+// The structure check reads the XML with tinyxml2 (which keeps line numbers), urdfdom with
+// TinyXML 1, and the two differ in corner cases: carriage returns and other whitespace in
+// attribute values, entities, encodings. Everything checked on the first reading only holds
+// for the robot urdfdom built if both saw the same links and joints, so insist on that;
+// otherwise a joint could be dropped silently or a name lookup fail.
+void check_same_robot(const UrdfOutline& outline, const urdf::ModelInterface& urdf,
+                      const std::string& file) {
+  const std::string advice = " (the XML readers disagree on it; use plain characters in names)";
+  for (const auto& [name, line] : outline.link_line) {
+    if (!urdf.getLink(name))
+      throw InputError(file, line, "link '" + printable(name) + "' is read differently" + advice);
+  }
+  for (const auto& [name, line] : outline.joint_line) {
+    const auto it = urdf.joints_.find(name);
+    if (it == urdf.joints_.end() || !it->second)
+      throw InputError(file, line, "joint '" + printable(name) + "' is read differently" + advice);
+    const urdf::Joint& j = *it->second;
+    const UrdfOutline::JointOutline& o = outline.joints.at(name);
+    if (j.parent_link_name != o.parent || j.child_link_name != o.child ||
+        joint_type_name(j.type) != o.type) {
+      throw InputError(file, line,
+                       "joint '" + printable(name) +
+                           "': its type, parent or child is read "
+                           "differently" +
+                           advice);
+    }
+  }
+  // Names urdfdom has beyond those: elements the first reading did not see at all.
+  if (urdf.links_.size() != outline.link_line.size() ||
+      urdf.joints_.size() != outline.joint_line.size()) {
+    throw InputError(file, 0,
+                     "urdfdom reads " + std::to_string(urdf.links_.size()) + " links and " +
+                         std::to_string(urdf.joints_.size()) + " joints, the structure check " +
+                         std::to_string(outline.link_line.size()) + " and " +
+                         std::to_string(outline.joint_line.size()) + advice);
+  }
+}
+
 std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open file");
@@ -241,6 +309,7 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& file) {
                      "urdfdom rejected the file: " +
                          (urdf_error.empty() ? std::string("unknown reason") : urdf_error));
   }
+  check_same_robot(outline, *parsed, file);
   Converter c{*parsed, outline, file, {}, {}, {}};
   c.convert();
   return std::move(c.model);

@@ -116,6 +116,7 @@ UrdfOutline check_urdf_structure(const std::string& text, const std::string& fil
     if (parent_of.count(child))
       throw InputError(file, c->GetLineNum(), "link '" + child + "' has two parent joints");
     parent_of[child] = parent;
+    out.joints[name] = {type, parent, child};
     if (type != "fixed") out.joint_order.push_back(name);
     if (type == "revolute") {
       const XMLElement* lim = j->FirstChildElement("limit");

@@ -10,10 +10,15 @@
 namespace sg {
 
 struct UrdfOutline {
+  struct JointOutline {
+    std::string type;  // "revolute", "continuous" or "fixed"
+    std::string parent, child;
+  };
   std::string robot_name;
   std::vector<std::string> joint_order;  // joints in document order
   std::map<std::string, int> link_line;
   std::map<std::string, int> joint_line;
+  std::map<std::string, JointOutline> joints;
 };
 
 // Throws InputError(file_label, line, reason) on the first structural problem.

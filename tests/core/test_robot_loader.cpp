@@ -161,6 +161,21 @@ TEST(RobotLoader, RejectsInvertedLimits) {
                   "lower limit must be below");
 }
 
+// Found by fuzz_robot_urdf (tests/fuzz/corpus/robot_urdf/regression-cr-in-joint-name.urdf):
+// the structure check (tinyxml2) and urdfdom (TinyXML 1) read a carriage return in a name
+// differently, and the lookup of urdfdom's name among the checked ones threw std::out_of_range
+// out of the loader. Now the two readings must agree on every link and joint.
+TEST(RobotLoader, RejectsNamesTheXmlReadersReadDifferently) {
+  expect_rejected(with(R"(name="j1")", "name=\"j1\r\""), 12, "joint 'j1");
+  expect_rejected(with(R"(name="j1")", "name=\"j1\r\""), 12, "is read differently");
+  // The same carriage return in a link's name and in the joint that names it as its child
+  // passes the structure check, which reads both alike.
+  std::string marker = with(R"(<link name="marker"/>)", "<link name=\"marker\r\"/>");
+  const std::string child = R"(<child link="marker"/>)";
+  marker.replace(marker.find(child), child.size(), "<child link=\"marker\r\"/>");
+  expect_rejected(marker, 11, "link 'marker\\x0");
+}
+
 TEST(RobotLoader, UnreadableFileNamesIt) {
   try {
     load_robot("/nonexistent/robot.urdf");

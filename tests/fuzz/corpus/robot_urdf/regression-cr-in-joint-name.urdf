@@ -1,0 +1,21 @@
+<?-ml version="1.0"?>
+<robot name="arm">
+  <link name="base">
+    <inertial><mass value="1"/><ineia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+    <collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision>
+  </link>
+  <link name="tip">
+    <inertial><mass value="0.5"/><inertia ixx="0.°1" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.0-1"/></inertial>
+    <collision><geometry><sphere radius="0.03"/></geometry></collision>
+  </link>
+  <link name="marker"/>
+  <joint name="j1UUUUUUUUUUUUUUUUUUUUUUUUUUUUUUUUUUUUUUU" type="revolute">
+    <parent link="base"/><child link="tip"/>
+    <origin xyz="0 0 0.1"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="3" velocity="4"/>
+  </joint>
+  <joint name="fix" type="fixed">
+    <parent link="tip"/><child link="marker"/>
+    <origin xyz="0 0 0.2" rpy="0.1 -1.2 3.1"/>
+  </joint>
+</robot>
