@@ -1,8 +1,9 @@
-# app/: the sensegraph executable — command-line subcommands (and the desktop app, issue 5).
+# app/: the sensegraph executable — command-line subcommands and the desktop app (sensegraph gui).
 add_subdirectory(gui)
 add_executable(sensegraph
   cli_args.cpp
   cmd_figures.cpp
+  cmd_gui.cpp
   cmd_inspect.cpp
   cmd_paper.cpp
   cmd_play.cpp

@@ -17,5 +17,6 @@ int cmd_replay(const Arguments& args);
 int cmd_paper(const Arguments& args);
 int cmd_figures(const Arguments& args);
 int cmd_snapshot(const Arguments& args);
+int cmd_gui(const Arguments& args);
 
 }  // namespace sg

@@ -1,5 +1,5 @@
 // sensegraph: humanoid motions as sensory state-transition graphs (DallaLibera et al.).
-// One executable: the subcommands below, and (later) the desktop app.
+// One executable: the subcommands below, the desktop app among them (gui).
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -23,6 +23,7 @@ const Command kCommands[] = {
     {"paper", sg::cmd_paper, "the paper's experiments (Sec. III): table, JSON and graph"},
     {"figures", sg::cmd_figures, "the paper's Figs. 2-4 and velocity plots, as PNG and SVG"},
     {"snapshot", sg::cmd_snapshot, "render the robot at one moment of an open-loop run to PNG"},
+    {"gui", sg::cmd_gui, "the desktop app (or, --headless, the same UI offscreen, scripted)"},
     {"inspect", sg::cmd_inspect, "print the joints, limits, masses and sensors of a robot file"},
 };
 

@@ -91,6 +91,14 @@ void SimWorker::set_paused(bool paused) {
   changed_.notify_all();
 }
 
+void SimWorker::step(double seconds) {
+  {
+    std::lock_guard lock(mutex_);
+    step_until_ = shared_.time + seconds;
+  }
+  changed_.notify_all();
+}
+
 void SimWorker::stop() {
   {
     std::lock_guard lock(mutex_);
@@ -161,6 +169,7 @@ void SimWorker::thread_main() {
       request = std::move(*pending_);
       pending_.reset();
       stop_ = false;
+      step_until_ = -1.0;
       shared_ = SimView{};
       shared_.job = request.kind;
       shared_.running = true;
@@ -211,10 +220,10 @@ bool SimWorker::publish_and_continue(const Simulation& sim, double time) {
                                  job.new_velocity.end());
     job.new_velocity.clear();
   }
-  // Pause: wait here, on the simulating thread, until resumed or stopped.
-  if (paused_) {
+  // Pause: wait here, on the simulating thread, until resumed, stepped or stopped.
+  if (paused_ && !(time < step_until_)) {
     std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return !paused_ || stop_; });
+    changed_.wait(lock, [&] { return !paused_ || stop_ || time < step_until_; });
     job.wall_start = Clock::now();
     job.sim_start = time;
   }

@@ -72,6 +72,9 @@ class SimWorker {
   // Starts a job; a job already running is stopped first. Returns at once.
   void start(SimRequest request);
   void set_paused(bool paused);
+  // While paused: runs `seconds` more of simulated time, then holds again (the transport's
+  // step button).
+  void step(double seconds);
   void stop();
   void set_speed(double speed);
   bool busy() const;
@@ -97,6 +100,7 @@ class SimWorker {
   std::atomic<bool> stop_{false};
   std::atomic<bool> paused_{false};
   std::atomic<double> speed_{1.0};
+  std::atomic<double> step_until_{-1.0};  // paused jobs run while their time is below this
   std::thread thread_;
 };
 

@@ -42,6 +42,8 @@ const Spec kSpecs[] = {
     {"frames", UiActionKind::Frames, Args::Number, 1, 10000, true},
     {"view", UiActionKind::View, Args::Word},
     {"screenshot", UiActionKind::Screenshot, Args::Path},
+    {"recover", UiActionKind::Recover, Args::None},
+    {"node", UiActionKind::Node, Args::Number, 0, kBig, true},
 };
 
 std::vector<std::string> split_words(const std::string& line) {

@@ -18,6 +18,8 @@
 //   frames N                      render N frames
 //   view viewport|graph|both      which panels the screenshot emphasises
 //   screenshot PATH               write the current frame as PNG
+//   recover                       accept the offer to recover an autosave (after `load`)
+//   node ID                       click graph node ID in the graph view (inspect its posture)
 //
 // Parsing checks every line before anything runs, so a bad script fails with
 // `file:line: reason` and does nothing.
@@ -45,13 +47,15 @@ enum class UiActionKind {
   Frames,
   View,
   Screenshot,
+  Recover,
+  Node,
 };
 
 struct UiAction {
   UiActionKind kind;
   int line = 0;         // 1-based line in the script
   std::string text;     // PATH, JOINT, SPEC or view name
-  double number = 0;    // KEY, DEGREES, TIME, SECONDS, RUNS, N
+  double number = 0;    // KEY, DEGREES, TIME, SECONDS, RUNS, N, ID
   std::string display;  // the line as written, for logs
 };
 

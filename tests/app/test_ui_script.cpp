@@ -79,6 +79,19 @@ TEST(UiScript, RejectsBadLinesWithTheirLineNumber) {
   expect_rejected("save a b\n", 1, "takes 0 or 1 arguments, got 2");
 }
 
+TEST(UiScript, ParsesTheAppsOwnActions) {
+  const auto a = parse_ui_script("load crawl.json\nrecover\nnode 12\n", "s.txt");
+  ASSERT_EQ(a.size(), 3u);
+  EXPECT_EQ(a[1].kind, UiActionKind::Recover);
+  EXPECT_STREQ(ui_action_name(a[1].kind), "recover");
+  EXPECT_EQ(a[2].kind, UiActionKind::Node);
+  EXPECT_EQ(a[2].number, 12);
+  expect_rejected("recover now\n", 1, "takes 0 arguments, got 1");
+  expect_rejected("node\n", 1, "takes 1 argument, got 0");
+  expect_rejected("node 1.5\n", 1, "not a whole number");
+  expect_rejected("node -1\n", 1, "outside");
+}
+
 TEST(UiScript, AnEmptyScriptIsNoActions) {
   EXPECT_TRUE(parse_ui_script("", "e.txt").empty());
   EXPECT_TRUE(parse_ui_script("# only a comment\n\n   \n", "e.txt").empty());

@@ -1,0 +1,223 @@
+#include "app/gui/editor.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <stdexcept>
+
+#include "keyframes/angle_units.h"
+#include "keyframes/input_error.h"
+#include "keyframes/motion_edit.h"
+#include "keyframes/name_suggestion.h"
+
+namespace sg {
+
+namespace {
+const char* const kWhere = "editor";
+}
+
+Motion new_motion(const std::vector<JointLimit>& limits, const std::string& name) {
+  Motion m;
+  m.name = name;
+  Key k;
+  for (const JointLimit& j : limits) {
+    m.joints.push_back(j.name);
+    k.angles.push_back(std::clamp(0.0, j.lower, j.upper));
+  }
+  m.keys.push_back(k);
+  return m;
+}
+
+Editor::Editor(MotionDocument document, std::vector<JointLimit> limits)
+    : document_(std::move(document)), limits_(std::move(limits)) {}
+
+void Editor::replace_document(MotionDocument document) {
+  document_ = std::move(document);
+  clear_selection();
+  joint_ = 0;
+  playhead_ = 0;
+  dragged_.reset();
+}
+
+void Editor::select_key(std::size_t key, bool add_to_selection) {
+  if (key >= motion().keys.size())
+    throw std::invalid_argument("key " + std::to_string(key) + " does not exist (the motion has " +
+                                std::to_string(motion().keys.size()) + " keys)");
+  if (!add_to_selection) keys_.clear();
+  keys_.insert(key);
+  key_ = key;
+  playhead_ = motion().keys[key].time;
+}
+
+void Editor::select(const std::string& joint, double key) {
+  const std::size_t j = joint_index(joint);
+  if (key < 0 || key != std::floor(key) || key >= static_cast<double>(motion().keys.size()))
+    throw InputError(kWhere, 0,
+                     "select: key " + std::to_string(static_cast<long long>(key)) +
+                         " does not exist (the motion has " +
+                         std::to_string(motion().keys.size()) + " keys, 0-based)");
+  select_key(static_cast<std::size_t>(key));
+  joint_ = static_cast<int>(j);
+}
+
+void Editor::select_joint(int joint) {
+  if (joint >= 0 && joint < static_cast<int>(motion().joints.size())) joint_ = joint;
+}
+
+void Editor::select_keys(std::set<std::size_t> keys) {
+  std::erase_if(keys, [&](std::size_t k) { return k >= motion().keys.size(); });
+  keys_ = std::move(keys);
+  if (keys_.empty())
+    key_.reset();
+  else
+    key_ = *keys_.begin();
+}
+
+void Editor::clear_selection() {
+  key_.reset();
+  keys_.clear();
+}
+
+void Editor::step_key(int direction) {
+  const auto& keys = motion().keys;
+  if (keys.empty()) return;
+  const double eps = 1e-9;
+  std::optional<std::size_t> target;
+  if (direction > 0) {
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      if (keys[i].time > playhead_ + eps) {
+        target = i;
+        break;
+      }
+    if (!target) target = motion().loop ? 0 : keys.size() - 1;
+  } else {
+    for (std::size_t i = keys.size(); i-- > 0;)
+      if (keys[i].time < playhead_ - eps) {
+        target = i;
+        break;
+      }
+    if (!target) target = motion().loop ? keys.size() - 1 : 0;
+  }
+  select_key(*target);
+}
+
+void Editor::set_playhead(double t) {
+  if (!std::isfinite(t)) return;
+  playhead_ = std::clamp(t, 0.0, timeline_end());
+}
+
+double Editor::timeline_end() const {
+  const Motion& m = motion();
+  double end = m.loop ? m.period : (m.keys.empty() ? 0.0 : m.keys.back().time);
+  return std::max(end, 1.0);
+}
+
+std::size_t Editor::joint_index(const std::string& joint) const {
+  const int by_name = motion().joint_index(joint);
+  if (by_name >= 0) return static_cast<std::size_t>(by_name);
+  if (!joint.empty() && std::all_of(joint.begin(), joint.end(), ::isdigit)) {
+    const std::size_t i = std::stoul(joint);
+    if (i < motion().joints.size()) return i;
+  }
+  throw InputError(kWhere, 0,
+                   "no joint '" + joint + "' in this motion" + did_you_mean(joint, motion().joints));
+}
+
+std::size_t Editor::require_selected() const {
+  if (!key_) throw std::invalid_argument("no key selected");
+  return *key_;
+}
+
+void Editor::set_angle(std::size_t key, std::size_t joint, double radians) {
+  document_.history().perform(std::make_unique<SetAngle>(key, joint, radians));
+}
+
+void Editor::set_selected_angle(const std::string& joint, double degrees) {
+  const std::size_t j = joint_index(joint);
+  set_angle(require_selected(), j, degrees_to_radians(degrees));
+  joint_ = static_cast<int>(j);
+}
+
+std::size_t Editor::insert_key(double time) {
+  const std::size_t k = document_.history().perform(std::make_unique<InsertKey>(time)).index();
+  select_key(k);
+  return k;
+}
+
+void Editor::delete_selected() {
+  if (keys_.empty()) throw std::invalid_argument("no key selected");
+  if (keys_.size() >= motion().keys.size())
+    throw std::invalid_argument("a motion keeps at least one key");
+  // Highest index first, so the others keep their indices.
+  for (auto it = keys_.rbegin(); it != keys_.rend(); ++it)
+    document_.history().perform(std::make_unique<DeleteKey>(*it));
+  const std::size_t first = *keys_.begin();
+  clear_selection();
+  if (!motion().keys.empty()) select_key(std::min(first, motion().keys.size() - 1));
+}
+
+void Editor::move_key(std::size_t key, double time) {
+  const std::size_t k = document_.history().perform(std::make_unique<MoveKey>(key, time)).new_index();
+  select_key(k);
+}
+
+void Editor::set_interpolation(std::size_t key, Interpolation interp) {
+  if (key < motion().keys.size() && motion().keys[key].interp == interp) return;
+  document_.history().perform(std::make_unique<SetInterpolation>(key, interp));
+}
+
+void Editor::set_loop(bool loop, double period) {
+  document_.history().perform(std::make_unique<SetLoop>(loop, period));
+  keep_selection_valid();
+}
+
+void Editor::copy_pose() {
+  clipboard_ = key_ ? sg::copy_pose(motion(), *key_) : copy_pose_at(motion(), playhead_);
+}
+
+void Editor::paste_pose() {
+  if (clipboard_.empty()) throw std::invalid_argument("nothing copied yet");
+  document_.history().perform(std::make_unique<PastePose>(require_selected(), clipboard_));
+}
+
+void Editor::mirror_key() {
+  document_.history().perform(std::make_unique<MirrorKey>(require_selected()));
+}
+
+void Editor::mirror_motion() {
+  document_.history().perform(std::make_unique<MirrorMotion>());
+}
+
+void Editor::scale_timing(double factor) {
+  document_.history().perform(std::make_unique<ScaleTiming>(factor));
+  if (key_) playhead_ = motion().keys[*key_].time;
+}
+
+bool Editor::undo() {
+  const bool done = document_.history().undo();
+  keep_selection_valid();
+  return done;
+}
+
+bool Editor::redo() {
+  const bool done = document_.history().redo();
+  keep_selection_valid();
+  return done;
+}
+
+void Editor::keep_selection_valid() {
+  const std::size_t n = motion().keys.size();
+  std::erase_if(keys_, [&](std::size_t k) { return k >= n; });
+  if (key_ && *key_ >= n) key_ = n ? std::optional<std::size_t>(n - 1) : std::nullopt;
+  if (key_) keys_.insert(*key_);
+  playhead_ = std::clamp(playhead_, 0.0, timeline_end());
+}
+
+std::vector<double> Editor::preview_pose() const {
+  const Eigen::VectorXd q = motion().sample(playhead_);
+  std::vector<double> pose(q.data(), q.data() + q.size());
+  if (dragged_ && dragged_->first < pose.size()) pose[dragged_->first] = dragged_->second;
+  return pose;
+}
+
+}  // namespace sg

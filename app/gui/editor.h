@@ -1,0 +1,95 @@
+// The key-frame editor's state without any drawing: the open document (MotionDocument), the
+// selected keys and joint, the playhead, the pose clipboard. Every change to the motion is an
+// undoable edit performed through the document's EditHistory. The panels and the headless
+// script call the same functions, so a script does exactly what a click does.
+//
+// Errors (an unknown joint, a key out of range, an angle beyond the joint's limits) throw
+// InputError or std::invalid_argument with a one-line reason and change nothing.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "app/gui/motion_document.h"
+
+namespace sg {
+
+class Editor {
+ public:
+  Editor(MotionDocument document, std::vector<JointLimit> limits);
+
+  MotionDocument& document() { return document_; }
+  const MotionDocument& document() const { return document_; }
+  const Motion& motion() const { return document_.motion(); }
+  const std::vector<JointLimit>& limits() const { return limits_; }
+  // Replaces the document (open, recover); the selection starts over.
+  void replace_document(MotionDocument document);
+
+  // Selection: one primary key (what the pose panel edits) plus, for box selection, a set.
+  std::optional<std::size_t> selected_key() const { return key_; }
+  const std::set<std::size_t>& selected_keys() const { return keys_; }
+  int selected_joint() const { return joint_; }
+  void select_key(std::size_t key, bool add_to_selection = false);
+  // The script's `select JOINT KEY`: by joint name (or 0-based index) and key index.
+  void select(const std::string& joint, double key);
+  void select_joint(int joint);
+  void select_keys(std::set<std::size_t> keys);  // box selection; the first becomes primary
+  void clear_selection();
+  // The keys right before / after the playhead (arrow keys), selected.
+  void step_key(int direction);
+
+  // The scrub time, seconds in [0, duration].
+  double playhead() const { return playhead_; }
+  void set_playhead(double t);
+  double timeline_end() const;  // the period of a loop, else the last key time (at least 1 s)
+
+  // Edits (undoable).
+  void set_angle(std::size_t key, std::size_t joint, double radians);
+  // The script's `set JOINT DEGREES` on the selected key.
+  void set_selected_angle(const std::string& joint, double degrees);
+  std::size_t insert_key(double time);  // returns the new key's index, which is selected
+  void delete_selected();               // every selected key, one undo step each
+  void move_key(std::size_t key, double time);
+  void set_interpolation(std::size_t key, Interpolation interp);
+  void set_loop(bool loop, double period);
+  void copy_pose();   // of the selected key, or q(playhead) without one
+  void paste_pose();  // onto the selected key
+  bool has_clipboard() const { return !clipboard_.empty(); }
+  void mirror_key();
+  void mirror_motion();
+  void scale_timing(double factor);
+
+  bool undo();
+  bool redo();
+
+  // The joint's index by name or 0-based number; InputError with a suggestion otherwise.
+  std::size_t joint_index(const std::string& joint) const;
+
+  // q(t) to preview: the motion at the playhead, with an angle being dragged in the pose panel
+  // shown before it becomes an edit.
+  std::vector<double> preview_pose() const;
+  void set_dragged_angle(std::optional<std::pair<std::size_t, double>> joint_radians) {
+    dragged_ = joint_radians;
+  }
+
+ private:
+  void keep_selection_valid();
+  std::size_t require_selected() const;
+
+  MotionDocument document_;
+  std::vector<JointLimit> limits_;
+  std::optional<std::size_t> key_;
+  std::set<std::size_t> keys_;
+  int joint_ = 0;
+  double playhead_ = 0;
+  std::vector<double> clipboard_;
+  std::optional<std::pair<std::size_t, double>> dragged_;
+};
+
+// A new motion for the robot: one key at t = 0 with every joint at 0 (clamped into its limits).
+Motion new_motion(const std::vector<JointLimit>& limits, const std::string& name = "untitled");
+
+}  // namespace sg

@@ -1,0 +1,46 @@
+#include "app/gui/frame_info.h"
+
+#include <nlohmann/json.hpp>
+
+#include "keyframes/atomic_file.h"
+
+namespace sg {
+
+namespace {
+
+nlohmann::json rect(const PanelRect& r) {
+  return {{"x", r.x}, {"y", r.y}, {"w", r.w}, {"h", r.h}};
+}
+
+}  // namespace
+
+std::string frame_info_json(const FrameInfo& info) {
+  nlohmann::json j;
+  j["viewport"] = rect(info.viewport);
+  j["graph"] = rect(info.graph);
+  j["viewport_source"] = info.viewport_source;
+  j["graph_nodes"] = info.graph_nodes;
+  j["graph_edges"] = info.graph_edges;
+  j["graph_trace"] = info.graph_trace;
+  j["selected_node"] = info.selected_node ? nlohmann::json(*info.selected_node) : nullptr;
+  j["document"] = info.document;
+  j["messages"] = info.messages;
+  nlohmann::json nodes = nlohmann::json::array();
+  for (const DrawnNode& n : info.nodes)
+    nodes.push_back({{"id", n.id},
+                     {"x", n.x},
+                     {"y", n.y},
+                     {"radius", n.radius},
+                     {"state", node_state_name(n.state)},
+                     {"hue", n.hue},
+                     {"time", n.time},
+                     {"current", n.current}});
+  j["nodes"] = std::move(nodes);
+  return j.dump(1) + "\n";
+}
+
+void write_frame_info(const FrameInfo& info, const std::string& path) {
+  write_file_atomically(path, frame_info_json(info));
+}
+
+}  // namespace sg

@@ -1,0 +1,42 @@
+// What one frame showed and where, written beside a screenshot with `--frame-info` (as
+// "<shot>.json"): the panels' pixel rectangles, every graph node drawn (centre, radius, state,
+// hue) and the document's title. Tests read it to know where to look in the picture; a user
+// can ignore it.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/gui/graph_node_style.h"
+#include "app/gui/panel_layout.h"
+
+namespace sg {
+
+struct DrawnNode {
+  NodeId id = 0;
+  float x = 0, y = 0, radius = 0;  // pixels, in the whole frame
+  NodeState state = NodeState::Recorded;
+  double hue = 0;  // [0, 1): the node's time on the HSV scale
+  double time = 0;
+  bool current = false;  // the replay's current node
+};
+
+struct FrameInfo {
+  PanelRect viewport;  // the 3D picture (empty when not shown)
+  PanelRect graph;     // the graph canvas
+  std::string viewport_source;
+  std::vector<DrawnNode> nodes;
+  std::size_t graph_nodes = 0, graph_edges = 0;
+  bool graph_trace = false;
+  std::optional<NodeId> selected_node;
+  std::string document;  // the window title's document part, "crawl.json*"
+  std::vector<std::string> messages;  // the messages on screen
+};
+
+std::string frame_info_json(const FrameInfo& info);
+// Written atomically. Throws std::runtime_error when it cannot.
+void write_frame_info(const FrameInfo& info, const std::string& path);
+
+}  // namespace sg

@@ -1,0 +1,135 @@
+#include "app/gui/graph_layout_worker.h"
+
+#include <exception>
+
+#include "app/gui/layout_alignment.h"
+#include "render/online_placement.h"
+
+namespace sg {
+
+using Clock = std::chrono::steady_clock;
+
+std::size_t offline_node_count(const MotionGraph& graph) {
+  std::size_t n = 0;
+  for (const Node& node : graph.nodes())
+    if (node.origin == Origin::Offline) ++n;
+  return n;
+}
+
+GraphLayoutWorker::GraphLayoutWorker(double min_interval_s, LayoutOptions options)
+    : min_interval_s_(min_interval_s), options_(options) {
+  thread_ = std::thread([this] { thread_main(); });
+}
+
+GraphLayoutWorker::~GraphLayoutWorker() {
+  {
+    std::lock_guard lock(mutex_);
+    quit_ = true;
+    pending_.reset();
+  }
+  changed_.notify_all();
+  thread_.join();  // a Graphviz layout in progress cannot be interrupted: it finishes first
+}
+
+void GraphLayoutWorker::request(LayoutRequest request) {
+  if (!request.graph) return;
+  {
+    std::lock_guard lock(mutex_);
+    if (request.graph == last_requested_) return;
+    last_requested_ = request.graph;
+    pending_ = std::move(request);
+  }
+  changed_.notify_all();
+}
+
+std::optional<LayoutResult> GraphLayoutWorker::take() {
+  std::lock_guard lock(mutex_);
+  std::optional<LayoutResult> r = std::move(finished_);
+  finished_.reset();
+  return r;
+}
+
+bool GraphLayoutWorker::busy() const {
+  std::lock_guard lock(mutex_);
+  return computing_ || pending_.has_value();
+}
+
+bool GraphLayoutWorker::wait_idle(double timeout_s) const {
+  std::unique_lock lock(mutex_);
+  return changed_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                           [&] { return !computing_ && !pending_; });
+}
+
+void GraphLayoutWorker::thread_main() {
+  for (;;) {
+    LayoutRequest request;
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [&] { return quit_ || pending_.has_value(); });
+      if (quit_) return;
+      // Throttle: wait out the interval; newer requests replace this one meanwhile.
+      const auto next_start =
+          last_start_ + std::chrono::duration_cast<Clock::duration>(
+                            std::chrono::duration<double>(min_interval_s_));
+      if (Clock::now() < next_start) {
+        changed_.wait_until(lock, next_start, [&] { return quit_; });
+        if (quit_) return;
+        if (!pending_) continue;
+      }
+      request = std::move(*pending_);
+      pending_.reset();
+      computing_ = true;
+      last_start_ = Clock::now();
+    }
+    LayoutResult result = compute(request);
+    {
+      std::lock_guard lock(mutex_);
+      finished_ = std::move(result);
+      computing_ = false;
+    }
+    changed_.notify_all();
+  }
+}
+
+LayoutResult GraphLayoutWorker::compute(const LayoutRequest& request) {
+  const auto start = Clock::now();
+  const MotionGraph& graph = *request.graph;
+  LayoutResult result;
+  result.graph = request.graph;
+  result.base = request.base;
+  try {
+    const bool reuse = offline_layout_ && request.base == offline_base_ &&
+                       offline_node_count(graph) == offline_nodes_ &&
+                       offline_nodes_ == offline_layout_->nodes.size();
+    if (reuse) {
+      if (graph.node_count() == offline_nodes_)
+        result.layout = offline_layout_;
+      else if (last_layout_ && last_base_ == request.base &&
+               last_layout_->nodes.size() == graph.node_count())
+        result.layout = last_layout_;  // no new online states since the last request
+      else
+        result.layout =
+            std::make_shared<const GraphLayout>(place_online_nodes(graph, *offline_layout_));
+    } else {
+      LayoutOptions o = options_;
+      o.edge_curves = false;  // the view draws straight edges
+      GraphLayout layout = layout_graph(graph, o);
+      if (offline_layout_ && offline_base_ == request.base) align_layout(layout, *offline_layout_);
+      layout.bounds = node_bounds(layout);
+      auto shared = std::make_shared<const GraphLayout>(std::move(layout));
+      offline_layout_ = shared;
+      offline_base_ = request.base;
+      offline_nodes_ = offline_node_count(graph);
+      result.layout = shared;
+      result.full = true;
+    }
+    last_layout_ = result.layout;
+    last_base_ = request.base;
+  } catch (const std::exception& e) {
+    result.error = e.what();
+  }
+  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+}  // namespace sg

@@ -1,0 +1,86 @@
+// Graph layouts for the graph view, computed on a thread of their own: Graphviz takes from
+// a fraction of a second to seconds (STACK.md) and holds a process-wide lock, so it never runs
+// on the UI thread. The UI asks for a layout whenever the graph it shows changes; requests
+// that arrive while one is computed replace each other (only the newest is laid out), and
+// layouts start at most every min_interval seconds, so a growing recording is re-laid out a
+// few times a second at most. The UI keeps drawing the last finished layout meanwhile.
+//
+// What is computed for a request:
+//  - a replay's trace (same base as the last full layout, same offline nodes): the offline
+//    layout as it is, with the online-only states placed beside their nearest offline node
+//    (render/online_placement.h) — no Graphviz, so the offline nodes never move during a replay;
+//  - anything else: a full Graphviz layout (the engine chosen by size, render/graph_layout.h),
+//    turned onto the previous layout of the same base (layout_alignment.h) so that a growing
+//    graph stays where it was.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "render/graph_layout.h"
+
+namespace sg {
+
+struct LayoutRequest {
+  std::shared_ptr<const MotionGraph> graph;
+  std::uint64_t base = 0;  // layout family (see Experiment::displayed_graph)
+};
+
+struct LayoutResult {
+  std::shared_ptr<const GraphLayout> layout;  // null when it failed
+  std::shared_ptr<const MotionGraph> graph;   // the graph it was computed for
+  std::uint64_t base = 0;
+  double seconds = 0;  // wall time it took
+  bool full = false;   // a Graphviz layout (false: reused the offline layout)
+  std::string error;
+};
+
+class GraphLayoutWorker {
+ public:
+  explicit GraphLayoutWorker(double min_interval_s = 0.5, LayoutOptions options = {});
+  ~GraphLayoutWorker();
+  GraphLayoutWorker(const GraphLayoutWorker&) = delete;
+  GraphLayoutWorker& operator=(const GraphLayoutWorker&) = delete;
+
+  // Asks for a layout of this graph; a request for the graph already laid out or pending
+  // (same pointer) does nothing.
+  void request(LayoutRequest request);
+  // The newest finished layout not yet taken.
+  std::optional<LayoutResult> take();
+  bool busy() const;
+  // Until nothing is pending or computing; false after timeout_s.
+  bool wait_idle(double timeout_s) const;
+
+ private:
+  void thread_main();
+  LayoutResult compute(const LayoutRequest& request);
+
+  const double min_interval_s_;
+  const LayoutOptions options_;
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  std::optional<LayoutRequest> pending_;
+  std::shared_ptr<const MotionGraph> last_requested_;
+  std::optional<LayoutResult> finished_;
+  bool computing_ = false;
+  bool quit_ = false;
+  // Worker-thread only: the last full layout and the last result, for reuse and alignment.
+  std::shared_ptr<const GraphLayout> offline_layout_;
+  std::uint64_t offline_base_ = 0;
+  std::size_t offline_nodes_ = 0;
+  std::shared_ptr<const GraphLayout> last_layout_;
+  std::uint64_t last_base_ = 0;
+  std::chrono::steady_clock::time_point last_start_{};
+  std::thread thread_;
+};
+
+// Offline nodes of a graph (recorded, not met only online).
+std::size_t offline_node_count(const MotionGraph& graph);
+
+}  // namespace sg

@@ -1,0 +1,209 @@
+// The graph view: the displayed graph (recorded, loaded, growing during a recording, or a
+// replay's trace) on the last finished layout, drawn with ImDrawList: nodes coloured by time
+// (graph_node_style.h), edges by weight; pan with a drag, zoom with the wheel, click a node to
+// inspect it (node panel) and to see its posture in the viewport.
+#include <algorithm>
+#include <cmath>
+
+#include "app/gui/graph_node_style.h"
+#include "app/gui/panels.h"
+#include "render/time_hue.h"
+
+namespace sg {
+
+namespace {
+
+const ImU32 kPaper = IM_COL32(250, 250, 247, 255);
+
+void legend(bool trace) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  auto swatch = [&](const NodeStyle& s, const char* text) {
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const ImVec2 c(p.x + 7, p.y + 8);
+    if (s.filled) dl->AddCircleFilled(c, 6, to_imgui(s.fill));
+    dl->AddCircle(c, 6, to_imgui(s.outline), 0, s.outline_px);
+    ImGui::Dummy(ImVec2(16, 16));
+    ImGui::SameLine();
+    ImGui::TextUnformatted(text);
+    ImGui::SameLine();
+  };
+  Node offline, online;
+  online.origin = Origin::Online;
+  if (trace) {
+    offline.visits = 1;
+    swatch(node_style(offline, 0.33, true), "visited");
+    offline.visits = 0;
+    swatch(node_style(offline, 0.33, true), "not visited");
+    swatch(node_style(online, 0.33, true), "met only online");
+  } else {
+    ImGui::TextDisabled("hue = node time: 0");
+    ImGui::SameLine();
+    for (int i = 0; i < 12; ++i) {
+      const ImVec2 p = ImGui::GetCursorScreenPos();
+      dl->AddRectFilled(ImVec2(p.x, p.y + 3), ImVec2(p.x + 8, p.y + 13),
+                        to_imgui(hsv_to_rgb(0.85 * i / 11.0, 1, 1)));
+      ImGui::Dummy(ImVec2(8, 16));
+      ImGui::SameLine(0, 0);
+    }
+    ImGui::SameLine();
+    ImGui::TextDisabled("period");
+    ImGui::SameLine();
+  }
+  ImGui::NewLine();
+}
+
+void input(GuiApp& app, const GraphLayout& layout) {
+  GraphViewState& g = app.graph_view;
+  const ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::IsItemHovered() && io.MouseWheel != 0) {
+    g.view.zoom_at({io.MousePos.x, io.MousePos.y}, std::pow(1.15, io.MouseWheel));
+    g.auto_fit = false;
+  }
+  if (ImGui::IsItemActive() && (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 3) ||
+                                ImGui::IsMouseDragging(ImGuiMouseButton_Right, 3) ||
+                                ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 3))) {
+    g.view.pan(io.MouseDelta.x, io.MouseDelta.y);
+    g.dragging = true;
+    g.auto_fit = false;
+  }
+  if (ImGui::IsItemDeactivated()) {
+    if (!g.dragging) {
+      // A click, not a drag: pick the node under the pointer (or none).
+      if (const NodePlacement* n = node_at(layout, g.view, {io.MousePos.x, io.MousePos.y}))
+        app.attempt("select node", [&] { app.select_node(n->id); });
+      else
+        g.selected.reset();
+    }
+    g.dragging = false;
+  }
+}
+
+void draw_edges(ImDrawList* dl, const MotionGraph& graph, const GraphLayout& layout,
+                const GraphViewTransform& view, bool trace) {
+  std::int64_t max_weight = 1;
+  for (const Edge& e : graph.edges()) max_weight = std::max(max_weight, e.weight);
+  const float scale = static_cast<float>(std::clamp(view.zoom, 0.3, 1.5));
+  for (const Edge& e : graph.edges()) {
+    const NodePlacement* a = layout.find(e.from);
+    const NodePlacement* b = layout.find(e.to);
+    if (!a || !b) continue;
+    const ScreenPoint p = view.to_screen(a->centre), q = view.to_screen(b->centre);
+    ImU32 colour;
+    float width = 1.0f * scale;
+    if (trace) {
+      if (e.weight == 0) {
+        colour = IM_COL32(0, 0, 0, 18);  // not taken in this replay
+      } else if (e.origin == Origin::Online) {
+        colour = IM_COL32(120, 120, 120, 160);
+      } else {
+        colour = IM_COL32(20, 20, 20, 200);
+        width = (1.0f + 2.0f * static_cast<float>(e.weight) / max_weight) * scale;
+      }
+    } else {
+      const double w = static_cast<double>(e.weight) / static_cast<double>(max_weight);
+      colour = IM_COL32(40, 40, 40, static_cast<int>(50 + 150 * w));
+      width = static_cast<float>(0.8 + 2.0 * w) * scale;
+    }
+    dl->AddLine(ImVec2(static_cast<float>(p.x), static_cast<float>(p.y)),
+                ImVec2(static_cast<float>(q.x), static_cast<float>(q.y)), colour, width);
+  }
+}
+
+void draw_nodes(GuiApp& app, ImDrawList* dl, const MotionGraph& graph, const GraphLayout& layout,
+                bool trace) {
+  const GraphViewState& g = app.graph_view;
+  const TimeHue hue(graph);
+  // Plain values rather than an optional: GCC 12 warns falsely (maybe-uninitialized) on it.
+  const auto& now = app.experiment.view().current_node;
+  const bool has_current = trace && now.has_value();
+  const NodeId current = has_current ? *now : 0;
+  for (const Node& n : graph.nodes()) {
+    const NodePlacement* p = layout.find(n.id);
+    if (!p) continue;  // made after this layout: drawn once the next one arrives
+    const ScreenPoint s = g.view.to_screen(p->centre);
+    const ImVec2 c(static_cast<float>(s.x), static_cast<float>(s.y));
+    const float r = std::max(2.0f, static_cast<float>(p->width / 2 * g.view.zoom));
+    const double h = hue.hue(n);
+    const NodeStyle style = node_style(n, h, trace);
+    if (style.filled)
+      dl->AddCircleFilled(c, r, to_imgui(style.fill));
+    else
+      dl->AddCircleFilled(c, r, kPaper);  // empty, hiding the edges behind it as Fig. 4 does
+    if (r >= 3) dl->AddCircle(c, r, to_imgui(style.outline), 0, style.outline_px);
+    const bool is_current = has_current && current == n.id;
+    if (is_current) dl->AddCircle(c, r + 4, IM_COL32(0, 0, 0, 255), 0, 3.0f);
+    if (g.selected && *g.selected == n.id) {
+      dl->AddCircle(c, r + 3, IM_COL32(255, 255, 255, 255), 0, 4.0f);
+      dl->AddCircle(c, r + 5, IM_COL32(0, 0, 0, 255), 0, 2.0f);
+    }
+    if (r >= 11) {
+      char id[24];
+      std::snprintf(id, sizeof id, "%zu", n.id);
+      const ImVec2 ts = ImGui::CalcTextSize(id);
+      const bool light = style.filled && wants_light_text(style.fill);
+      dl->AddText(ImVec2(c.x - ts.x / 2, c.y - ts.y / 2),
+                  light ? IM_COL32(255, 255, 255, 255) : IM_COL32(20, 20, 20, 255), id);
+    }
+    app.frame_info.nodes.push_back({n.id, c.x, c.y, r, style.state, h, n.time, is_current});
+  }
+}
+
+}  // namespace
+
+void draw_graph_panel(GuiApp& app) {
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(4, 4));
+  const bool open = begin_panel(app, Panel::Graph);
+  ImGui::PopStyleVar();
+  if (open) {
+    GraphViewState& g = app.graph_view;
+    const DisplayedGraph shown = app.experiment.displayed_graph();
+    const bool layout_fits = g.layout && shown.graph && g.layout_base == shown.base;
+    if (ImGui::Button("Fit")) {
+      g.auto_fit = true;
+      g.fit_now = true;
+    }
+    ImGui::SameLine();
+    if (shown.graph)
+      ImGui::Text("%zu nodes, %zu edges%s", shown.graph->node_count(), shown.graph->edge_count(),
+                  shown.trace ? " (replay trace)" : "");
+    else
+      ImGui::TextDisabled("no graph: record one (Experiment) or open a graph file");
+    ImGui::SameLine();
+    ImGui::TextDisabled("| layout: %s%s", g.layout_note.empty() ? "-" : g.layout_note.c_str(),
+                        app.layouts.busy() ? " (laying out...)" : "");
+    if (shown.graph) legend(shown.trace);
+
+    const ImVec2 size = ImGui::GetContentRegionAvail();
+    if (size.x >= 8 && size.y >= 8) {
+      const ImVec2 p0 = ImGui::GetCursorScreenPos();
+      const ImVec2 p1(p0.x + size.x, p0.y + size.y);
+      ImGui::InvisibleButton("##graph", size,
+                             ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                                 ImGuiButtonFlags_MouseButtonMiddle);
+      g.view.canvas_min = {p0.x, p0.y};
+      g.view.canvas_size = {size.x, size.y};
+      app.frame_info.graph = {p0.x, p0.y, size.x, size.y};
+      ImDrawList* dl = ImGui::GetWindowDrawList();
+      dl->AddRectFilled(p0, p1, kPaper);
+      if (layout_fits) {
+        if (g.fit_now) {
+          g.view.fit(g.layout->bounds);
+          g.fit_now = false;
+        }
+        input(app, *g.layout);
+        dl->PushClipRect(p0, p1, true);
+        draw_edges(dl, *shown.graph, *g.layout, g.view, shown.trace);
+        draw_nodes(app, dl, *shown.graph, *g.layout, shown.trace);
+        dl->PopClipRect();
+        app.frame_info.graph_nodes = shown.graph->node_count();
+        app.frame_info.graph_edges = shown.graph->edge_count();
+        app.frame_info.graph_trace = shown.trace;
+      } else if (shown.graph) {
+        dl->AddText(ImVec2(p0.x + 8, p0.y + 8), IM_COL32(90, 90, 90, 255), "laying out...");
+      }
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace sg

@@ -1,0 +1,489 @@
+#include "app/gui/gui_app.h"
+
+#include <glad/gl.h>
+#include <imgui.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "app/gui/panels.h"
+#include "app/gui/viewport_scene.h"
+#include "app/gui/viewport_texture.h"
+#include "core/graph/graph_file.h"
+#include "keyframes/input_error.h"
+#include "render/robot_camera.h"
+#include "render/robot_renderer.h"
+#include "core/terrain.h"
+
+namespace sg {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// A graph file says so in its "format" field near the top; anything else is read as a motion
+// (whose reader then gives the precise error).
+bool looks_like_graph_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[512] = {};
+  in.read(head, sizeof head - 1);
+  return std::string(head, static_cast<std::size_t>(in.gcount())).find("\"sensegraph-graph\"") !=
+         std::string::npos;
+}
+
+}  // namespace
+
+GuiApp::GuiApp(std::shared_ptr<const RobotModel> robot_model, AppSettings settings,
+               bool is_headless)
+    : robot(std::move(robot_model)),
+      editor(MotionDocument(new_motion(robot->joint_limits()), robot->joint_limits()),
+             robot->joint_limits()),
+      experiment(robot),
+      // Headless: no throttle, the script waits for every layout anyway.
+      layouts(is_headless ? 0.0 : 0.5),
+      headless(is_headless),
+      settings_(std::move(settings)),
+      flat_ground_(std::make_unique<Terrain>(make_terrain(Condition{}, 1))),
+      last_autosave_(Clock::now()) {
+  experiment.set_condition(settings_.condition);
+  experiment.seed = settings_.seed;
+  experiment.runs = settings_.runs;
+  experiment.play_seconds = settings_.play_seconds;
+  experiment.replay_seconds = settings_.replay_seconds;
+  experiment.set_speed(headless ? 0.0 : settings_.speed);
+  viewport.preset = settings_.camera;
+  viewport.follow = settings_.follow_robot;
+  show_help = settings_.show_help;
+}
+
+GuiApp::~GuiApp() {
+  // GL objects go while the context is still current (the caller destroys the platform after).
+  renderer_.reset();
+  texture_.reset();
+}
+
+const AppSettings& GuiApp::settings() const {
+  return settings_;
+}
+
+AppSettings GuiApp::current_settings() const {
+  AppSettings s = settings_;
+  s.condition = experiment.condition_text();
+  s.seed = experiment.seed;
+  s.runs = experiment.runs;
+  s.play_seconds = experiment.play_seconds;
+  s.replay_seconds = experiment.replay_seconds;
+  if (!headless) s.speed = experiment.speed;
+  s.camera = viewport.preset;
+  s.follow_robot = viewport.follow;
+  s.show_help = show_help;
+  return s;
+}
+
+void GuiApp::post(const std::string& text, bool error) {
+  messages.post(text, error);
+  if (headless && error) std::fprintf(stderr, "%s\n", text.c_str());
+}
+
+// --- files ---------------------------------------------------------------------------------
+
+void GuiApp::open(const std::string& path) {
+  if (looks_like_graph_file(path)) {
+    MotionGraph g = load_graph(path);
+    check_compatible(g, robot->joint_names(), robot->fsr_names(), path);
+    const std::size_t n = g.node_count(), e = g.edge_count();
+    experiment.set_graph(std::make_shared<const MotionGraph>(std::move(g)), path);
+    graph_view.selected.reset();
+    graph_view.auto_fit = true;
+    post("opened graph " + path + " (" + std::to_string(n) + " nodes, " + std::to_string(e) +
+         " edges)");
+  } else {
+    editor.replace_document(MotionDocument::open(path, robot->joint_limits()));
+    viewport.source = ViewportSource::Editor;
+    viewport.reframe = true;
+    post("opened " + path);
+    check_recovery(path);
+  }
+  settings_.add_recent(path);
+}
+
+bool GuiApp::open_reporting(const std::string& path) {
+  try {
+    open(path);
+    return true;
+  } catch (const InputError& e) {
+    post(std::string("cannot open: ") + e.what(), true);
+  } catch (const std::exception& e) {
+    post("cannot open " + path + ": " + e.what(), true);
+  }
+  return false;
+}
+
+void GuiApp::check_recovery(const std::string& path) {
+  recovery_offer_.reset();
+  if (MotionDocument::recoverable_autosave(path)) recovery_offer_ = path;
+}
+
+void GuiApp::accept_recovery() {
+  if (!recovery_offer_) throw std::invalid_argument("no autosave to recover");
+  const std::string path = *recovery_offer_;
+  editor.replace_document(MotionDocument::recover(path, robot->joint_limits()));
+  recovery_offer_.reset();
+  post("recovered the autosave of " + path + " (not saved yet)");
+}
+
+void GuiApp::decline_recovery() {
+  if (!recovery_offer_) return;
+  std::error_code ec;
+  std::filesystem::remove(autosave_path_for(*recovery_offer_), ec);
+  recovery_offer_.reset();
+}
+
+void GuiApp::new_document() {
+  editor.replace_document(MotionDocument(new_motion(robot->joint_limits()), robot->joint_limits()));
+  recovery_offer_.reset();
+  viewport.source = ViewportSource::Editor;
+}
+
+void GuiApp::save(const std::string& path) {
+  if (path.empty())
+    editor.document().save();
+  else
+    editor.document().save_as(path);
+  settings_.add_recent(editor.document().path());
+  post("saved " + editor.document().path());
+}
+
+void GuiApp::save_graph(const std::string& path) {
+  if (!experiment.graph()) throw std::invalid_argument("no graph to save");
+  sg::save_graph(*experiment.graph(), path);
+  post("saved graph " + path);
+}
+
+// --- simulation ----------------------------------------------------------------------------
+
+void GuiApp::start_play(double seconds) {
+  experiment.play(editor.motion(), seconds);
+  viewport.source = ViewportSource::Simulation;
+  viewport.reframe = true;
+}
+
+void GuiApp::start_record(int runs) {
+  experiment.record(editor.motion(), runs);
+  viewport.source = ViewportSource::Simulation;
+  viewport.reframe = true;
+  graph_view.selected.reset();
+  graph_view.auto_fit = true;
+}
+
+void GuiApp::start_replay(double seconds) {
+  experiment.replay(seconds);
+  viewport.source = ViewportSource::Simulation;
+  viewport.reframe = true;
+}
+
+void GuiApp::toggle_pause() {
+  const SimView& v = experiment.view();
+  if (v.running)
+    experiment.pause(!v.paused);
+  else
+    attempt("play", [&] { start_play(experiment.play_seconds); });
+}
+
+void GuiApp::set_view_mode(ViewMode mode) {
+  view_mode_ = mode;
+  relayout_windows_ = true;
+  panels[Panel::Viewport] = panels[Panel::Viewport] || mode != ViewMode::Graph;
+  panels[Panel::Graph] = panels[Panel::Graph] || mode != ViewMode::Viewport;
+}
+
+void GuiApp::select_node(NodeId id) {
+  const DisplayedGraph shown = experiment.displayed_graph();
+  if (!shown.graph || id >= shown.graph->node_count())
+    throw std::invalid_argument("no node " + std::to_string(id) + " in the graph shown");
+  graph_view.selected = id;
+  graph_view.selected_edge.reset();
+  if (const auto e = shown.graph->heaviest_out_edge(id)) graph_view.selected_edge = *e;
+  viewport.source = ViewportSource::GraphNode;
+  viewport.reframe = true;
+}
+
+bool GuiApp::wait_layout(double timeout_s) {
+  return layouts.wait_idle(timeout_s);
+}
+
+// --- the frame -----------------------------------------------------------------------------
+
+void GuiApp::sync_and_layout() {
+  experiment.sync();  // the frame's one sync point with the simulation thread
+  const DisplayedGraph shown = experiment.displayed_graph();
+  if (shown.graph && shown.graph->node_count() > 0) layouts.request({shown.graph, shown.base});
+  if (auto r = layouts.take()) {
+    if (r->layout) {
+      const bool new_family = r->base != graph_view.layout_base;
+      if (new_family) graph_view.auto_fit = true;
+      graph_view.fit_now = graph_view.auto_fit;
+      graph_view.layout = r->layout;
+      graph_view.layout_base = r->base;
+      char note[128];
+      std::snprintf(note, sizeof note, "%s, %.2f s", r->full ? r->layout->engine.c_str() : "reused",
+                    r->seconds);
+      graph_view.layout_note = note;
+    } else {
+      graph_view.layout_note = "layout failed: " + r->error;
+      post("graph layout failed: " + r->error, true);
+    }
+  }
+}
+
+bool begin_panel(GuiApp& app, Panel panel, ImGuiWindowFlags flags) {
+  const PanelRect r = app.panel_rect(panel);
+  const ImGuiCond cond = app.relayout_windows() ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  if (r.w > 0 && r.h > 0) {
+    ImGui::SetNextWindowPos(ImVec2(r.x, r.y), cond);
+    ImGui::SetNextWindowSize(ImVec2(r.w, r.h), cond);
+  }
+  bool* open = &app.panels.shown[static_cast<int>(panel)];
+  return ImGui::Begin(panel_title(panel), open, flags | ImGuiWindowFlags_NoCollapse);
+}
+
+PanelRect GuiApp::panel_rect(Panel panel) const {
+  const ImGuiIO& io = ImGui::GetIO();
+  return default_panel_rect(panel, view_mode_, io.DisplaySize.x, io.DisplaySize.y, menu_height_);
+}
+
+void GuiApp::frame(Platform& platform) {
+  messages.tick(ImGui::GetIO().DeltaTime);
+  sync_and_layout();
+  handle_shortcuts(platform);
+  autosave_tick();
+  frame_info = FrameInfo{};
+
+  menu_height_ = draw_menu_bar(*this);
+  const bool both_views = view_mode_ == ViewMode::Both;
+  if (panels[Panel::Viewport] && (both_views || view_mode_ == ViewMode::Viewport))
+    draw_viewport_panel(*this);
+  if (panels[Panel::Graph] && (both_views || view_mode_ == ViewMode::Graph))
+    draw_graph_panel(*this);
+  if (panels[Panel::DopeSheet]) draw_dope_sheet_panel(*this);
+  if (panels[Panel::Experiment]) draw_experiment_panel(*this);
+  if (panels[Panel::Transport]) draw_transport_panel(*this);
+  if (panels[Panel::Pose]) draw_pose_panel(*this);
+  if (panels[Panel::Node]) draw_node_panel(*this);
+  if (show_help) draw_help_window(*this);
+  draw_modals(platform);
+  draw_messages(*this);
+  relayout_windows_ = false;
+
+  frame_info.document = editor.document().title();
+  frame_info.viewport_source = viewport_source_name(viewport.source);
+  frame_info.selected_node = graph_view.selected;
+  for (const Message* m : messages.visible()) frame_info.messages.push_back(m->text);
+  const std::string title = "sensegraph - " + editor.document().title();
+  if (title != title_) {
+    platform.set_title(title);
+    title_ = title;
+  }
+}
+
+void GuiApp::render_offscreen() {
+  if (viewport.width < 2 || viewport.height < 2) return;
+  if (!renderer_) {
+    // Multisampling costs 2-4x the frame on llvmpipe (docs/rendering.md): a window on a GPU
+    // gets it, the headless software path does not.
+    renderer_ = std::make_unique<RobotRenderer>(RendererOptions{headless ? 0 : 4});
+    texture_ = std::make_unique<ViewportTexture>();
+  }
+  const Scene scene = viewport_scene(*this, *flat_ground_);
+  const int w = viewport.width, h = viewport.height;
+  const Eigen::Vector3d centre = robot_box_center(*robot, scene.link_poses);
+  if (!viewport.camera_set || viewport.reframe) {
+    const auto preset = camera_preset_from_name(viewport.preset);
+    viewport.camera = camera_on_robot(preset.value_or(CameraPreset::ThreeQuarter), *robot,
+                                      scene.link_poses, centre, w, h);
+    viewport.camera_set = true;
+    viewport.reframe = false;
+  } else if (viewport.follow) {
+    viewport.camera.target = centre;
+  }
+  texture_->bind(w, h);
+  renderer_->draw(scene, viewport.camera, w, h);
+  ViewportTexture::unbind();
+}
+
+std::uintptr_t GuiApp::viewport_texture() const {
+  return texture_ ? texture_->texture() : 0;
+}
+
+// --- keyboard, autosave, dialogs -----------------------------------------------------------
+
+void GuiApp::handle_shortcuts(Platform& platform) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;  // typing in a field: keys belong to it
+  const bool ctrl = io.KeyCtrl;
+  auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  auto named = [&](ImGuiKey key, bool repeat = false) {
+    return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key), repeat);
+  };
+  if (ctrl && named(ImGuiKey_Z)) {
+    if (io.KeyShift)
+      editor.redo();
+    else
+      editor.undo();
+  } else if (ctrl && named(ImGuiKey_Y)) {
+    editor.redo();
+  } else if (ctrl && pressed(platform.letter_key('S'))) {
+    if (editor.document().path().empty())
+      show_save_as_dialog = true;
+    else
+      attempt("save", [&] { save(); });
+  } else if (ctrl && pressed(platform.letter_key('O'))) {
+    show_open_dialog = true;
+  } else if (ctrl && named(ImGuiKey_C)) {
+    attempt("copy pose", [&] { editor.copy_pose(); });
+  } else if (ctrl && named(ImGuiKey_V)) {
+    attempt("paste pose", [&] { editor.paste_pose(); });
+  } else if (!ctrl && named(ImGuiKey_Space)) {
+    toggle_pause();
+  } else if (!ctrl && named(ImGuiKey_Delete)) {
+    attempt("delete key", [&] { editor.delete_selected(); });
+  } else if (!ctrl && named(ImGuiKey_Insert)) {
+    attempt("insert key", [&] { editor.insert_key(editor.playhead()); });
+  } else if (!ctrl && named(ImGuiKey_LeftArrow, true)) {
+    editor.step_key(-1);
+    viewport.source = ViewportSource::Editor;
+  } else if (!ctrl && named(ImGuiKey_RightArrow, true)) {
+    editor.step_key(+1);
+    viewport.source = ViewportSource::Editor;
+  } else if (!ctrl && named(ImGuiKey_Home)) {
+    editor.set_playhead(0);
+  } else if (!ctrl && named(ImGuiKey_End)) {
+    editor.set_playhead(editor.timeline_end());
+  } else if (!ctrl && pressed(platform.letter_key('H'))) {
+    show_help = !show_help;
+  }
+}
+
+void GuiApp::autosave_tick() {
+  if (!editor.document().dirty()) {
+    last_autosave_ = Clock::now();
+    return;
+  }
+  const double since = std::chrono::duration<double>(Clock::now() - last_autosave_).count();
+  if (since < settings_.autosave_seconds) return;
+  last_autosave_ = Clock::now();
+  try {
+    editor.document().autosave();
+  } catch (const std::exception& e) {
+    post(std::string("autosave failed: ") + e.what(), true);
+  }
+}
+
+namespace {
+
+// A one-line path field with OK / Cancel; returns true when OK was pressed with a path.
+bool path_dialog(const char* title, const char* prompt, std::string& path, bool& open) {
+  bool ok = false;
+  if (open) {
+    ImGui::OpenPopup(title);
+    open = false;
+  }
+  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
+  if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    static char buffer[1024];
+    if (ImGui::IsWindowAppearing()) {
+      std::snprintf(buffer, sizeof buffer, "%s", path.c_str());
+      ImGui::SetKeyboardFocusHere();
+    }
+    ImGui::TextUnformatted(prompt);
+    ImGui::SetNextItemWidth(500);
+    const bool enter =
+        ImGui::InputText("##path", buffer, sizeof buffer, ImGuiInputTextFlags_EnterReturnsTrue);
+    if ((ImGui::Button("OK", ImVec2(120, 0)) || enter) && buffer[0]) {
+      path = buffer;
+      ok = true;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(120, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+      ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  return ok;
+}
+
+}  // namespace
+
+void GuiApp::draw_modals(Platform& platform) {
+  static std::string open_path, save_path, graph_path = "graph.json";
+  if (path_dialog("Open file", "Motion or graph file (or drop a file on the window):", open_path,
+                  show_open_dialog))
+    open_reporting(open_path);
+  if (save_path.empty()) save_path = editor.document().path();
+  if (path_dialog("Save motion as", "Save the motion to:", save_path, show_save_as_dialog))
+    attempt("save", [&] { save(save_path); });
+  if (path_dialog("Save graph as", "Save the graph to:", graph_path, show_save_graph_dialog))
+    attempt("save graph", [&] { save_graph(graph_path); });
+
+  if (recovery_offer_ && !headless) ImGui::OpenPopup("Recover autosave?");
+  if (ImGui::BeginPopupModal("Recover autosave?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (!recovery_offer_) {
+      ImGui::CloseCurrentPopup();
+    } else {
+      ImGui::Text("%s has an autosave newer than the file:", recovery_offer_->c_str());
+      ImGui::TextDisabled("%s", autosave_path_for(*recovery_offer_).c_str());
+      ImGui::TextUnformatted("It holds edits that were not saved (the app closed before).");
+      if (ImGui::Button("Recover the edits", ImVec2(160, 0))) {
+        attempt("recover", [&] { accept_recovery(); });
+        ImGui::CloseCurrentPopup();
+      }
+      ImGui::SameLine();
+      if (ImGui::Button("Discard the autosave", ImVec2(160, 0))) {
+        decline_recovery();
+        ImGui::CloseCurrentPopup();
+      }
+      ImGui::SameLine();
+      if (ImGui::Button("Decide later", ImVec2(120, 0))) {
+        recovery_offer_.reset();
+        ImGui::CloseCurrentPopup();
+      }
+    }
+    ImGui::EndPopup();
+  }
+
+  // Closing the window with unsaved edits asks first.
+  if (platform.close_requested()) {
+    if (editor.document().dirty() && !confirm_quit_) {
+      platform.cancel_close();
+      confirm_quit_ = true;
+      ImGui::OpenPopup("Unsaved changes");
+    } else {
+      quit_ = true;
+    }
+  }
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s has unsaved changes.", editor.document().title().c_str());
+    if (ImGui::Button("Save and quit", ImVec2(130, 0))) {
+      if (editor.document().path().empty())
+        show_save_as_dialog = true;
+      else if (attempt("save", [&] { save(); }))
+        quit_ = true;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Quit without saving", ImVec2(150, 0))) {
+      editor.document().discard_autosave();  // said so: nothing to recover next time
+      quit_ = true;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(90, 0))) {
+      confirm_quit_ = false;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+}
+
+}  // namespace sg

@@ -1,0 +1,164 @@
+// The desktop app: one window of panels over an Editor (the key-frame document), an
+// Experiment (the simulation thread and the graph) and a graph layout thread. frame() builds
+// every window for one ImGui frame — after the frame's single sync with the simulation thread —
+// and render_offscreen() draws the 3D viewport's texture after ImGui::Render. The actions the
+// menus, shortcuts and panels perform are public methods, and the headless script calls the
+// same ones (script_runner.h).
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/gui/app_settings.h"
+#include "app/gui/editor.h"
+#include "app/gui/experiment.h"
+#include "app/gui/frame_info.h"
+#include "app/gui/graph_layout_worker.h"
+#include "app/gui/graph_view_transform.h"
+#include "app/gui/messages.h"
+#include "app/gui/panel_layout.h"
+#include "app/gui/platform.h"
+#include "render/camera.h"
+
+namespace sg {
+
+class RobotRenderer;
+class ViewportTexture;
+struct Terrain;
+
+// What the 3D viewport shows.
+enum class ViewportSource { Editor, Simulation, GraphNode };
+
+// The graph view's state between frames.
+struct GraphViewState {
+  std::shared_ptr<const GraphLayout> layout;  // the last finished layout (kept while one computes)
+  std::uint64_t layout_base = 0;
+  std::string layout_note;  // "neato, 0.31 s" or the error
+  GraphViewTransform view;
+  bool auto_fit = true;  // fit each new layout until the user pans or zooms
+  bool fit_now = false;
+  std::optional<NodeId> selected;
+  std::optional<EdgeId> selected_edge;
+  bool dragging = false;
+};
+
+// The viewport's state between frames.
+struct ViewportState {
+  ViewportSource source = ViewportSource::Editor;
+  OrbitCamera camera;
+  bool camera_set = false;  // aimed at the robot at least once
+  bool reframe = false;     // aim again on the next render
+  bool follow = true;
+  bool fsr_colors = false;
+  std::string preset = "three_quarter";
+  int width = 0, height = 0;  // pixels asked for by the panel this frame
+};
+
+class GuiApp {
+ public:
+  GuiApp(std::shared_ptr<const RobotModel> robot, AppSettings settings, bool headless);
+  ~GuiApp();
+  GuiApp(const GuiApp&) = delete;
+  GuiApp& operator=(const GuiApp&) = delete;
+
+  // One frame, between ImGui::NewFrame and ImGui::Render.
+  void frame(Platform& platform);
+  // After ImGui::Render: the viewport texture for the draw lists of this frame.
+  void render_offscreen();
+
+  // --- actions (menus, shortcuts, panels and the script) -------------------------------
+  // Opens a motion or a graph file (told apart by their "format" field). A bad file throws
+  // InputError and leaves the open document and graph as they were.
+  void open(const std::string& path);
+  // open(), with a failure shown in the UI instead of thrown; false if it failed.
+  bool open_reporting(const std::string& path);
+  void new_document();
+  // Saves the motion (over its file, or to path). Throws std::runtime_error on failure.
+  void save(const std::string& path = "");
+  void save_graph(const std::string& path);
+  // The autosave of the open document is newer than its file: the app offers it.
+  bool recovery_offered() const { return recovery_offer_.has_value(); }
+  void accept_recovery();
+  void decline_recovery();
+
+  void start_play(double seconds);
+  void start_record(int runs);
+  void start_replay(double seconds);
+  void toggle_pause();
+
+  void set_view_mode(ViewMode mode);
+  ViewMode view_mode() const { return view_mode_; }
+  // The default place of a panel in this frame's display; while relayout_windows() the panels
+  // are put there (a view change, View > Reset layout, the first frame).
+  PanelRect panel_rect(Panel panel) const;
+  bool relayout_windows() const { return relayout_windows_; }
+  void reset_layout() { relayout_windows_ = true; }
+  // The viewport's texture for ImGui::Image (0 before the first render).
+  std::uintptr_t viewport_texture() const;
+  void select_node(NodeId id);
+  // Blocks until the layout thread is idle (the script's `wait`).
+  bool wait_layout(double timeout_s);
+
+  // Shows a message in the UI (and, headless, on stderr).
+  void post(const std::string& text, bool error = false);
+  // Runs an action, turning its exception into a message. Returns false if it threw.
+  template <typename F>
+  bool attempt(const std::string& what, F&& f);
+
+  bool quit_requested() const { return quit_; }
+  void request_quit() { quit_ = true; }
+  const AppSettings& settings() const;
+  // The settings as the UI has them now (window size, panel choices), for saving at exit.
+  AppSettings current_settings() const;
+
+  // --- state the panels read and change -----------------------------------------------
+  std::shared_ptr<const RobotModel> robot;
+  Editor editor;
+  Experiment experiment;
+  GraphLayoutWorker layouts;
+  GraphViewState graph_view;
+  ViewportState viewport;
+  Messages messages;
+  PanelVisibility panels;
+  FrameInfo frame_info;  // where things were drawn this frame (for --frame-info and tests)
+  bool headless;
+  bool show_help = false;
+  bool show_open_dialog = false, show_save_as_dialog = false, show_save_graph_dialog = false;
+
+ private:
+  void sync_and_layout();
+  void handle_shortcuts(Platform& platform);
+  void autosave_tick();
+  void draw_modals(Platform& platform);
+  void check_recovery(const std::string& path);
+
+  AppSettings settings_;
+  std::optional<std::string> recovery_offer_;
+  std::unique_ptr<RobotRenderer> renderer_;
+  std::unique_ptr<ViewportTexture> texture_;
+  std::unique_ptr<Terrain> flat_ground_;
+  ViewMode view_mode_ = ViewMode::Both;
+  bool relayout_windows_ = false;
+  float menu_height_ = 0;
+  bool quit_ = false;
+  bool confirm_quit_ = false;
+  std::chrono::steady_clock::time_point last_autosave_;
+  std::string title_;
+};
+
+template <typename F>
+bool GuiApp::attempt(const std::string& what, F&& f) {
+  try {
+    f();
+    return true;
+  } catch (const std::exception& e) {
+    post(what + ": " + e.what(), true);
+    return false;
+  }
+}
+
+}  // namespace sg

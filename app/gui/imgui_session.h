@@ -1,0 +1,33 @@
+// Dear ImGui's context and its OpenGL 3 renderer backend for one platform, and the canonical
+// frame order of the Dear ImGui examples (STYLE.md): poll events -> backend new-frame calls ->
+// ImGui::NewFrame -> build windows -> ImGui::Render -> clear -> RenderDrawData -> swap.
+// begin_frame() is the first half up to NewFrame, end_frame() Render, draw_frame() the clear
+// and RenderDrawData; the caller builds its windows between and may draw offscreen (the 3D
+// viewport's texture) after end_frame and before draw_frame.
+#pragma once
+
+#include <string>
+
+#include "app/gui/platform.h"
+
+namespace sg {
+
+class ImGuiSession {
+ public:
+  // ini_path: where ImGui keeps the window layout ("" = nowhere, as headless does, so that a
+  // script sees the default layout every time). The platform's context must be current.
+  ImGuiSession(Platform& platform, const std::string& ini_path);
+  ~ImGuiSession();
+  ImGuiSession(const ImGuiSession&) = delete;
+  ImGuiSession& operator=(const ImGuiSession&) = delete;
+
+  void begin_frame();
+  void end_frame();
+  void draw_frame();
+
+ private:
+  Platform& platform_;
+  std::string ini_path_;  // ImGui keeps the pointer: the string must outlive the context
+};
+
+}  // namespace sg

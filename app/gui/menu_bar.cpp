@@ -1,0 +1,103 @@
+// The main menu: files, edits, windows and help. Every entry names its shortcut.
+#include "app/gui/panels.h"
+
+namespace sg {
+
+namespace {
+
+void file_menu(GuiApp& app) {
+  if (!ImGui::BeginMenu("File")) return;
+  if (ImGui::MenuItem("New motion")) app.new_document();
+  if (ImGui::MenuItem("Open...", "Ctrl+O")) app.show_open_dialog = true;
+  if (ImGui::BeginMenu("Open recent", !app.settings().recent_files.empty())) {
+    for (const std::string& f : app.settings().recent_files)
+      if (ImGui::MenuItem(f.c_str())) {
+        const std::string path = f;  // open() reorders the list
+        app.open_reporting(path);
+        break;
+      }
+    ImGui::EndMenu();
+  }
+  const bool has_path = !app.editor.document().path().empty();
+  if (ImGui::MenuItem("Save", "Ctrl+S")) {
+    if (has_path)
+      app.attempt("save", [&] { app.save(); });
+    else
+      app.show_save_as_dialog = true;
+  }
+  if (ImGui::MenuItem("Save as...")) app.show_save_as_dialog = true;
+  if (ImGui::MenuItem("Save graph as...", nullptr, false, app.experiment.graph() != nullptr))
+    app.show_save_graph_dialog = true;
+  ImGui::Separator();
+  if (ImGui::MenuItem("Quit")) app.request_quit();
+  ImGui::EndMenu();
+}
+
+void edit_menu(GuiApp& app) {
+  if (!ImGui::BeginMenu("Edit")) return;
+  Editor& ed = app.editor;
+  const EditHistory& h = ed.document().history();
+  const std::string undo = "Undo " + h.undo_label(), redo = "Redo " + h.redo_label();
+  if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, h.can_undo())) ed.undo();
+  if (ImGui::MenuItem(redo.c_str(), "Ctrl+Y", false, h.can_redo())) ed.redo();
+  ImGui::Separator();
+  const bool key = ed.selected_key().has_value();
+  if (ImGui::MenuItem("Insert key at playhead", "Insert"))
+    app.attempt("insert key", [&] { ed.insert_key(ed.playhead()); });
+  if (ImGui::MenuItem("Delete selected keys", "Delete", false, key))
+    app.attempt("delete key", [&] { ed.delete_selected(); });
+  if (ImGui::MenuItem("Copy pose", "Ctrl+C")) app.attempt("copy pose", [&] { ed.copy_pose(); });
+  if (ImGui::MenuItem("Paste pose", "Ctrl+V", false, key && ed.has_clipboard()))
+    app.attempt("paste pose", [&] { ed.paste_pose(); });
+  if (ImGui::MenuItem("Mirror key left/right", nullptr, false, key))
+    app.attempt("mirror key", [&] { ed.mirror_key(); });
+  if (ImGui::MenuItem("Mirror whole motion"))
+    app.attempt("mirror motion", [&] { ed.mirror_motion(); });
+  ImGui::EndMenu();
+}
+
+void view_menu(GuiApp& app) {
+  if (!ImGui::BeginMenu("View")) return;
+  for (int i = 0; i < static_cast<int>(Panel::Count); ++i)
+    ImGui::MenuItem(panel_title(static_cast<Panel>(i)), nullptr, &app.panels.shown[i]);
+  ImGui::Separator();
+  if (ImGui::MenuItem("Viewport and graph", nullptr, app.view_mode() == ViewMode::Both))
+    app.set_view_mode(ViewMode::Both);
+  if (ImGui::MenuItem("Large viewport", nullptr, app.view_mode() == ViewMode::Viewport))
+    app.set_view_mode(ViewMode::Viewport);
+  if (ImGui::MenuItem("Large graph", nullptr, app.view_mode() == ViewMode::Graph))
+    app.set_view_mode(ViewMode::Graph);
+  if (ImGui::MenuItem("Reset layout")) app.reset_layout();
+  ImGui::EndMenu();
+}
+
+}  // namespace
+
+float draw_menu_bar(GuiApp& app) {
+  float height = 0;
+  if (ImGui::BeginMainMenuBar()) {
+    file_menu(app);
+    edit_menu(app);
+    view_menu(app);
+    if (ImGui::BeginMenu("Help")) {
+      ImGui::MenuItem("Shortcuts", "H", &app.show_help);
+      ImGui::EndMenu();
+    }
+    // The newest note (what the last action did), then the document, at the right of the bar.
+    const auto visible = app.messages.visible();
+    for (auto it = visible.rbegin(); it != visible.rend(); ++it)
+      if (!(*it)->error) {
+        ImGui::SameLine(0, 24);
+        ImGui::TextDisabled("%s", (*it)->text.c_str());
+        break;
+      }
+    const std::string title = app.editor.document().title();
+    ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 16);
+    ImGui::TextUnformatted(title.c_str());
+    height = ImGui::GetWindowSize().y;
+    ImGui::EndMainMenuBar();
+  }
+  return height;
+}
+
+}  // namespace sg

@@ -1,0 +1,31 @@
+// The app's windows, one function each (one file each), drawing GuiApp's state with Dear
+// ImGui and calling its actions. Called from GuiApp::frame() in this order.
+#pragma once
+
+#include <imgui.h>
+
+#include "app/gui/gui_app.h"
+
+namespace sg {
+
+// Begins a panel's window at its default place (panel_layout.h): on first use, or every
+// frame while the layout is being reset. False when the window is hidden or collapsed; End()
+// must be called either way, as with ImGui::Begin.
+bool begin_panel(GuiApp& app, Panel panel, ImGuiWindowFlags flags = 0);
+
+// The menu bar; returns its height.
+float draw_menu_bar(GuiApp& app);
+void draw_viewport_panel(GuiApp& app);
+void draw_graph_panel(GuiApp& app);
+void draw_dope_sheet_panel(GuiApp& app);
+void draw_pose_panel(GuiApp& app);
+void draw_transport_panel(GuiApp& app);
+void draw_experiment_panel(GuiApp& app);
+void draw_node_panel(GuiApp& app);
+void draw_help_window(GuiApp& app);
+void draw_messages(GuiApp& app);
+
+// ImGui colour from an sg::Rgb.
+ImU32 to_imgui(const Rgb& c, float alpha = 1.0f);
+
+}  // namespace sg

@@ -1,0 +1,145 @@
+#include "app/gui/script_runner.h"
+
+#include <cstdio>
+
+#include "keyframes/input_error.h"
+#include "render/png_io.h"
+
+namespace sg {
+
+namespace {
+constexpr double kWaitTimeout = 600;  // s: a stuck job fails the script instead of hanging CI
+}
+
+ScriptRunner::ScriptRunner(std::vector<UiAction> actions, std::string script_label,
+                           bool frame_info)
+    : actions_(std::move(actions)), label_(std::move(script_label)), frame_info_(frame_info) {}
+
+void ScriptRunner::add_final_screenshot(const std::string& path) {
+  UiAction a{UiActionKind::Screenshot, 0, path, 0, "screenshot " + path + " (--screenshot)"};
+  actions_.push_back(std::move(a));
+}
+
+bool ScriptRunner::done() const {
+  return next_ >= actions_.size() && frames_left_ == 0 && shot_.empty() && !wait_for_layout_;
+}
+
+void ScriptRunner::fail(GuiApp& app, const UiAction& action, const std::string& reason) {
+  ++failures_;
+  const std::string where =
+      action.line > 0 ? label_ + ":" + std::to_string(action.line) : std::string("sensegraph gui");
+  std::fprintf(stderr, "%s: %s\n", where.c_str(), reason.c_str());
+  app.messages.post(where + ": " + reason, true);
+}
+
+void ScriptRunner::before_frame(GuiApp& app) {
+  if (frames_left_ > 0) return;
+  if (wait_for_layout_) {
+    // The frame after `wait` asked for the final graph's layout: let it finish, then draw
+    // one frame that takes it.
+    wait_for_layout_ = false;
+    if (!app.wait_layout(kWaitTimeout)) fail(app, actions_[next_ - 1], "graph layout timed out");
+    frames_left_ = 1;
+    return;
+  }
+  while (next_ < actions_.size() && frames_left_ == 0 && !wait_for_layout_) {
+    const UiAction& a = actions_[next_++];
+    try {
+      run(app, a);
+    } catch (const InputError& e) {
+      // The reason alone: the script line is the location the user needs.
+      fail(app, a, e.file() == "editor" || e.file() == "condition"
+                       ? e.reason()
+                       : std::string(e.what()));
+    } catch (const std::exception& e) {
+      fail(app, a, e.what());
+    }
+  }
+}
+
+void ScriptRunner::run(GuiApp& app, const UiAction& a) {
+  Editor& ed = app.editor;
+  switch (a.kind) {
+    case UiActionKind::Load:
+      app.open(a.text);
+      break;
+    case UiActionKind::Select:
+      ed.select(a.text, a.number);
+      app.viewport.source = ViewportSource::Editor;
+      break;
+    case UiActionKind::Set:
+      ed.set_selected_angle(a.text, a.number);
+      app.viewport.source = ViewportSource::Editor;
+      break;
+    case UiActionKind::Insert:
+      ed.insert_key(a.number);
+      break;
+    case UiActionKind::Delete:
+      ed.delete_selected();
+      break;
+    case UiActionKind::Undo:
+      if (!ed.undo()) throw std::invalid_argument("undo: nothing to undo");
+      break;
+    case UiActionKind::Redo:
+      if (!ed.redo()) throw std::invalid_argument("redo: nothing to redo");
+      break;
+    case UiActionKind::Save:
+      app.save(a.text);
+      break;
+    case UiActionKind::Condition:
+      app.experiment.set_condition(a.text);
+      if (!app.experiment.condition_error().empty())
+        throw std::invalid_argument("condition: " + app.experiment.condition_error());
+      break;
+    case UiActionKind::Play:
+      app.start_play(a.number);
+      break;
+    case UiActionKind::Record:
+      app.start_record(static_cast<int>(a.number));
+      break;
+    case UiActionKind::Replay:
+      app.start_replay(a.number);
+      break;
+    case UiActionKind::Wait:
+      if (!app.experiment.wait_idle(kWaitTimeout))
+        throw std::runtime_error("wait: the simulation did not finish in time");
+      frames_left_ = 1;  // sync, and ask for the layout of what it made
+      wait_for_layout_ = true;
+      break;
+    case UiActionKind::Frames:
+      frames_left_ = static_cast<int>(a.number);
+      break;
+    case UiActionKind::View:
+      app.set_view_mode(a.text == "viewport" ? ViewMode::Viewport
+                        : a.text == "graph"  ? ViewMode::Graph
+                                             : ViewMode::Both);
+      break;
+    case UiActionKind::Screenshot:
+      shot_ = a.text;
+      frames_left_ = kScreenshotFrames;
+      break;
+    case UiActionKind::Recover:
+      app.accept_recovery();
+      break;
+    case UiActionKind::Node:
+      app.select_node(static_cast<NodeId>(a.number));
+      break;
+  }
+}
+
+void ScriptRunner::after_frame(GuiApp& app, GlContext& context) {
+  if (frames_left_ == 0) return;
+  if (--frames_left_ > 0 || shot_.empty()) return;
+  const std::string path = std::move(shot_);
+  shot_.clear();
+  try {
+    write_png(context.read_pixels(), path, 1);
+    if (frame_info_) write_frame_info(app.frame_info, path + ".json");
+    std::printf("wrote %s\n", path.c_str());
+  } catch (const std::exception& e) {
+    ++failures_;
+    std::fprintf(stderr, "%s: cannot write screenshot: %s\n", path.c_str(), e.what());
+  }
+}
+
+}  // namespace sg

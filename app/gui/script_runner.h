@@ -1,0 +1,49 @@
+// Runs a headless UI script (ui_script.h) against the app between frames: the actions call the
+// same GuiApp functions the mouse and keyboard do. Before each frame, actions run until one
+// needs frames drawn (`frames N`, a screenshot, the frame after a `wait`); after each frame,
+// a screenshot that was due is read back and written.
+//
+// A failing action (a bad file, an unknown joint, nothing to undo) is reported as
+// `script:line: reason` on stderr and in the UI, and the script goes on, so its later
+// screenshots show what the user would see; failures() makes the exit code 2.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/gui/gui_app.h"
+#include "app/gui/ui_script.h"
+
+namespace sg {
+
+class ScriptRunner {
+ public:
+  // frame_info: also write "<shot>.json" (frame_info.h) beside each screenshot.
+  ScriptRunner(std::vector<UiAction> actions, std::string script_label, bool frame_info);
+
+  void before_frame(GuiApp& app);
+  void after_frame(GuiApp& app, GlContext& context);
+  // Appends a screenshot after the script (the command line's --screenshot).
+  void add_final_screenshot(const std::string& path);
+  bool done() const;
+  int failures() const { return failures_; }
+
+ private:
+  void run(GuiApp& app, const UiAction& action);
+  void fail(GuiApp& app, const UiAction& action, const std::string& reason);
+
+  std::vector<UiAction> actions_;
+  std::string label_;
+  bool frame_info_;
+  std::size_t next_ = 0;
+  int frames_left_ = 0;       // frames to draw before the next action
+  std::string shot_;          // screenshot due when frames_left_ reaches 0
+  bool wait_for_layout_ = false;
+  int failures_ = 0;
+};
+
+// Frames drawn before a screenshot is taken: the first lays windows out (ImGui sizes
+// auto-resizing windows a frame late), the second is the picture.
+inline constexpr int kScreenshotFrames = 2;
+
+}  // namespace sg

@@ -1,0 +1,67 @@
+#include "app/gui/viewport_scene.h"
+
+#include "core/open_loop_run.h"
+#include "render/posture_image.h"
+#include "render/scene_colors.h"
+
+namespace sg {
+
+namespace {
+
+constexpr double kMaxFsrForce = 10;  // N drawn fully red, as `snapshot --color fsr`
+
+Eigen::VectorXd to_vector(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+}  // namespace
+
+const char* viewport_source_name(ViewportSource source) {
+  switch (source) {
+    case ViewportSource::Editor:
+      return "editor";
+    case ViewportSource::Simulation:
+      return "simulation";
+    case ViewportSource::GraphNode:
+      return "graph_node";
+  }
+  return "?";
+}
+
+Scene viewport_scene(const GuiApp& app, const Terrain& flat_ground) {
+  Scene scene;
+  const RobotModel& robot = *app.robot;
+  scene.robot = &robot;
+  scene.terrain = &flat_ground;
+  const SimView& sim = app.experiment.view();
+  ViewportSource source = app.viewport.source;
+  if (source == ViewportSource::Simulation && sim.link_poses.size() != robot.links.size())
+    source = ViewportSource::Editor;  // nothing simulated yet
+  const DisplayedGraph shown = app.experiment.displayed_graph();
+  const bool node_ok = shown.graph && app.graph_view.selected &&
+                       *app.graph_view.selected < shown.graph->node_count();
+  if (source == ViewportSource::GraphNode && !node_ok) source = ViewportSource::Editor;
+
+  switch (source) {
+    case ViewportSource::Simulation:
+      scene.link_poses = sim.link_poses;
+      if (sim.terrain) scene.terrain = sim.terrain.get();
+      scene.com_trail = sim.com_trail;
+      if (app.viewport.fsr_colors && sim.fsr_forces.size() == robot.fsr_count())
+        scene.shape_colors = fsr_force_colors(robot, sim.fsr_forces, kMaxFsrForce);
+      break;
+    case ViewportSource::GraphNode: {
+      const Node& node = shown.graph->node(*app.graph_view.selected);
+      scene.link_poses = grounded_posture(robot, node.angles, shown.graph->metadata().start_rpy);
+      break;
+    }
+    case ViewportSource::Editor: {
+      const Motion& m = app.editor.motion();
+      scene.link_poses = grounded_posture(robot, to_vector(app.editor.preview_pose()), start_rpy(m));
+      break;
+    }
+  }
+  return scene;
+}
+
+}  // namespace sg

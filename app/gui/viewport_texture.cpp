@@ -1,0 +1,44 @@
+#include "app/gui/viewport_texture.h"
+
+#include <glad/gl.h>
+
+#include <stdexcept>
+
+namespace sg {
+
+ViewportTexture::~ViewportTexture() {
+  if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
+  if (texture_) glDeleteTextures(1, &texture_);
+}
+
+void ViewportTexture::bind(int width, int height) {
+  if (width < 1 || height < 1) throw std::invalid_argument("viewport texture: empty size");
+  if (!framebuffer_) {
+    glGenFramebuffers(1, &framebuffer_);
+    glGenTextures(1, &texture_);
+  }
+  if (width != width_ || height != height_) {
+    width_ = width;
+    height_ = height;
+    // The same texture name is kept, so draw lists built this frame still point at it.
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("viewport framebuffer incomplete");
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+}
+
+void ViewportTexture::unbind() {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+}  // namespace sg
