@@ -32,7 +32,8 @@ void read(const nlohmann::json& j, const char* key, T& value, Check check, std::
 
 template <typename T>
 void read(const nlohmann::json& j, const char* key, T& value, std::string& bad) {
-  read(j, key, value, [](const T&) { return true; }, bad);
+  read(
+      j, key, value, [](const T&) { return true; }, bad);
 }
 
 }  // namespace
@@ -82,10 +83,12 @@ AppSettings AppSettings::load(const std::filesystem::path& file, std::string* pr
   auto window = [](int v) { return v >= 200 && v <= 16384; };
   read(j, "window_width", s.window_width, window, bad);
   read(j, "window_height", s.window_height, window, bad);
-  read(j, "speed", s.speed, [](double v) { return v >= 0 && v <= 100; }, bad);
+  read(
+      j, "speed", s.speed, [](double v) { return v >= 0 && v <= 100; }, bad);
   read(j, "condition", s.condition, bad);
   read(j, "seed", s.seed, bad);
-  read(j, "runs", s.runs, [](int v) { return v >= 1 && v <= 1000; }, bad);
+  read(
+      j, "runs", s.runs, [](int v) { return v >= 1 && v <= 1000; }, bad);
   read(j, "play_seconds", s.play_seconds, positive, bad);
   read(j, "replay_seconds", s.replay_seconds, positive, bad);
   read(j, "autosave_seconds", s.autosave_seconds, positive, bad);

@@ -103,7 +103,8 @@ void rows(GuiApp& app, const TimeAxis& axis, ImVec2 origin) {
 
   // The key area: one invisible button for the whole grid, hit tests by hand.
   ImGui::SetCursorScreenPos(ImVec2(axis.x0 - kKeyHalf, origin.y));
-  ImGui::InvisibleButton("##keys", ImVec2(std::max(1.0f, axis.x1 - axis.x0 + 2 * kKeyHalf), height));
+  ImGui::InvisibleButton("##keys",
+                         ImVec2(std::max(1.0f, axis.x1 - axis.x0 + 2 * kKeyHalf), height));
   const bool hovered = ImGui::IsItemHovered();
   auto key_under = [&](ImVec2 p) -> std::optional<std::size_t> {
     for (std::size_t k = 0; k < m.keys.size(); ++k)
@@ -122,7 +123,8 @@ void rows(GuiApp& app, const TimeAxis& axis, ImVec2 origin) {
     app.viewport.source = ViewportSource::Editor;
   }
   if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && !key_under(io.MousePos))
-    app.attempt("insert key", [&] { ed.insert_key(std::round(axis.t(io.MousePos.x) * 100) / 100); });
+    app.attempt("insert key",
+                [&] { ed.insert_key(std::round(axis.t(io.MousePos.x) * 100) / 100); });
 
   const bool held = ImGui::IsItemActive();
   const double drag_dt = (io.MousePos.x - g_drag.start.x) / (axis.x1 - axis.x0) * axis.end;
@@ -163,8 +165,8 @@ void rows(GuiApp& app, const TimeAxis& axis, ImVec2 origin) {
     float x = axis.x(m.keys[k].time);
     if (held && g_drag.kind == DragState::Kind::Key && g_drag.key == k) x = axis.x(dragged_time());
     if (selected)
-      dl->AddRectFilled(ImVec2(x - kKeyHalf - 1, origin.y), ImVec2(x + kKeyHalf + 1, origin.y + height),
-                        IM_COL32(255, 200, 60, 40));
+      dl->AddRectFilled(ImVec2(x - kKeyHalf - 1, origin.y),
+                        ImVec2(x + kKeyHalf + 1, origin.y + height), IM_COL32(255, 200, 60, 40));
     const ImU32 colour = primary    ? IM_COL32(255, 170, 40, 255)
                          : selected ? IM_COL32(255, 220, 110, 255)
                                     : IM_COL32(200, 200, 210, 255);

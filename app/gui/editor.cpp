@@ -54,8 +54,8 @@ void Editor::select(const std::string& joint, double key) {
   if (key < 0 || key != std::floor(key) || key >= static_cast<double>(motion().keys.size()))
     throw InputError(kWhere, 0,
                      "select: key " + std::to_string(static_cast<long long>(key)) +
-                         " does not exist (the motion has " +
-                         std::to_string(motion().keys.size()) + " keys, 0-based)");
+                         " does not exist (the motion has " + std::to_string(motion().keys.size()) +
+                         " keys, 0-based)");
   select_key(static_cast<std::size_t>(key));
   joint_ = static_cast<int>(j);
 }
@@ -119,8 +119,8 @@ std::size_t Editor::joint_index(const std::string& joint) const {
     const std::size_t i = std::stoul(joint);
     if (i < motion().joints.size()) return i;
   }
-  throw InputError(kWhere, 0,
-                   "no joint '" + joint + "' in this motion" + did_you_mean(joint, motion().joints));
+  throw InputError(
+      kWhere, 0, "no joint '" + joint + "' in this motion" + did_you_mean(joint, motion().joints));
 }
 
 std::size_t Editor::require_selected() const {
@@ -157,7 +157,8 @@ void Editor::delete_selected() {
 }
 
 void Editor::move_key(std::size_t key, double time) {
-  const std::size_t k = document_.history().perform(std::make_unique<MoveKey>(key, time)).new_index();
+  const std::size_t k =
+      document_.history().perform(std::make_unique<MoveKey>(key, time)).new_index();
   select_key(k);
 }
 

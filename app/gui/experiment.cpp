@@ -80,8 +80,8 @@ void Experiment::replay(double seconds) {
 
 void Experiment::sync() {
   worker_.sync(view_);
-  if (!job_adopted_ && view_.job == SimJobKind::Record && !view_.running &&
-      !worker_.busy() && view_.graph) {
+  if (!job_adopted_ && view_.job == SimJobKind::Record && !view_.running && !worker_.busy() &&
+      view_.graph) {
     graph_ = view_.graph;
     graph_label_ = "recorded here (" + std::to_string(graph_->metadata().executions) + " runs, " +
                    view_.status + ")";

@@ -78,8 +78,7 @@ void draw_experiment_panel(GuiApp& app) {
     ex.play_seconds = std::clamp(ex.play_seconds, 0.1, 3600.0);
     ex.replay_seconds = std::clamp(ex.replay_seconds, 0.1, 3600.0);
 
-    if (ImGui::Button("Open-loop"))
-      app.attempt("play", [&] { app.start_play(ex.play_seconds); });
+    if (ImGui::Button("Open-loop")) app.attempt("play", [&] { app.start_play(ex.play_seconds); });
     ImGui::SameLine();
     if (ImGui::Button("Record graph")) app.attempt("record", [&] { app.start_record(ex.runs); });
     ImGui::SameLine();

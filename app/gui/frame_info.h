@@ -31,7 +31,7 @@ struct FrameInfo {
   std::size_t graph_nodes = 0, graph_edges = 0;
   bool graph_trace = false;
   std::optional<NodeId> selected_node;
-  std::string document;  // the window title's document part, "crawl.json*"
+  std::string document;               // the window title's document part, "crawl.json*"
   std::vector<std::string> messages;  // the messages on screen
 };
 

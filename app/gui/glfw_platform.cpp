@@ -88,8 +88,7 @@ GlfwPlatform::GlfwPlatform(int width, int height, const std::string& title) {
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (window_ == nullptr) {
     glfwTerminate();
-    throw std::runtime_error("cannot create an OpenGL 3.3 core window (" + last_glfw_error() +
-                             ")");
+    throw std::runtime_error("cannot create an OpenGL 3.3 core window (" + last_glfw_error() + ")");
   }
   glfwSetWindowUserPointer(window_, &dropped_);
   glfwSetDropCallback(window_, on_drop);

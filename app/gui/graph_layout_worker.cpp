@@ -68,9 +68,8 @@ void GraphLayoutWorker::thread_main() {
       changed_.wait(lock, [&] { return quit_ || pending_.has_value(); });
       if (quit_) return;
       // Throttle: wait out the interval; newer requests replace this one meanwhile.
-      const auto next_start =
-          last_start_ + std::chrono::duration_cast<Clock::duration>(
-                            std::chrono::duration<double>(min_interval_s_));
+      const auto next_start = last_start_ + std::chrono::duration_cast<Clock::duration>(
+                                                std::chrono::duration<double>(min_interval_s_));
       if (Clock::now() < next_start) {
         changed_.wait_until(lock, next_start, [&] { return quit_; });
         if (quit_) return;

@@ -15,8 +15,8 @@ enum class NodeState { Recorded, Visited, Unvisited, OnlineOnly };
 struct NodeStyle {
   NodeState state = NodeState::Recorded;
   bool filled = true;
-  Rgb fill;      // when filled
-  Rgb outline;   // ring colour
+  Rgb fill;     // when filled
+  Rgb outline;  // ring colour
   float outline_px = 1;
 };
 

@@ -11,10 +11,10 @@
 #include "app/gui/viewport_scene.h"
 #include "app/gui/viewport_texture.h"
 #include "core/graph/graph_file.h"
+#include "core/terrain.h"
 #include "keyframes/input_error.h"
 #include "render/robot_camera.h"
 #include "render/robot_renderer.h"
-#include "core/terrain.h"
 
 namespace sg {
 
@@ -406,7 +406,8 @@ bool path_dialog(const char* title, const char* prompt, std::string& path, bool&
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(120, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+    if (ImGui::Button("Cancel", ImVec2(120, 0)) ||
+        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
       ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }

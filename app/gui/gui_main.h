@@ -10,8 +10,8 @@ namespace sg {
 struct GuiOptions {
   std::vector<std::string> files;  // motions and graphs to open, in order
   bool headless = false;
-  std::string script;      // "" = none
-  std::string screenshot;  // written after the script (or after a few frames)
+  std::string script;         // "" = none
+  std::string screenshot;     // written after the script (or after a few frames)
   int width = 0, height = 0;  // 0: the settings' window size (headless: 1280 x 800)
   bool frame_info = false;    // "<shot>.json" beside every screenshot
   std::string robot;          // URDF; "" = the built-in robot

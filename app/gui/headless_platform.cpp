@@ -11,8 +11,8 @@ HeadlessPlatform::HeadlessPlatform(int width, int height) : context_(width, heig
 
 void HeadlessPlatform::new_frame() {
   ImGuiIO& io = ImGui::GetIO();
-  io.DisplaySize = ImVec2(static_cast<float>(context_.width()),
-                          static_cast<float>(context_.height()));
+  io.DisplaySize =
+      ImVec2(static_cast<float>(context_.width()), static_cast<float>(context_.height()));
   io.DisplayFramebufferScale = ImVec2(1, 1);
   io.DeltaTime = static_cast<float>(kFrameTime);
   // No pointer: nothing hovers, so screenshots do not depend on where a mouse last was.

@@ -19,8 +19,8 @@ void draw_messages(GuiApp& app) {
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x / 2, 28), ImGuiCond_Always, ImVec2(0.5f, 0));
   ImGui::SetNextWindowBgAlpha(0.92f);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
-                                 ImGuiWindowFlags_NoNav;
+                                 ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
   if (ImGui::Begin("##messages", nullptr, flags)) {
     // The last few only: a long log belongs nowhere on screen.
     const std::size_t first = visible.size() > 4 ? visible.size() - 4 : 0;

@@ -28,7 +28,7 @@ class Messages {
   const std::deque<Message>& log() const { return log_; }
 
  private:
-  std::deque<Message> log_;  // newest last
+  std::deque<Message> log_;    // newest last
   std::size_t dismissed_ = 0;  // messages before this index are dismissed
 };
 

@@ -50,10 +50,10 @@ void draw_node_panel(GuiApp& app) {
       std::size_t in_edges = 0;
       for (const Edge& e : graph.edges()) in_edges += e.to == n.id;
       ImGui::Text("%zu out-edges, %zu in-edges", graph.out_edges(n.id).size(), in_edges);
-      if (ImGui::BeginTable("##edges", 4,
-                            ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
-                                ImGuiTableFlags_BordersInnerV,
-                            ImVec2(0, 110))) {
+      if (ImGui::BeginTable(
+              "##edges", 4,
+              ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerV,
+              ImVec2(0, 110))) {
         ImGui::TableSetupColumn("to");
         ImGui::TableSetupColumn("weight");
         ImGui::TableSetupColumn("dwell mode");

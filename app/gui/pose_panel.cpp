@@ -75,7 +75,8 @@ void loop_controls(GuiApp& app) {
       app.attempt("period", [&] { ed.set_loop(true, g_widgets.period); });
   }
   ImGui::SameLine();
-  if (ImGui::SmallButton("Mirror motion")) app.attempt("mirror motion", [&] { ed.mirror_motion(); });
+  if (ImGui::SmallButton("Mirror motion"))
+    app.attempt("mirror motion", [&] { ed.mirror_motion(); });
 }
 
 }  // namespace
@@ -119,9 +120,8 @@ void draw_pose_panel(GuiApp& app) {
           app.viewport.source = ViewportSource::Editor;
         }
         if (ImGui::IsItemDeactivatedAfterEdit() && key)
-          app.attempt("set angle", [&] {
-            ed.set_angle(*key, j, degrees_to_radians(g_widgets.degrees[j]));
-          });
+          app.attempt("set angle",
+                      [&] { ed.set_angle(*key, j, degrees_to_radians(g_widgets.degrees[j])); });
         ImGui::SameLine();
         ImGui::TextUnformatted(m.joints[j].c_str());
         if (selected) ImGui::PopStyleColor();

@@ -11,8 +11,7 @@ namespace {
 constexpr double kWaitTimeout = 600;  // s: a stuck job fails the script instead of hanging CI
 }
 
-ScriptRunner::ScriptRunner(std::vector<UiAction> actions, std::string script_label,
-                           bool frame_info)
+ScriptRunner::ScriptRunner(std::vector<UiAction> actions, std::string script_label, bool frame_info)
     : actions_(std::move(actions)), label_(std::move(script_label)), frame_info_(frame_info) {}
 
 void ScriptRunner::add_final_screenshot(const std::string& path) {
@@ -48,9 +47,8 @@ void ScriptRunner::before_frame(GuiApp& app) {
       run(app, a);
     } catch (const InputError& e) {
       // The reason alone: the script line is the location the user needs.
-      fail(app, a, e.file() == "editor" || e.file() == "condition"
-                       ? e.reason()
-                       : std::string(e.what()));
+      fail(app, a,
+           e.file() == "editor" || e.file() == "condition" ? e.reason() : std::string(e.what()));
     } catch (const std::exception& e) {
       fail(app, a, e.what());
     }

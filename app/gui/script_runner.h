@@ -36,8 +36,8 @@ class ScriptRunner {
   std::string label_;
   bool frame_info_;
   std::size_t next_ = 0;
-  int frames_left_ = 0;       // frames to draw before the next action
-  std::string shot_;          // screenshot due when frames_left_ reaches 0
+  int frames_left_ = 0;  // frames to draw before the next action
+  std::string shot_;     // screenshot due when frames_left_ reaches 0
   bool wait_for_layout_ = false;
   int failures_ = 0;
 };

@@ -12,8 +12,7 @@ void draw_transport_panel(GuiApp& app) {
     Editor& ed = app.editor;
     const SimView& v = ex.view();
     if (!v.running) {
-      if (ImGui::Button("Play"))
-        app.attempt("play", [&] { app.start_play(ex.play_seconds); });
+      if (ImGui::Button("Play")) app.attempt("play", [&] { app.start_play(ex.play_seconds); });
     } else if (ImGui::Button(v.paused ? "Resume" : "Pause")) {
       ex.pause(!v.paused);
     }

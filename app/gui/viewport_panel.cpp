@@ -53,8 +53,9 @@ void camera_input(ViewportState& v) {
     c.yaw_deg -= io.MouseDelta.x * 0.4;
     c.pitch_deg = std::clamp(c.pitch_deg + io.MouseDelta.y * 0.4, -85.0, 85.0);
   }
-  const bool panning = ImGui::IsItemActive() && (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0) ||
-                                                 ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0));
+  const bool panning =
+      ImGui::IsItemActive() && (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0) ||
+                                ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0));
   if (panning && v.height > 0) {
     // Move the target in the camera's plane, one pixel of drag per pixel of picture.
     const Eigen::Matrix4d view = c.view_matrix();
@@ -109,7 +110,8 @@ void draw_viewport_panel(GuiApp& app) {
           break;
         case ViewportSource::GraphNode:
           if (app.graph_view.selected)
-            std::snprintf(label, sizeof label, "posture of graph node %zu", *app.graph_view.selected);
+            std::snprintf(label, sizeof label, "posture of graph node %zu",
+                          *app.graph_view.selected);
           else
             std::snprintf(label, sizeof label, "no graph node selected");
           break;

@@ -57,7 +57,8 @@ Scene viewport_scene(const GuiApp& app, const Terrain& flat_ground) {
     }
     case ViewportSource::Editor: {
       const Motion& m = app.editor.motion();
-      scene.link_poses = grounded_posture(robot, to_vector(app.editor.preview_pose()), start_rpy(m));
+      scene.link_poses =
+          grounded_posture(robot, to_vector(app.editor.preview_pose()), start_rpy(m));
       break;
     }
   }

@@ -1,3 +1,15 @@
+# Graphviz, fontconfig and Mesa keep some memory until exit (tests/render/lsan_third_party.supp).
+set(SG_APP_TEST_ENV "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan_third_party.supp")
 sg_add_test(test_app_ui_script test_ui_script.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_sim_worker test_sim_worker.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_motion_document test_motion_document.cpp LIBS sensegraph_gui)
+sg_add_test(test_app_editor test_editor.cpp LIBS sensegraph_gui)
+sg_add_test(test_app_settings test_app_settings.cpp LIBS sensegraph_gui)
+sg_add_test(test_app_graph_view test_graph_view.cpp LIBS sensegraph_gui)
+sg_add_test(test_app_graph_layout_worker test_graph_layout_worker.cpp LIBS sensegraph_gui
+  ENVIRONMENT ${SG_APP_TEST_ENV})
+# Runs the sensegraph executable itself: headless scripts, and once a GLFW window under Xvfb.
+sg_add_test(test_app_gui test_gui_headless.cpp LIBS sensegraph_gui
+  ENVIRONMENT ${SG_APP_TEST_ENV})
+target_compile_definitions(test_app_gui PRIVATE SG_SENSEGRAPH_EXE="$<TARGET_FILE:sensegraph>")
+add_dependencies(test_app_gui sensegraph)

@@ -1,0 +1,141 @@
+// The editor's state: selection by joint name and key, edits through the undo history, the
+// selection kept valid through undo, and one-line errors that change nothing.
+#include <gtest/gtest.h>
+
+#include "app/gui/editor.h"
+#include "keyframes/angle_units.h"
+#include "keyframes/input_error.h"
+#include "tests/core/robot_fixture.h"
+
+namespace sg {
+namespace {
+
+Editor crawl_editor() {
+  const auto limits = test::humanoid().joint_limits();
+  return Editor(MotionDocument(test::crawl_motion(), limits, ""), limits);
+}
+
+TEST(Editor, SelectsByJointNameAndKeyAndSetsTheAngleUndoably) {
+  Editor ed = crawl_editor();
+  const std::size_t j = ed.joint_index("l_shoulder_pitch");
+  const double before = ed.motion().keys[3].angles[j];
+  ed.select("l_shoulder_pitch", 3);
+  EXPECT_EQ(ed.selected_key(), 3u);
+  EXPECT_EQ(ed.selected_joint(), static_cast<int>(j));
+  EXPECT_DOUBLE_EQ(ed.playhead(), ed.motion().keys[3].time);  // selecting moves the playhead
+  ed.set_selected_angle("l_shoulder_pitch", -60);
+  EXPECT_DOUBLE_EQ(ed.motion().keys[3].angles[j], degrees_to_radians(-60));
+  EXPECT_TRUE(ed.document().dirty());
+  EXPECT_TRUE(ed.undo());
+  EXPECT_EQ(ed.motion().keys[3].angles[j], before);
+  EXPECT_FALSE(ed.document().dirty());
+  EXPECT_TRUE(ed.redo());
+  EXPECT_DOUBLE_EQ(ed.motion().keys[3].angles[j], degrees_to_radians(-60));
+}
+
+TEST(Editor, BadSelectionsAndAnglesAreErrorsThatChangeNothing) {
+  Editor ed = crawl_editor();
+  try {
+    ed.select("l_shoulder_pich", 0);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(e.reason().find("did you mean \"l_shoulder_pitch\""), std::string::npos);
+  }
+  EXPECT_THROW(ed.select("l_shoulder_pitch", 99), InputError);
+  EXPECT_FALSE(ed.selected_key());
+  EXPECT_THROW(ed.set_selected_angle("l_shoulder_pitch", 10), std::invalid_argument);  // no key
+  ed.select("l_knee_pitch", 0);
+  const Motion before = ed.motion();
+  EXPECT_THROW(ed.set_selected_angle("l_knee_pitch", 300), std::invalid_argument);  // limits
+  EXPECT_EQ(ed.motion(), before);
+  EXPECT_FALSE(ed.document().history().can_undo());
+}
+
+TEST(Editor, JointsCanBeNamedByIndex) {
+  Editor ed = crawl_editor();
+  EXPECT_EQ(ed.joint_index("0"), 0u);
+  EXPECT_EQ(ed.joint_index(ed.motion().joints[5]), 5u);
+  EXPECT_THROW(ed.joint_index("999"), InputError);
+}
+
+TEST(Editor, InsertSelectsTheNewKeyAndDeleteTakesTheSelection) {
+  Editor ed = crawl_editor();
+  const std::size_t n = ed.motion().keys.size();
+  const std::size_t k = ed.insert_key(0.05);
+  EXPECT_EQ(ed.motion().keys.size(), n + 1);
+  EXPECT_EQ(ed.selected_key(), k);
+  EXPECT_DOUBLE_EQ(ed.motion().keys[k].time, 0.05);
+  ed.delete_selected();
+  EXPECT_EQ(ed.motion().keys.size(), n);
+  // Box selection deletes every selected key; undo brings them back one by one.
+  ed.select_keys({1, 2, 3});
+  ed.delete_selected();
+  EXPECT_EQ(ed.motion().keys.size(), n - 3);
+  ed.undo();
+  ed.undo();
+  ed.undo();
+  EXPECT_EQ(ed.motion(), test::crawl_motion());
+}
+
+TEST(Editor, UndoKeepsTheSelectionInRange) {
+  Editor ed = crawl_editor();
+  const std::size_t k = ed.insert_key(ed.motion().period - 0.01);  // the last key
+  ed.select_key(k);
+  ed.undo();
+  ASSERT_TRUE(ed.selected_key());
+  EXPECT_LT(*ed.selected_key(), ed.motion().keys.size());
+}
+
+TEST(Editor, MovingAKeyKeepsItSelectedWhereItLands) {
+  Editor ed = crawl_editor();
+  const Key moved = ed.motion().keys[1];
+  ed.move_key(1, ed.motion().keys[4].time + 0.01);
+  ASSERT_TRUE(ed.selected_key());
+  EXPECT_EQ(ed.motion().keys[*ed.selected_key()].angles, moved.angles);
+}
+
+TEST(Editor, ArrowsStepThroughTheKeysAndWrapInALoop) {
+  Editor ed = crawl_editor();
+  ed.set_playhead(0);
+  ed.step_key(+1);
+  EXPECT_EQ(ed.selected_key(), 1u);
+  ed.step_key(-1);
+  EXPECT_EQ(ed.selected_key(), 0u);
+  ed.step_key(-1);  // before the first key of a loop: the last one
+  EXPECT_EQ(ed.selected_key(), ed.motion().keys.size() - 1);
+}
+
+TEST(Editor, CopyAndPasteAPose) {
+  Editor ed = crawl_editor();
+  ed.select_key(2);
+  ed.copy_pose();
+  ed.select_key(5);
+  ed.paste_pose();
+  EXPECT_EQ(ed.motion().keys[5].angles, ed.motion().keys[2].angles);
+  ed.undo();
+  EXPECT_EQ(ed.motion().keys[5].angles, test::crawl_motion().keys[5].angles);
+}
+
+TEST(Editor, ADraggedSliderShowsInThePreviewBeforeItIsAnEdit) {
+  Editor ed = crawl_editor();
+  ed.select_key(0);
+  ed.set_dragged_angle(std::make_pair(std::size_t{4}, 0.5));
+  EXPECT_DOUBLE_EQ(ed.preview_pose()[4], 0.5);
+  EXPECT_NE(ed.motion().keys[0].angles[4], 0.5);
+  ed.set_dragged_angle(std::nullopt);
+  EXPECT_DOUBLE_EQ(ed.preview_pose()[4], ed.motion().keys[0].angles[4]);
+}
+
+TEST(Editor, ANewMotionHasOneKeyWithinTheLimits) {
+  const auto limits = test::humanoid().joint_limits();
+  const Motion m = new_motion(limits);
+  ASSERT_EQ(m.keys.size(), 1u);
+  ASSERT_EQ(m.joints.size(), limits.size());
+  for (std::size_t j = 0; j < limits.size(); ++j) {
+    EXPECT_GE(m.keys[0].angles[j], limits[j].lower);
+    EXPECT_LE(m.keys[0].angles[j], limits[j].upper);
+  }
+}
+
+}  // namespace
+}  // namespace sg

@@ -1,0 +1,296 @@
+// `sensegraph gui` end to end: the executable runs scripts headlessly (and once in a real GLFW
+// window under Xvfb) and the tests look at what came out — the screenshots' pixels where the
+// frame info (--frame-info) says the viewport and the graph nodes were drawn, and the motion
+// files the script saved.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "keyframes/angle_units.h"
+#include "keyframes/motion_file.h"
+#include "render/png_io.h"
+#include "render/scene_colors.h"
+#include "render/time_hue.h"
+#include "tests/core/robot_fixture.h"
+#include "tests/render/figure_fixtures.h"
+
+namespace sg {
+namespace {
+
+using test::TempDir;
+
+struct Outcome {
+  int code = -1;
+  std::string err;
+};
+
+Outcome run_gui(const TempDir& dir, const std::string& script_text, const std::string& options) {
+  const std::string script = dir / "script.txt";
+  std::ofstream(script) << script_text;
+  const std::string err = dir / "stderr.txt";
+  const std::string command = std::string(SG_SENSEGRAPH_EXE) + " gui " + options + " --script " +
+                              script + " > /dev/null 2> " + err;
+  const int status = std::system(command.c_str());
+  Outcome r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err);
+  std::ostringstream s;
+  s << in.rdbuf();
+  r.err = s.str();
+  return r;
+}
+
+Outcome run_headless(const TempDir& dir, const std::string& script_text) {
+  return run_gui(dir, script_text, "--headless --frame-info --size 1280x800");
+}
+
+nlohmann::json frame_info(const std::string& png) {
+  std::ifstream in(png + ".json");
+  return nlohmann::json::parse(in);
+}
+
+std::string copy_crawl(const TempDir& dir) {
+  const std::string path = dir / "crawl.json";
+  std::filesystem::copy_file(test::asset("assets/motions/crawl.json"), path,
+                             std::filesystem::copy_options::overwrite_existing);
+  return path;
+}
+
+double angle_deg(const Motion& m, std::size_t key, const std::string& joint) {
+  return radians_to_degrees(m.keys[key].angles[static_cast<std::size_t>(m.joint_index(joint))]);
+}
+
+TEST(GuiHeadless, TheViewportShowsTheRobotInItsLimbColours) {
+  TempDir dir("gui_viewport");
+  const std::string shot = dir / "robot.png";
+  const Outcome r = run_headless(dir, "load " + copy_crawl(dir) + "\nscreenshot " + shot + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Image im = read_png(shot);
+  EXPECT_EQ(im.width, 1280);
+  EXPECT_EQ(im.height, 800);
+  const auto info = frame_info(shot);
+  EXPECT_EQ(info["viewport_source"], "editor");
+  const auto& v = info["viewport"];
+  const int x0 = v["x"], y0 = v["y"], w = v["w"], h = v["h"];
+  ASSERT_GT(w, 100);
+  ASSERT_GT(h, 100);
+  // Hues of the saturated limb colours (the torso is grey).
+  std::vector<double> limb_hues;
+  for (const Rgb& c : link_colors(test::humanoid())) {
+    const auto px =
+        test::hsv_of({static_cast<std::uint8_t>(c.r * 255), static_cast<std::uint8_t>(c.g * 255),
+                      static_cast<std::uint8_t>(c.b * 255), 255});
+    if (px.s > 0.3) limb_hues.push_back(px.h);
+  }
+  ASSERT_GE(limb_hues.size(), 3u);
+  int robot_pixels = 0;
+  std::set<int> limbs_seen;
+  for (int y = y0 + 20; y < y0 + h; y += 2)
+    for (int x = x0; x < x0 + w; x += 2) {
+      const auto px = test::hsv_of(im.at(x, y));
+      if (px.s < 0.35 || px.v < 0.2) continue;  // sky, ground, grid, shadow
+      for (std::size_t i = 0; i < limb_hues.size(); ++i)
+        if (test::hue_distance(px.h, limb_hues[i]) < 0.03) {
+          ++robot_pixels;
+          limbs_seen.insert(static_cast<int>(std::lround(limb_hues[i] * 100)));
+          break;
+        }
+    }
+  EXPECT_GT(robot_pixels, 1000);  // a quarter-sampled robot of some 20,000 pixels
+  EXPECT_GE(limbs_seen.size(), 3u);
+}
+
+// One recording and one replay, shared by the graph tests (recording is the slow part).
+class GuiGraph : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir("gui_graph");
+    const Outcome r = run_headless(
+        *dir_, "load " + copy_crawl(*dir_) + "\nrecord 2\nwait\nscreenshot " + (*dir_ / "rec.png") +
+                   "\nreplay 3\nwait\nscreenshot " + (*dir_ / "rep.png") + "\nnode 5\nscreenshot " +
+                   (*dir_ / "node.png") + "\n");
+    code_ = r.code;
+    err_ = r.err;
+  }
+  static void TearDownTestSuite() { delete dir_; }
+  void SetUp() override { ASSERT_EQ(code_, 0) << err_; }
+
+  static TempDir* dir_;
+  static int code_;
+  static std::string err_;
+};
+TempDir* GuiGraph::dir_ = nullptr;
+int GuiGraph::code_ = -1;
+std::string GuiGraph::err_;
+
+// A node's colour, away from its id label (drawn only on large nodes).
+test::Hsv node_colour(const Image& im, const nlohmann::json& n) {
+  const double r = n["radius"];
+  const double dy = r >= 11 ? 0.65 * r : 0;
+  return test::hsv_of(test::pixel(im, n["x"].get<double>(), n["y"].get<double>() + dy));
+}
+
+TEST_F(GuiGraph, AfterRecordingTheGraphViewShowsNodesColouredByTheirTime) {
+  const std::string shot = *dir_ / "rec.png";
+  const Image im = read_png(shot);
+  const auto info = frame_info(shot);
+  EXPECT_FALSE(info["graph_trace"].get<bool>());
+  const auto& nodes = info["nodes"];
+  ASSERT_GT(nodes.size(), 20u);
+  EXPECT_EQ(nodes.size(), info["graph_nodes"].get<std::size_t>());
+  const TimeHue scale(test::crawl_motion().period, 0);
+  std::size_t matching = 0;
+  for (const auto& n : nodes) {
+    EXPECT_EQ(n["state"], "recorded");
+    const double expected = scale.hue(n["time"].get<double>());
+    EXPECT_NEAR(n["hue"].get<double>(), expected, 1e-9);
+    const test::Hsv c = node_colour(im, n);
+    if (c.s > 0.8 && test::hue_distance(c.h, expected) < 0.03) ++matching;
+  }
+  // Neighbours may overlap a little: nearly every node shows its own hue at its centre.
+  EXPECT_GE(matching, nodes.size() * 9 / 10) << matching << " of " << nodes.size();
+}
+
+TEST_F(GuiGraph, AfterReplayVisitedNodesAreVividAndUnvisitedOnesFaded) {
+  const std::string shot = *dir_ / "rep.png";
+  const Image im = read_png(shot);
+  const auto info = frame_info(shot);
+  EXPECT_TRUE(info["graph_trace"].get<bool>());
+  int visited = 0, unvisited = 0, vivid = 0, faded = 0, online = 0, empty = 0, current = 0;
+  for (const auto& n : info["nodes"]) {
+    const test::Hsv c = node_colour(im, n);
+    const bool right_hue = test::hue_distance(c.h, n["hue"].get<double>()) < 0.04;
+    if (n["state"] == "visited") {
+      ++visited;
+      vivid += c.s > 0.8 && right_hue;
+    } else if (n["state"] == "unvisited") {
+      ++unvisited;
+      faded += c.s < 0.35 && c.s > 0.1 && c.v > 0.9 && right_hue;
+    } else if (n["state"] == "online_only") {
+      ++online;
+      empty += c.s < 0.1 && c.v > 0.9;  // the paper-white inside of a ring
+    }
+    current += n["current"].get<bool>();
+  }
+  ASSERT_GT(visited, 5);
+  ASSERT_GT(unvisited, 5);
+  EXPECT_GE(vivid, visited * 9 / 10);
+  EXPECT_GE(faded, unvisited * 9 / 10);
+  if (online > 0) {
+    EXPECT_GE(empty, online * 3 / 4);
+  }
+  EXPECT_EQ(current, 1);
+}
+
+TEST_F(GuiGraph, ClickingANodeShowsItsPostureInTheViewport) {
+  const auto info = frame_info(*dir_ / "node.png");
+  EXPECT_EQ(info["viewport_source"], "graph_node");
+  EXPECT_EQ(info["selected_node"], 5);
+}
+
+TEST(GuiHeadless, AnEditIsSavedAndUndoThenSaveRestoresIt) {
+  TempDir dir("gui_edit");
+  const std::string doc = copy_crawl(dir);
+  const Outcome r = run_headless(dir, "load " + doc +
+                                          "\nselect l_shoulder_pitch 3\nset l_shoulder_pitch -60\n"
+                                          "save\nframes 2\nsave " +
+                                          (dir / "edited.json") + "\nundo\nsave " +
+                                          (dir / "restored.json") + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto limits = test::humanoid().joint_limits();
+  const Motion original = test::crawl_motion();
+  const Motion saved = load_motion(doc, limits);  // `save` over the file
+  EXPECT_DOUBLE_EQ(angle_deg(saved, 3, "l_shoulder_pitch"), -60);
+  EXPECT_DOUBLE_EQ(angle_deg(load_motion(dir / "edited.json", limits), 3, "l_shoulder_pitch"), -60);
+  const Motion restored = load_motion(dir / "restored.json", limits);
+  EXPECT_EQ(restored, original);
+  EXPECT_DOUBLE_EQ(angle_deg(restored, 3, "l_shoulder_pitch"),
+                   angle_deg(original, 3, "l_shoulder_pitch"));
+  EXPECT_FALSE(std::filesystem::exists(dir / ".crawl.json.autosave.json"));
+}
+
+TEST(GuiHeadless, ABadScriptExitsWith2AndFileLineBeforeAnythingRuns) {
+  TempDir dir("gui_bad_script");
+  const std::string shot = dir / "never.png";
+  const Outcome r = run_gui(dir, "frames 1\njump 3\n", "--headless --screenshot " + shot);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(dir / "script.txt" + ":2: unknown action 'jump'"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(shot));
+}
+
+TEST(GuiHeadless, ABadFileIsAMessageAndTheOpenDocumentIsKept) {
+  TempDir dir("gui_bad_file");
+  const std::string doc = copy_crawl(dir);
+  const std::string bad = dir / "bad.json";
+  std::ofstream(bad) << "{\n  \"format\": \"sensegraph-motion\",\n  \"version\": 1,\n  oops\n}\n";
+  const std::string shot = dir / "message.png";
+  const Outcome r = run_headless(dir, "load " + doc + "\nload " + bad + "\nscreenshot " + shot +
+                                          "\nsave " + (dir / "kept.json") + "\n");
+  EXPECT_EQ(r.code, 2);  // an action failed
+  EXPECT_NE(r.err.find("script.txt:2: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(bad + ":4:"), std::string::npos) << r.err;
+  const auto info = frame_info(shot);
+  EXPECT_EQ(info["document"], "crawl.json");
+  bool shown = false;
+  for (const auto& m : info["messages"])
+    shown |= m.get<std::string>().find(bad) != std::string::npos;
+  EXPECT_TRUE(shown);
+  EXPECT_EQ(load_motion(dir / "kept.json", test::humanoid().joint_limits()), test::crawl_motion());
+}
+
+TEST(GuiHeadless, AnAutosaveNewerThanItsFileIsOfferedAndRecovered) {
+  TempDir dir("gui_recover");
+  const std::string doc = copy_crawl(dir);
+  Motion edited = test::crawl_motion();
+  edited.keys[2].angles[static_cast<std::size_t>(edited.joint_index("r_elbow_pitch"))] =
+      degrees_to_radians(-30);
+  save_motion(edited, dir / ".crawl.json.autosave.json");
+  const Outcome r = run_headless(dir, "load " + doc + "\nrecover\nsave\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_DOUBLE_EQ(angle_deg(load_motion(doc, test::humanoid().joint_limits()), 2, "r_elbow_pitch"),
+                   -30);
+  // Without an autosave there is nothing to recover: the action fails.
+  EXPECT_EQ(run_headless(dir, "load " + doc + "\nrecover\n").code, 2);
+}
+
+TEST(GuiWindow, TheRealGlfwWindowRunsUnderXvfb) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run is not installed";
+  TempDir dir("gui_xvfb");
+  const std::string shot = dir / "window.png";
+  const std::string script = dir / "script.txt";
+  std::ofstream(script) << "load " << copy_crawl(dir) << "\nframes 2\n";
+  const std::string command = "xvfb-run -a " + std::string(SG_SENSEGRAPH_EXE) +
+                              " gui --size 960x640 --frame-info --script " + script +
+                              " --screenshot " + shot + " > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0);
+  const Image im = read_png(shot);
+  EXPECT_EQ(im.width, 960);
+  EXPECT_EQ(im.height, 640);
+  EXPECT_EQ(frame_info(shot)["document"], "crawl.json");
+  std::set<std::array<std::uint8_t, 4>> colours;
+  for (int y = 0; y < im.height; y += 4)
+    for (int x = 0; x < im.width; x += 4) colours.insert(im.at(x, y));
+  EXPECT_GT(colours.size(), 200u);  // panels, text and the rendered robot, not a blank window
+}
+
+TEST(GuiHeadless, HelpAndMisuse) {
+  const std::string exe = SG_SENSEGRAPH_EXE;
+  EXPECT_EQ(std::system((exe + " gui --help > /dev/null").c_str()), 0);
+  const int no_script = std::system((exe + " gui --headless > /dev/null 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(no_script), 2);
+  const int bad_size =
+      std::system((exe + " gui --headless --screenshot x.png --size 12 > /dev/null 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(bad_size), 2);
+}
+
+}  // namespace
+}  // namespace sg
