@@ -23,4 +23,6 @@ for f in fig2_graph fig3_postures fig4_flat fig4_mass_0.5 velocity_bars velocity
   cp "$work/paper/$f.png" "$out/$f.png"
 done
 cp "$work/paper/results.md" "$out/results_quick.md"
+# The desktop app, headless: edit a key, record a graph, replay it (screenshots/gui_demo.script).
+"$bin" gui --headless --script "$out/gui_demo.script" >/dev/null
 echo "screenshots regenerated in $out/"
