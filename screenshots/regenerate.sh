@@ -25,4 +25,6 @@ done
 cp "$work/paper/results.md" "$out/results_quick.md"
 # The desktop app, headless: edit a key, record a graph, replay it (screenshots/gui_demo.script).
 "$bin" gui --headless --script "$out/gui_demo.script" >/dev/null
+# The demo edits crawl.json without saving; its autosave beside the asset is not wanted.
+rm -f assets/motions/.crawl.json.autosave.json
 echo "screenshots regenerated in $out/"
