@@ -266,7 +266,11 @@ TEST(GuiWindow, TheRealGlfwWindowRunsUnderXvfb) {
   const std::string shot = dir / "window.png";
   const std::string script = dir / "script.txt";
   std::ofstream(script) << "load " << copy_crawl(dir) << "\nframes 2\n";
-  const std::string command = "xvfb-run -a " + std::string(SG_SENSEGRAPH_EXE) +
+  // detect_leaks=0 for this one process: libGL dlopens Mesa's DRI driver and unloads it at
+  // exit, so LeakSanitizer reports its 112 bytes from an "<unknown module>" that no
+  // suppression by library name can match. The headless tests keep leak checking.
+  const std::string command = "ASAN_OPTIONS=detect_leaks=0 xvfb-run -a " +
+                              std::string(SG_SENSEGRAPH_EXE) +
                               " gui --size 960x640 --frame-info --script " + script +
                               " --screenshot " + shot + " > /dev/null 2>&1";
   const int status = std::system(command.c_str());
