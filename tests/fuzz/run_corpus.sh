@@ -43,7 +43,7 @@ for entry in "${targets[@]}"; do
     failed+=("$name (corpus)")
     continue
   fi
-  grep -E '^#[0-9]+ +(INITED|DONE)' "$artifacts/$name-corpus.log" | tail -n 1
+  grep -E '^#[0-9]+[[:space:]]+(INITED|DONE)' "$artifacts/$name-corpus.log" | tail -n 1 || true
   if [ "$seconds" -gt 0 ]; then
     echo "== fuzz_$name: ${seconds}s of mutation"
     scratch="$(mktemp -d -t "sensegraph-fuzz-$name.XXXXXX")"
@@ -53,7 +53,7 @@ for entry in "${targets[@]}"; do
       tail -n 40 "$artifacts/$name-fuzz.log"
       failed+=("$name (mutation)")
     else
-      grep -E '^#[0-9]+ +DONE' "$artifacts/$name-fuzz.log" | tail -n 1
+      grep -E '^#[0-9]+[[:space:]]+DONE' "$artifacts/$name-fuzz.log" | tail -n 1 || true
     fi
     rm -rf "$scratch"
   fi
