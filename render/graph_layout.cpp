@@ -31,7 +31,7 @@ void set_engine_attributes(Agraph_t* g, LayoutEngine engine, const LayoutOptions
     case LayoutEngine::Neato:
     case LayoutEngine::Sfdp:
     case LayoutEngine::Automatic:
-      set_attribute(g, "overlap", "voronoi");
+      set_attribute(g, "overlap", options.overlap);
       // "+N": an additive margin in points (written without operator+ on a literal, which
       // trips GCC 12's false -Wrestrict positive).
       set_attribute(g, "sep", std::string(1, '+').append(number(options.separation_pt)));

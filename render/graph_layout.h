@@ -66,6 +66,11 @@ struct LayoutOptions {
   double font_size = 10;                // points
   double separation_pt = 4;             // extra clearance kept between nodes
   bool edge_curves = true;              // fill GraphLayout::edges
+  // How neato and sfdp keep nodes from overlapping (Graphviz's "overlap" attribute). Voronoi
+  // gives the figures' clean drawings but its cost grows steeply with size (minutes for sfdp
+  // at 2,000 nodes here); "false" keeps the force layout as it came out, which the desktop
+  // app's zoomable view uses for large graphs (docs/app.md has the measured times).
+  std::string overlap = "voronoi";
 };
 
 // The engine Automatic resolves to for a graph of this size.

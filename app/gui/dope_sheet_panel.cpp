@@ -76,6 +76,10 @@ void ruler(GuiApp& app, const TimeAxis& axis, ImVec2 p0, float width) {
       dl->AddText(ImVec2(x + 2, p0.y), IM_COL32(200, 200, 210, 255), s);
     }
   }
+  const float ph = axis.x(app.editor.playhead());
+  const float bottom = p0.y + kRulerHeight;
+  dl->AddTriangleFilled(ImVec2(ph - 5, bottom - 8), ImVec2(ph + 5, bottom - 8), ImVec2(ph, bottom),
+                        IM_COL32(255, 80, 70, 255));
 }
 
 void rows(GuiApp& app, const TimeAxis& axis, ImVec2 origin) {

@@ -16,8 +16,19 @@ std::size_t offline_node_count(const MotionGraph& graph) {
   return n;
 }
 
-GraphLayoutWorker::GraphLayoutWorker(double min_interval_s, LayoutOptions options)
-    : min_interval_s_(min_interval_s), options_(options) {
+LayoutOptions layout_options_for(std::size_t nodes) {
+  LayoutOptions o;
+  o.edge_curves = false;  // the view draws straight edges
+  if (nodes > kVoronoiUpToNodes) {
+    o.engine = LayoutEngine::Sfdp;
+    o.overlap = "false";
+  } else {
+    o.engine = LayoutEngine::Neato;
+  }
+  return o;
+}
+
+GraphLayoutWorker::GraphLayoutWorker(double min_interval_s) : min_interval_s_(min_interval_s) {
   thread_ = std::thread([this] { thread_main(); });
 }
 
@@ -110,9 +121,7 @@ LayoutResult GraphLayoutWorker::compute(const LayoutRequest& request) {
         result.layout =
             std::make_shared<const GraphLayout>(place_online_nodes(graph, *offline_layout_));
     } else {
-      LayoutOptions o = options_;
-      o.edge_curves = false;  // the view draws straight edges
-      GraphLayout layout = layout_graph(graph, o);
+      GraphLayout layout = layout_graph(graph, layout_options_for(graph.node_count()));
       if (offline_layout_ && offline_base_ == request.base) align_layout(layout, *offline_layout_);
       layout.bounds = node_bounds(layout);
       auto shared = std::make_shared<const GraphLayout>(std::move(layout));

@@ -9,9 +9,17 @@
 //  - a replay's trace (same base as the last full layout, same offline nodes): the offline
 //    layout as it is, with the online-only states placed beside their nearest offline node
 //    (render/online_placement.h) — no Graphviz, so the offline nodes never move during a replay;
-//  - anything else: a full Graphviz layout (the engine chosen by size, render/graph_layout.h),
-//    turned onto the previous layout of the same base (layout_alignment.h) so that a growing
-//    graph stays where it was.
+//  - anything else: a full Graphviz layout (layout_options_for: engine and overlap removal by
+//    size), turned onto the previous layout of the same base (layout_alignment.h) so that a
+//    growing graph stays where it was.
+//
+// A Graphviz run cannot be interrupted, so its time is bounded by the choice of engine. Measured
+// here on ring-like graphs (a chain through the cycle with skips, as periodic motions record):
+// neato with Voronoi overlap removal 0.24 s at 300 nodes, 0.65 s at 600, 1.7 s at 1,000; sfdp
+// with Voronoi 8 s at 1,000 and minutes at 2,000; sfdp without overlap removal 0.67 s at 1,000
+// and 1.5 s at 2,000. Hence neato + Voronoi (the figures' drawing) up to 600 nodes, sfdp with
+// overlaps left in above: in a view that zooms, a few touching nodes cost less than a frozen
+// graph.
 #pragma once
 
 #include <chrono>
@@ -43,7 +51,7 @@ struct LayoutResult {
 
 class GraphLayoutWorker {
  public:
-  explicit GraphLayoutWorker(double min_interval_s = 0.5, LayoutOptions options = {});
+  explicit GraphLayoutWorker(double min_interval_s = 0.5);
   ~GraphLayoutWorker();
   GraphLayoutWorker(const GraphLayoutWorker&) = delete;
   GraphLayoutWorker& operator=(const GraphLayoutWorker&) = delete;
@@ -62,7 +70,6 @@ class GraphLayoutWorker {
   LayoutResult compute(const LayoutRequest& request);
 
   const double min_interval_s_;
-  const LayoutOptions options_;
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
   std::optional<LayoutRequest> pending_;
@@ -79,6 +86,10 @@ class GraphLayoutWorker {
   std::chrono::steady_clock::time_point last_start_{};
   std::thread thread_;
 };
+
+// The layout settings the app uses for a graph of this many nodes (see above).
+LayoutOptions layout_options_for(std::size_t nodes);
+inline constexpr std::size_t kVoronoiUpToNodes = 600;
 
 // Offline nodes of a graph (recorded, not met only online).
 std::size_t offline_node_count(const MotionGraph& graph);

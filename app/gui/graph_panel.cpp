@@ -83,11 +83,15 @@ void draw_edges(ImDrawList* dl, const MotionGraph& graph, const GraphLayout& lay
   std::int64_t max_weight = 1;
   for (const Edge& e : graph.edges()) max_weight = std::max(max_weight, e.weight);
   const float scale = static_cast<float>(std::clamp(view.zoom, 0.3, 1.5));
+  const ImVec2 clip_min = dl->GetClipRectMin(), clip_max = dl->GetClipRectMax();
   for (const Edge& e : graph.edges()) {
     const NodePlacement* a = layout.find(e.from);
     const NodePlacement* b = layout.find(e.to);
     if (!a || !b) continue;
     const ScreenPoint p = view.to_screen(a->centre), q = view.to_screen(b->centre);
+    if (std::max(p.x, q.x) < clip_min.x || std::min(p.x, q.x) > clip_max.x ||
+        std::max(p.y, q.y) < clip_min.y || std::min(p.y, q.y) > clip_max.y)
+      continue;
     ImU32 colour;
     float width = 1.0f * scale;
     if (trace) {
@@ -112,7 +116,13 @@ void draw_edges(ImDrawList* dl, const MotionGraph& graph, const GraphLayout& lay
 void draw_nodes(GuiApp& app, ImDrawList* dl, const MotionGraph& graph, const GraphLayout& layout,
                 bool trace) {
   const GraphViewState& g = app.graph_view;
+  const ImVec2 clip_min = dl->GetClipRectMin(), clip_max = dl->GetClipRectMax();
   const TimeHue hue(graph);
+  // Anti-aliased fills triple the triangles of a small circle, and tiny triangles are what a
+  // software renderer (llvmpipe, headless) spends its time on: off while the nodes are dots.
+  const ImDrawListFlags flags = dl->Flags;
+  if (!layout.nodes.empty() && layout.nodes[0].width / 2 * g.view.zoom < 4)
+    dl->Flags &= ~ImDrawListFlags_AntiAliasedFill;
   // Plain values rather than an optional: GCC 12 warns falsely (maybe-uninitialized) on it.
   const auto& now = app.experiment.view().current_node;
   const bool has_current = trace && now.has_value();
@@ -123,19 +133,26 @@ void draw_nodes(GuiApp& app, ImDrawList* dl, const MotionGraph& graph, const Gra
     const ScreenPoint s = g.view.to_screen(p->centre);
     const ImVec2 c(static_cast<float>(s.x), static_cast<float>(s.y));
     const float r = std::max(2.0f, static_cast<float>(p->width / 2 * g.view.zoom));
+    // Off the canvas: no vertices (a zoomed-in view of a large graph draws only what shows).
+    if (c.x + r < clip_min.x || c.y + r < clip_min.y || c.x - r > clip_max.x ||
+        c.y - r > clip_max.y)
+      continue;
+    // Few segments for small circles: a 2,000-node graph zoomed out is mostly dots, and the
+    // vertex count is what a software renderer pays for.
+    const int segments = r < 4 ? 8 : r < 8 ? 12 : 0;
     const double h = hue.hue(n);
     const NodeStyle style = node_style(n, h, trace);
     if (style.filled)
-      dl->AddCircleFilled(c, r, to_imgui(style.fill));
+      dl->AddCircleFilled(c, r, to_imgui(style.fill), segments);
     else
-      dl->AddCircleFilled(c, r, kPaper);  // empty, hiding the edges behind it as Fig. 4 does
-    if (r >= 3) dl->AddCircle(c, r, to_imgui(style.outline), 0, style.outline_px);
+      dl->AddCircleFilled(c, r, kPaper, segments);  // empty, hiding the edges behind it (Fig. 4)
+    if (r >= 3 || !style.filled)
+      dl->AddCircle(c, r, to_imgui(style.outline), segments, style.outline_px);
     const bool is_current = has_current && current == n.id;
+    // The replay's current node: a thick black ring; the inspected node: a blue one.
     if (is_current) dl->AddCircle(c, r + 4, IM_COL32(0, 0, 0, 255), 0, 3.0f);
-    if (g.selected && *g.selected == n.id) {
-      dl->AddCircle(c, r + 3, IM_COL32(255, 255, 255, 255), 0, 4.0f);
-      dl->AddCircle(c, r + 5, IM_COL32(0, 0, 0, 255), 0, 2.0f);
-    }
+    if (g.selected && *g.selected == n.id)
+      dl->AddCircle(c, r + 4, IM_COL32(30, 110, 255, 255), 0, 3.0f);
     if (r >= 11) {
       char id[24];
       std::snprintf(id, sizeof id, "%zu", n.id);
@@ -146,6 +163,7 @@ void draw_nodes(GuiApp& app, ImDrawList* dl, const MotionGraph& graph, const Gra
     }
     app.frame_info.nodes.push_back({n.id, c.x, c.y, r, style.state, h, n.time, is_current});
   }
+  dl->Flags = flags;
 }
 
 }  // namespace
@@ -181,6 +199,8 @@ void draw_graph_panel(GuiApp& app) {
                              ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                                  ImGuiButtonFlags_MouseButtonMiddle);
       g.view.canvas_min = {p0.x, p0.y};
+      // A resized canvas (window, or the View choice) is fitted again unless the user zoomed.
+      if (g.view.canvas_size.x != size.x || g.view.canvas_size.y != size.y) g.fit_now |= g.auto_fit;
       g.view.canvas_size = {size.x, size.y};
       app.frame_info.graph = {p0.x, p0.y, size.x, size.y};
       ImDrawList* dl = ImGui::GetWindowDrawList();

@@ -203,8 +203,7 @@ void GuiApp::select_node(NodeId id) {
   if (!shown.graph || id >= shown.graph->node_count())
     throw std::invalid_argument("no node " + std::to_string(id) + " in the graph shown");
   graph_view.selected = id;
-  graph_view.selected_edge.reset();
-  if (const auto e = shown.graph->heaviest_out_edge(id)) graph_view.selected_edge = *e;
+  graph_view.selected_edge.reset();  // the node panel picks the heaviest out-edge
   viewport.source = ViewportSource::GraphNode;
   viewport.reframe = true;
 }

@@ -13,7 +13,7 @@ PanelRect default_panel_rect(Panel panel, ViewMode mode, float W, float H, float
   const float mid_y = menu + top_h;
   const float mid_h = H - transport_h - mid_y;
   const float split = std::floor(right_x * 0.56f);  // viewport | graph, and dope | experiment
-  const float pose_h = std::floor(body_h * 0.60f);
+  const float pose_h = std::floor(body_h * 0.52f);
   switch (panel) {
     case Panel::Viewport:
       if (mode == ViewMode::Graph) return {};

@@ -1,0 +1,124 @@
+// The desktop app's frame on the headless path (OSMesa, llvmpipe): the whole UI — menus, dope
+// sheet, pose panel, experiment panel, the 3D viewport and the graph view — built and drawn at
+// 1280x800, with a 2,000-node graph in the graph view. The layout is computed before timing
+// (by the app's own layout thread, sfdp at this size); what is timed is one frame as the app
+// runs it: ImGui frame, panels, viewport render into its texture, ImGui draw, glFinish.
+//
+// The graph is ring-like with local cross-links, the shape a periodic motion records (a chain
+// through the cycle, skips where a transition jumped a node). Repeated, minimum reported beside
+// the mean: llvmpipe draws on the CPU and a shared machine only ever adds time. The CPU
+// column is the UI thread's; llvmpipe rasterises on threads of its own, so real time is the
+// frame time. Measured figures: docs/app.md.
+#include <benchmark/benchmark.h>
+#include <glad/gl.h>
+
+#include <imgui.h>
+
+#include <cmath>
+#include <memory>
+
+#include "app/gui/gui_app.h"
+#include "app/gui/headless_platform.h"
+#include "app/gui/imgui_session.h"
+#include "core/robot_loader.h"
+#include "keyframes/motion_file.h"
+
+namespace {
+
+constexpr int kWidth = 1280, kHeight = 800;
+
+void repeated(benchmark::internal::Benchmark* b) {
+  b->Unit(benchmark::kMillisecond)
+      ->UseRealTime()
+      ->MinTime(1.0)
+      ->Repetitions(3)
+      ->ComputeStatistics(
+          "min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); })
+      ->ReportAggregatesOnly(true);
+}
+
+std::shared_ptr<const sg::MotionGraph> ring_graph(std::size_t nodes) {
+  sg::GraphMetadata m;
+  m.motion_name = "bench";
+  m.joint_names = {"a", "b"};
+  m.encoder_sigma = Eigen::VectorXd::Constant(2, 1.0 / 3.0);
+  m.fsr_sigma = Eigen::VectorXd(0);
+  m.time_scale = 1.0;
+  m.period = 1.5;
+  m.sample_period = 0.002;
+  m.dwell_bin_width = 0.002;
+  m.executions = 100;
+  auto g = std::make_shared<sg::MotionGraph>(m);
+  for (std::size_t i = 0; i < nodes; ++i) {
+    const double phase = 2 * M_PI * static_cast<double>(i) / static_cast<double>(nodes);
+    const double wobble = 3 * std::sin(37.0 * static_cast<double>(i));
+    g->add_node(
+        {Eigen::Vector2d((100 + wobble) * std::cos(phase), (100 + wobble) * std::sin(phase)),
+         Eigen::VectorXd(0), m.period * static_cast<double>(i) / static_cast<double>(nodes)},
+        0.0, 0, sg::Origin::Offline);
+  }
+  for (std::size_t i = 0; i < nodes; ++i) {
+    const sg::EdgeId e = g->add_edge(i, (i + 1) % nodes, sg::Origin::Offline);
+    g->edge(e).weight = 5;
+    g->edge(e).dwell.add(4, 5);
+    if (i % 3 == 0) {
+      const sg::EdgeId skip = g->add_edge(i, (i + 3) % nodes, sg::Origin::Offline);
+      g->edge(skip).weight = 1;
+      g->edge(skip).dwell.add(6, 1);
+    }
+  }
+  return g;
+}
+
+// The app on the headless platform, one frame at a time.
+struct App {
+  sg::HeadlessPlatform platform{kWidth, kHeight};
+  sg::ImGuiSession imgui{platform, ""};
+  sg::GuiApp app;
+
+  explicit App(std::shared_ptr<const sg::MotionGraph> graph, sg::ViewMode mode)
+      : app(std::make_shared<const sg::RobotModel>(
+                sg::load_robot(std::string(SG_SOURCE_DIR) + "/assets/robot/humanoid22.urdf")),
+            sg::AppSettings{}, true) {
+    app.open(std::string(SG_SOURCE_DIR) + "/assets/motions/crawl.json");
+    app.editor.select_key(3);
+    app.set_view_mode(mode);
+    if (graph) app.experiment.set_graph(std::move(graph), "bench");
+    frame();  // asks for the layout
+    app.wait_layout(600);
+    frame();  // takes it
+    frame();
+  }
+  void frame() {
+    imgui.begin_frame();
+    app.frame(platform);
+    imgui.end_frame();
+    app.render_offscreen();
+    imgui.draw_frame();
+    platform.present();  // glFinish: the frame is really drawn
+  }
+};
+
+void run(benchmark::State& state, std::shared_ptr<const sg::MotionGraph> graph, sg::ViewMode mode) {
+  App a(std::move(graph), mode);
+  for (auto _ : state) a.frame();
+  state.counters["nodes_drawn"] = static_cast<double>(a.app.frame_info.nodes.size());
+  state.counters["vertices"] = static_cast<double>(ImGui::GetDrawData()->TotalVtxCount);
+}
+
+void BM_GuiFrameNoGraph(benchmark::State& state) {
+  run(state, nullptr, sg::ViewMode::Both);
+}
+BENCHMARK(BM_GuiFrameNoGraph)->Apply(repeated);
+
+void BM_GuiFrame2000NodeGraph(benchmark::State& state) {
+  run(state, ring_graph(2000), sg::ViewMode::Both);
+}
+BENCHMARK(BM_GuiFrame2000NodeGraph)->Apply(repeated);
+
+void BM_GuiFrame2000NodeGraphLarge(benchmark::State& state) {
+  run(state, ring_graph(2000), sg::ViewMode::Graph);
+}
+BENCHMARK(BM_GuiFrame2000NodeGraphLarge)->Apply(repeated);
+
+}  // namespace
