@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates every image in screenshots/ with the program itself (headless, OSMesa): robot
-# renders from `sensegraph snapshot`, and the paper's figures from `sensegraph paper --quick`.
+# renders from `sensegraph snapshot`, the paper's figures from `sensegraph paper --quick`, and
+# the desktop app's pictures from `sensegraph gui --headless` running screenshots/gui_tour.txt.
 # Usage: screenshots/regenerate.sh [BUILD_DIR]   (default build/release; builds nothing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,6 +18,8 @@ trap 'rm -rf "$work"' EXIT
 "$bin" snapshot --motion assets/motions/crawl.json --condition slope=20 --time 6 \
   --out "$out/crawl_slope.png"
 "$bin" snapshot --motion assets/motions/turn_over.json --time 4.5 --out "$out/turn_over.png"
+
+"$bin" gui --headless --script screenshots/gui_tour.txt >/dev/null
 
 "$bin" paper --quick --out "$work/paper" >/dev/null
 for f in fig2_graph fig3_postures fig4_flat fig4_mass_0.5 velocity_bars velocity_flat; do

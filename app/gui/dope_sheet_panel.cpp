@@ -26,6 +26,7 @@ struct DragState {
 };
 
 DragState g_drag;
+int g_scrolled_to = -1;  // the joint row last scrolled into view
 
 struct TimeAxis {
   float x0, x1;
@@ -103,6 +104,13 @@ void rows(GuiApp& app, const TimeAxis& axis, ImVec2 origin) {
     if (ImGui::Selectable(m.joints[j].c_str(), sel, 0, ImVec2(kNameWidth - 6, kRowHeight - 2)))
       ed.select_joint(static_cast<int>(j));
     ImGui::PopID();
+  }
+
+  // A joint selected elsewhere (pose panel, script) is scrolled into view once.
+  if (ed.selected_joint() != g_scrolled_to) {
+    g_scrolled_to = ed.selected_joint();
+    const float row_y = kRowHeight * static_cast<float>(g_scrolled_to);
+    ImGui::SetScrollY(std::max(0.0f, row_y - ImGui::GetWindowHeight() / 2));
   }
 
   // The key area: one invisible button for the whole grid, hit tests by hand.

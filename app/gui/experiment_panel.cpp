@@ -38,17 +38,25 @@ void plot(const SimView& v) {
   // The last 30 s at most, so a long run still shows detail.
   const std::size_t n = std::min<std::size_t>(vel.size(), 3000);
   const float* data = vel.data() + (vel.size() - n);
-  float lo = 0, hi = 1;
+  // Scaled to the data's own range: v(t) averages over 4 s windows and changes slowly, so a
+  // range from zero would draw a flat line along the top.
+  float lo = n ? data[0] : 0.0f, hi = lo;
   for (std::size_t i = 0; i < n; ++i) {
     lo = std::min(lo, data[i]);
     hi = std::max(hi, data[i]);
   }
-  char overlay[64];
+  const float margin = std::max(0.1f * (hi - lo), 0.05f);
+  lo -= margin;
+  hi += margin;
+  char overlay[96];
   if (n)
-    std::snprintf(overlay, sizeof overlay, "v(t) = %.2f cm/s", data[n - 1]);
+    std::snprintf(overlay, sizeof overlay, "v(t) = %.2f cm/s   (%.2f to %.2f)", data[n - 1],
+                  lo + margin, hi - margin);
   else
     std::snprintf(overlay, sizeof overlay, "v(t): from t = 2T on");
-  ImGui::PlotLines("##v", data, static_cast<int>(n), 0, overlay, lo, hi * 1.1f, ImVec2(-1, 70));
+  // PlotLines takes no negative ("fill") width in ImGui 1.86: give it the pixels.
+  ImGui::PlotLines("##v", data, static_cast<int>(n), 0, overlay, lo, hi,
+                   ImVec2(ImGui::GetContentRegionAvail().x, 70));
 }
 
 void result(const SimView& v) {

@@ -28,8 +28,9 @@ void histogram(const Edge& e) {
   std::snprintf(overlay, sizeof overlay, "%.0f-%.0f ms, mode %.0f ms",
                 1000 * static_cast<double>(first) * e.dwell.bin_width(),
                 1000 * static_cast<double>(last) * e.dwell.bin_width(), 1000 * e.dwell.mode());
+  // PlotHistogram takes no negative ("fill") width in ImGui 1.86: give it the pixels.
   ImGui::PlotHistogram("##dwell", counts.data(), static_cast<int>(counts.size()), 0, overlay, 0,
-                       FLT_MAX, ImVec2(-1, 80));
+                       FLT_MAX, ImVec2(ImGui::GetContentRegionAvail().x, 80));
 }
 
 void edge_table(const char* id, const MotionGraph& graph, NodeId node,

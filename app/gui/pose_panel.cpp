@@ -20,6 +20,7 @@ struct PoseWidgets {
   bool key_time_active = false;
   float period = 1;
   bool period_active = false;
+  int scrolled_to = -1;
 };
 
 PoseWidgets g_widgets;
@@ -125,6 +126,11 @@ void draw_pose_panel(GuiApp& app) {
         ImGui::SameLine();
         ImGui::TextUnformatted(m.joints[j].c_str());
         if (selected) ImGui::PopStyleColor();
+        // A joint selected elsewhere (dope sheet, script) is scrolled into view once.
+        if (selected && g_widgets.scrolled_to != jj) {
+          ImGui::SetScrollHereY(0.5f);
+          g_widgets.scrolled_to = jj;
+        }
         ImGui::PopID();
       }
       ImGui::EndDisabled();
