@@ -122,7 +122,10 @@ bool GuiApp::open_reporting(const std::string& path) {
 
 void GuiApp::check_recovery(const std::string& path) {
   recovery_offer_.reset();
-  if (MotionDocument::recoverable_autosave(path)) recovery_offer_ = path;
+  if (MotionDocument::recoverable_autosave(path)) {
+    recovery_offer_ = path;
+    recovery_popup_ = !headless;  // a script answers with its `recover` action
+  }
 }
 
 void GuiApp::accept_recovery() {
@@ -426,7 +429,10 @@ void GuiApp::draw_modals(Platform& platform) {
   if (path_dialog("Save graph as", "Save the graph to:", graph_path, show_save_graph_dialog))
     attempt("save graph", [&] { save_graph(graph_path); });
 
-  if (recovery_offer_ && !headless) ImGui::OpenPopup("Recover autosave?");
+  if (recovery_popup_) {
+    ImGui::OpenPopup("Recover autosave?");
+    recovery_popup_ = false;
+  }
   if (ImGui::BeginPopupModal("Recover autosave?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     if (!recovery_offer_) {
       ImGui::CloseCurrentPopup();
@@ -452,8 +458,9 @@ void GuiApp::draw_modals(Platform& platform) {
     ImGui::EndPopup();
   }
 
-  // Closing the window with unsaved edits asks first.
-  if (platform.close_requested()) {
+  // Closing the window (or File > Quit) with unsaved edits asks first.
+  if (platform.close_requested() || quit_asked_) {
+    quit_asked_ = false;
     if (editor.document().dirty() && !confirm_quit_) {
       platform.cancel_close();
       confirm_quit_ = true;

@@ -109,8 +109,10 @@ class GuiApp {
   template <typename F>
   bool attempt(const std::string& what, F&& f);
 
+  // The app is done (the frame loop ends). request_quit() is File > Quit: like closing the
+  // window, it asks first when there are unsaved edits.
   bool quit_requested() const { return quit_; }
-  void request_quit() { quit_ = true; }
+  void request_quit() { quit_asked_ = true; }
   const AppSettings& settings() const;
   // The settings as the UI has them now (window size, panel choices), for saving at exit.
   AppSettings current_settings() const;
@@ -145,7 +147,9 @@ class GuiApp {
   bool relayout_windows_ = false;
   float menu_height_ = 0;
   bool quit_ = false;
+  bool quit_asked_ = false;
   bool confirm_quit_ = false;
+  bool recovery_popup_ = false;  // open the recovery question on the next frame
   std::chrono::steady_clock::time_point last_autosave_;
   std::string title_;
 };
