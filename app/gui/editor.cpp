@@ -172,6 +172,12 @@ void Editor::set_loop(bool loop, double period) {
   keep_selection_valid();
 }
 
+void Editor::set_looping(bool loop) {
+  if (loop == motion().loop) return;
+  const double last = motion().keys.empty() ? 0.0 : motion().keys.back().time;
+  set_loop(loop, last + 0.2);
+}
+
 void Editor::copy_pose() {
   clipboard_ = key_ ? sg::copy_pose(motion(), *key_) : copy_pose_at(motion(), playhead_);
 }

@@ -55,6 +55,8 @@ class Editor {
   void move_key(std::size_t key, double time);
   void set_interpolation(std::size_t key, Interpolation interp);
   void set_loop(bool loop, double period);
+  // The loop switch: looping gets a period 0.2 s after the last key (then editable).
+  void set_looping(bool loop);
   void copy_pose();   // of the selected key, or q(playhead) without one
   void paste_pose();  // onto the selected key
   bool has_clipboard() const { return !clipboard_.empty(); }

@@ -61,11 +61,7 @@ void loop_controls(GuiApp& app) {
   Editor& ed = app.editor;
   const Motion& m = ed.motion();
   bool loop = m.loop;
-  if (ImGui::Checkbox("Loop", &loop)) {
-    const double last = m.keys.empty() ? 0 : m.keys.back().time;
-    const double period = m.loop ? m.period : std::max(last + 0.2, 0.2);
-    app.attempt("loop", [&] { ed.set_loop(loop, period); });
-  }
+  if (ImGui::Checkbox("Loop", &loop)) app.attempt("loop", [&] { ed.set_looping(loop); });
   if (m.loop) {
     ImGui::SameLine();
     if (!g_widgets.period_active) g_widgets.period = static_cast<float>(m.period);

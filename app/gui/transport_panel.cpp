@@ -1,5 +1,5 @@
-// Transport: play the motion in the simulation, pause, step, stop; the simulation's speed; the
-// editor's playhead (scrub) and key stepping.
+// Transport: play the motion in the simulation, pause, step, stop, reset; the simulation's
+// speed; the editor's playhead (scrub), key stepping and the motion's loop switch.
 #include <cmath>
 
 #include "app/gui/panels.h"
@@ -25,6 +25,14 @@ void draw_transport_panel(GuiApp& app) {
     if (ImGui::Button("Stop")) ex.stop();
     ImGui::EndDisabled();
     ImGui::SameLine();
+    // Reset: no job, and the viewport back on the editor's pose at the start.
+    if (ImGui::Button("Reset")) {
+      ex.stop();
+      ed.set_playhead(0);
+      app.viewport.source = ViewportSource::Editor;
+      app.viewport.reframe = true;
+    }
+    ImGui::SameLine();
     ImGui::TextDisabled("|");
     ImGui::SameLine();
     if (ImGui::ArrowButton("##prev", ImGuiDir_Left)) ed.step_key(-1);
@@ -32,12 +40,15 @@ void draw_transport_panel(GuiApp& app) {
     if (ImGui::ArrowButton("##next", ImGuiDir_Right)) ed.step_key(+1);
     ImGui::SameLine();
     float t = static_cast<float>(ed.playhead());
-    ImGui::SetNextItemWidth(std::max(120.0f, ImGui::GetContentRegionAvail().x - 330));
+    ImGui::SetNextItemWidth(std::max(120.0f, ImGui::GetContentRegionAvail().x - 390));
     if (ImGui::SliderFloat("##scrub", &t, 0.0f, static_cast<float>(ed.timeline_end()),
                            "playhead %.3f s")) {
       ed.set_playhead(t);
       app.viewport.source = ViewportSource::Editor;
     }
+    ImGui::SameLine();
+    bool loop = ed.motion().loop;
+    if (ImGui::Checkbox("loop", &loop)) app.attempt("loop", [&] { ed.set_looping(loop); });
     ImGui::SameLine();
     bool fast = ex.speed == 0;
     if (ImGui::Checkbox("fastest", &fast)) ex.set_speed(fast ? 0.0 : 1.0);

@@ -126,6 +126,19 @@ TEST(Editor, ADraggedSliderShowsInThePreviewBeforeItIsAnEdit) {
   EXPECT_DOUBLE_EQ(ed.preview_pose()[4], ed.motion().keys[0].angles[4]);
 }
 
+TEST(Editor, TheLoopSwitchGivesAPeriodAfterTheLastKey) {
+  Editor ed = crawl_editor();
+  const double period = ed.motion().period;
+  ed.set_looping(false);
+  EXPECT_FALSE(ed.motion().loop);
+  ed.set_looping(true);
+  EXPECT_TRUE(ed.motion().loop);
+  EXPECT_NEAR(ed.motion().period, ed.motion().keys.back().time + 0.2, 1e-12);
+  ed.undo();
+  ed.undo();
+  EXPECT_DOUBLE_EQ(ed.motion().period, period);
+}
+
 TEST(Editor, ANewMotionHasOneKeyWithinTheLimits) {
   const auto limits = test::humanoid().joint_limits();
   const Motion m = new_motion(limits);
