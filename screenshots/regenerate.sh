@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates every image in screenshots/ with the program itself (headless, OSMesa): robot
-# renders from `sensegraph snapshot`, and the paper's figures from `sensegraph paper --quick`.
+# renders from `sensegraph snapshot`, the paper's figures from `sensegraph paper --quick`, and
+# the desktop app's pictures from `sensegraph gui --headless` running screenshots/gui_tour.txt.
 # Usage: screenshots/regenerate.sh [BUILD_DIR]   (default build/release; builds nothing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,13 +19,13 @@ trap 'rm -rf "$work"' EXIT
   --out "$out/crawl_slope.png"
 "$bin" snapshot --motion assets/motions/turn_over.json --time 4.5 --out "$out/turn_over.png"
 
+"$bin" gui --headless --script screenshots/gui_tour.txt >/dev/null
+
 "$bin" paper --quick --out "$work/paper" >/dev/null
 for f in fig2_graph fig3_postures fig4_flat fig4_mass_0.5 velocity_bars velocity_flat; do
   cp "$work/paper/$f.png" "$out/$f.png"
 done
 cp "$work/paper/results.md" "$out/results_quick.md"
-# The desktop app, headless: edit a key, record a graph, replay it (screenshots/gui_demo.script).
-"$bin" gui --headless --script "$out/gui_demo.script" >/dev/null
-# The demo edits crawl.json without saving; its autosave beside the asset is not wanted.
+# The tour edits crawl.json without saving; its autosave beside the asset is not wanted.
 rm -f assets/motions/.crawl.json.autosave.json
 echo "screenshots regenerated in $out/"

@@ -26,6 +26,7 @@ struct DragState {
 };
 
 DragState g_drag;
+int g_scrolled_to = -1;  // the joint row last scrolled into view
 
 struct TimeAxis {
   float x0, x1;
@@ -76,6 +77,10 @@ void ruler(GuiApp& app, const TimeAxis& axis, ImVec2 p0, float width) {
       dl->AddText(ImVec2(x + 2, p0.y), IM_COL32(200, 200, 210, 255), s);
     }
   }
+  const float ph = axis.x(app.editor.playhead());
+  const float bottom = p0.y + kRulerHeight;
+  dl->AddTriangleFilled(ImVec2(ph - 5, bottom - 8), ImVec2(ph + 5, bottom - 8), ImVec2(ph, bottom),
+                        IM_COL32(255, 80, 70, 255));
 }
 
 void rows(GuiApp& app, const TimeAxis& axis, ImVec2 origin) {
@@ -99,6 +104,13 @@ void rows(GuiApp& app, const TimeAxis& axis, ImVec2 origin) {
     if (ImGui::Selectable(m.joints[j].c_str(), sel, 0, ImVec2(kNameWidth - 6, kRowHeight - 2)))
       ed.select_joint(static_cast<int>(j));
     ImGui::PopID();
+  }
+
+  // A joint selected elsewhere (pose panel, script) is scrolled into view once.
+  if (ed.selected_joint() != g_scrolled_to) {
+    g_scrolled_to = ed.selected_joint();
+    const float row_y = kRowHeight * static_cast<float>(g_scrolled_to);
+    ImGui::SetScrollY(std::max(0.0f, row_y - ImGui::GetWindowHeight() / 2));
   }
 
   // The key area: one invisible button for the whole grid, hit tests by hand.

@@ -20,6 +20,7 @@ struct PoseWidgets {
   bool key_time_active = false;
   float period = 1;
   bool period_active = false;
+  int scrolled_to = -1;
 };
 
 PoseWidgets g_widgets;
@@ -60,11 +61,7 @@ void loop_controls(GuiApp& app) {
   Editor& ed = app.editor;
   const Motion& m = ed.motion();
   bool loop = m.loop;
-  if (ImGui::Checkbox("Loop", &loop)) {
-    const double last = m.keys.empty() ? 0 : m.keys.back().time;
-    const double period = m.loop ? m.period : std::max(last + 0.2, 0.2);
-    app.attempt("loop", [&] { ed.set_loop(loop, period); });
-  }
+  if (ImGui::Checkbox("Loop", &loop)) app.attempt("loop", [&] { ed.set_looping(loop); });
   if (m.loop) {
     ImGui::SameLine();
     if (!g_widgets.period_active) g_widgets.period = static_cast<float>(m.period);
@@ -125,6 +122,11 @@ void draw_pose_panel(GuiApp& app) {
         ImGui::SameLine();
         ImGui::TextUnformatted(m.joints[j].c_str());
         if (selected) ImGui::PopStyleColor();
+        // A joint selected elsewhere (dope sheet, script) is scrolled into view once.
+        if (selected && g_widgets.scrolled_to != jj) {
+          ImGui::SetScrollHereY(0.5f);
+          g_widgets.scrolled_to = jj;
+        }
         ImGui::PopID();
       }
       ImGui::EndDisabled();
