@@ -114,7 +114,8 @@ ReplayResult replay_graph(const RobotModel& robot, const MotionGraph& graph,
   const int k = steps_per_sample(sample_period, config.dt);
   const int metric_every =
       std::max(1, static_cast<int>(std::lround(run_options.metric_period / config.dt)));
-  RunMeter meter(metric_every * config.dt, result, run_options.keep_trajectory);
+  RunMeter meter(metric_every * config.dt, result, run_options.keep_trajectory,
+                 run_options.keep_velocity_series);
 
   PlayerParams params;
   params.index = options.index;

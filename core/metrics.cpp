@@ -7,10 +7,11 @@
 
 namespace sg {
 
-VelocityMeter::VelocityMeter(double sample_period, double window)
+VelocityMeter::VelocityMeter(double sample_period, double window, bool keep_history)
     : period_(sample_period),
       window_(window),
-      n_window_(static_cast<int>(std::lround(window / sample_period))) {
+      n_window_(static_cast<int>(std::lround(window / sample_period))),
+      keep_history_(keep_history) {
   if (!(sample_period > 0) || n_window_ < 1)
     throw std::invalid_argument("VelocityMeter: bad sample period or window");
   prefix_.push_back(Eigen::Vector3d::Zero());
@@ -20,7 +21,10 @@ void VelocityMeter::add(const Eigen::Vector3d& com) {
   prefix_.push_back(prefix_.back() + com);
   if (prefix_.size() > static_cast<size_t>(2 * n_window_ + 1)) prefix_.pop_front();
   const double v = current();
-  if (!std::isnan(v)) history_.push_back(v);
+  if (std::isnan(v)) return;
+  sum_ += v;
+  ++count_;
+  if (keep_history_) history_.push_back(v);
 }
 
 double VelocityMeter::current() const {
@@ -32,9 +36,8 @@ double VelocityMeter::current() const {
 }
 
 double VelocityMeter::mean() const {
-  if (history_.empty()) return std::numeric_limits<double>::quiet_NaN();
-  return std::accumulate(history_.begin(), history_.end(), 0.0) /
-         static_cast<double>(history_.size());
+  if (count_ == 0) return std::numeric_limits<double>::quiet_NaN();
+  return sum_ / static_cast<double>(count_);
 }
 
 void RunningVariance::add(double x) {

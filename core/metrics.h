@@ -13,17 +13,23 @@ namespace sg {
 // The paper writes the integrals over each window divided by T once, which is a displacement
 // (m), not a velocity; dividing the window means' difference by T makes it cm/s as the paper
 // reports (docs/interpretation.md). Defined from t = 2T on.
+constexpr double kVelocityWindow = 4.0;  // T, s: the paper's window for v(t)
+
 class VelocityMeter {
  public:
-  // sample_period: spacing of the COM samples given to add(); window: T.
-  explicit VelocityMeter(double sample_period, double window = 4.0);
+  // sample_period: spacing of the COM samples given to add(); window: T. keep_history: keep
+  // v of every sample for the v(t) plots (800 bytes per simulated second at 10 ms); without
+  // it memory stays flat however long the run (the soak, hours of replay).
+  explicit VelocityMeter(double sample_period, double window = kVelocityWindow,
+                         bool keep_history = true);
 
   void add(const Eigen::Vector3d& com);
   // v at the latest sample, m/s; NaN until 2T of samples exist.
   double current() const;
   // Mean of v over all samples from 2T on (m/s); NaN if the run is shorter than 2T.
   double mean() const;
-  const std::vector<double>& history() const { return history_; }  // v per sample from 2T, m/s
+  // v per sample from 2T, m/s; empty unless keep_history.
+  const std::vector<double>& history() const { return history_; }
   double window() const { return window_; }
   double sample_period() const { return period_; }
 
@@ -32,7 +38,10 @@ class VelocityMeter {
   int n_window_;
   // Prefix sums of the last 2T of COM samples (older ones are dropped: memory stays flat).
   std::deque<Eigen::Vector3d> prefix_;
+  bool keep_history_;
   std::vector<double> history_;
+  double sum_ = 0;  // of v from 2T on, for mean() with or without the history
+  long count_ = 0;
 };
 
 // Running mean and variance (Welford), for the torso roll angle.

@@ -62,7 +62,8 @@ RunResult run_open_loop(const RobotModel& robot, const Motion& motion, const Con
     throw std::invalid_argument("open-loop noise baseline needs a positive transition time");
   const int metric_every =
       std::max(1, static_cast<int>(std::lround(options.metric_period / config.dt)));
-  RunMeter meter(metric_every * config.dt, result, options.keep_trajectory);
+  RunMeter meter(metric_every * config.dt, result, options.keep_trajectory,
+                 options.keep_velocity_series);
   NoisyTransitions noisy(motion, options.transition_time, options.noise_seed);
   try {
     Simulation sim(robot, condition, config, start_posture(motion), start_rpy(motion));

@@ -20,6 +20,9 @@ struct RunOptions {
   double settle_time = 1.0;      // s holding q(0) before the motion's clock starts
   double metric_period = 0.01;   // s between COM/roll samples for the metrics
   bool keep_trajectory = false;  // store the COM trajectory in the result
+  // Store v(t) per metric sample in the result (the plots). Off for hours-long runs that
+  // need only the metrics: then a run's memory does not grow with its duration.
+  bool keep_velocity_series = true;
   // With servo noise (condition `noise`, Sec. III-C) the open-loop baseline is played as the
   // paper did: linear transitions over transition_time between nominal postures, each
   // target perturbed by Gaussian noise of standard deviation eta(v).

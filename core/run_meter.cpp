@@ -8,8 +8,11 @@ namespace {
 constexpr double kRolledOver = 60.0 * M_PI / 180.0;  // torso roll beyond this: tipped over
 }
 
-RunMeter::RunMeter(double period, RunResult& result, bool keep)
-    : velocity_(period), result_(result), keep_trajectory_(keep) {}
+RunMeter::RunMeter(double period, RunResult& result, bool keep_trajectory,
+                   bool keep_velocity_series)
+    : velocity_(period, kVelocityWindow, keep_velocity_series),
+      result_(result),
+      keep_trajectory_(keep_trajectory) {}
 
 void RunMeter::start(const Simulation& sim) {
   result_.com_start = sim.center_of_mass();
@@ -42,7 +45,8 @@ void RunMeter::finish(const Simulation& sim) {
   result_.final_torso_elevation_rad = sim.torso_elevation();
   result_.final_torso_front_z = sim.torso_front_z();
   const double v = velocity_.mean();
-  result_.mean_velocity_cm_s = std::isnan(v) ? 0.0 : 100.0 * v;
+  result_.velocity_measured = !std::isnan(v);
+  result_.mean_velocity_cm_s = result_.velocity_measured ? 100.0 * v : 0.0;
   result_.roll_variance_rad2 = roll_.count() ? roll_.variance() : 0.0;
   result_.roll_mean_rad = roll_.mean();
   result_.mean_torso_elevation_rad = elevation_.mean();

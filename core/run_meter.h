@@ -12,7 +12,8 @@ namespace sg {
 class RunMeter {
  public:
   // period: seconds between sample() calls.
-  RunMeter(double period, RunResult& result, bool keep_trajectory);
+  RunMeter(double period, RunResult& result, bool keep_trajectory,
+           bool keep_velocity_series = true);
 
   void start(const Simulation& sim);             // at the motion's t = 0
   void sample(const Simulation& sim, double t);  // t: seconds since start

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "core/metrics.h"
+
 namespace sg {
 
 nlohmann::json RunResult::to_json(bool with_series) const {
@@ -14,6 +16,7 @@ nlohmann::json RunResult::to_json(bool with_series) const {
   j["seed"] = seed;
   j["duration_s"] = duration_s;
   j["mean_velocity_cm_s"] = mean_velocity_cm_s;
+  j["velocity_measured"] = velocity_measured;
   j["roll_variance_rad2"] = roll_variance_rad2;
   j["roll_mean_rad"] = roll_mean_rad;
   j["mean_torso_elevation_rad"] = mean_torso_elevation_rad;
@@ -55,12 +58,17 @@ std::string RunResult::summary() const {
                   motion.c_str(), condition.c_str(), static_cast<unsigned long long>(seed),
                   duration_s, error.c_str());
   } else {
+    char velocity[64];
+    if (velocity_measured)
+      std::snprintf(velocity, sizeof velocity, "%.2f cm/s", mean_velocity_cm_s);
+    else
+      std::snprintf(velocity, sizeof velocity, "n/a (v(t) needs 2T = %.0f s)", 2 * kVelocityWindow);
     std::snprintf(buf, sizeof buf,
-                  "%s %s [%s] seed %llu: %.1f s, mean velocity %.2f cm/s, forward %.2f m, roll "
+                  "%s %s [%s] seed %llu: %.1f s, mean velocity %s, forward %.2f m, roll "
                   "variance %.4f rad^2%s",
                   mode.c_str(), motion.c_str(), condition.c_str(),
-                  static_cast<unsigned long long>(seed), duration_s, mean_velocity_cm_s,
-                  forward_progress_m, roll_variance_rad2, fall_time_s >= 0 ? ", FELL OVER" : "");
+                  static_cast<unsigned long long>(seed), duration_s, velocity, forward_progress_m,
+                  roll_variance_rad2, fall_time_s >= 0 ? ", FELL OVER" : "");
   }
   return buf;
 }

@@ -32,6 +32,8 @@ struct RunResult {
   std::uint64_t seed = 0;
   double duration_s = 0;  // simulated seconds of motion actually run
   double mean_velocity_cm_s = 0;
+  // v(t) exists from 2T = 8 s on; a shorter run has no mean velocity (then 0 above).
+  bool velocity_measured = false;
   double roll_variance_rad2 = 0;
   double roll_mean_rad = 0;
   double mean_torso_elevation_rad = 0;

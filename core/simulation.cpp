@@ -43,6 +43,10 @@ struct Simulation::Impl {
   dSpaceID env_space = nullptr;
   dJointGroupID contact_group = nullptr;
   dThreadingImplementationID threading = nullptr;
+  // ODE raised an internal error inside a step: its threading implementation still holds the
+  // interrupted step's jobs and asserts (aborting the process) if freed, so it is left
+  // allocated, a few kilobytes per failed run (LSan suppression: tests/core/ode_failed_step.supp).
+  bool ode_failed = false;
   OdeRobot body;
 
   std::uint32_t ode_random = 0;
@@ -72,7 +76,7 @@ struct Simulation::Impl {
     if (robot_space) dSpaceDestroy(robot_space);
     if (env_space) dSpaceDestroy(env_space);
     if (world) dWorldDestroy(world);
-    if (threading) dThreadingFreeImplementation(threading);
+    if (threading && !ode_failed) dThreadingFreeImplementation(threading);
   }
 
   void create_world() {
@@ -255,18 +259,36 @@ struct Simulation::Impl {
     }
   }
 
+  // Swaps this world's ODE random state in for the step and the caller's back in after it,
+  // also when the step throws.
+  struct OwnRandomState {
+    std::uint32_t& own;
+    std::uint32_t saved = ode_random_state();
+    explicit OwnRandomState(std::uint32_t& state) : own(state) { set_ode_random_state(own); }
+    ~OwnRandomState() {
+      own = ode_random_state();
+      set_ode_random_state(saved);
+    }
+  };
+
   void step() {
-    // The whole step (collision included) draws from this world's own ODE random state.
-    const std::uint32_t saved = ode_random_state();
-    set_ode_random_state(ode_random);
     apply_servos();
     active.clear();
-    dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), reinterpret_cast<dGeomID>(env_space),
-                   this, &near_callback);
-    if (config.self_collision) dSpaceCollide(robot_space, this, &near_callback);
-    dWorldQuickStep(world, config.dt);
-    ode_random = ode_random_state();
-    set_ode_random_state(saved);
+    try {
+      // The whole step (collision included) draws from this world's own ODE random state.
+      const OwnRandomState random(ode_random);
+      dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), reinterpret_cast<dGeomID>(env_space),
+                     this, &near_callback);
+      if (config.self_collision) dSpaceCollide(robot_space, this, &near_callback);
+      dWorldQuickStep(world, config.dt);
+    } catch (const OdeInternalError& e) {
+      ode_failed = true;
+      dJointGroupEmpty(contact_group);
+      throw SimulationError(time + config.dt,
+                            std::string("ODE failed inside the step (a non-finite "
+                                        "or singular state): ") +
+                                e.what());
+    }
     read_sensors();
     dJointGroupEmpty(contact_group);
     time += config.dt;
@@ -313,6 +335,9 @@ void Simulation::set_servo_targets(const Eigen::VectorXd& q) {
   for (size_t j = 0; j < s.robot.joints.size(); ++j) {
     const RobotJoint& joint = s.robot.joints[j];
     const double v = q[j];
+    // A NaN target would reach ODE's motors and its state; the run ends here instead.
+    if (!std::isfinite(v))
+      throw SimulationError(s.time, "servo target of joint '" + joint.name + "' is not finite");
     s.targets[j] = joint.limited ? std::clamp(v, joint.lower, joint.upper) : v;
   }
 }
@@ -331,18 +356,20 @@ void Simulation::settle(double seconds) {
 
 void Simulation::step_physics_only() {
   Impl& s = *impl_;
-  const std::uint32_t saved = ode_random_state();
-  set_ode_random_state(s.ode_random);
   s.apply_servos();
   s.active.clear();
-  dSpaceCollide2(reinterpret_cast<dGeomID>(s.robot_space), reinterpret_cast<dGeomID>(s.env_space),
-                 &s, &Impl::near_callback);
-  dWorldQuickStep(s.world, s.config.dt);
+  {
+    const Impl::OwnRandomState random(s.ode_random);
+    dSpaceCollide2(reinterpret_cast<dGeomID>(s.robot_space), reinterpret_cast<dGeomID>(s.env_space),
+                   &s, &Impl::near_callback);
+    dWorldQuickStep(s.world, s.config.dt);
+  }
   dJointGroupEmpty(s.contact_group);
-  s.ode_random = ode_random_state();
-  set_ode_random_state(saved);
   s.time += s.config.dt;
   ++s.steps;
+}
+const Eigen::Vector3d& Simulation::start_center_of_mass() const {
+  return impl_->start_com;
 }
 double Simulation::time() const {
   return impl_->time;

@@ -56,7 +56,8 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  // Servo targets, one per joint (radians); clamped to the joint limits.
+  // Servo targets, one per joint (radians); clamped to the joint limits. A non-finite target
+  // throws SimulationError: the run cannot go on sensibly.
   void set_servo_targets(const Eigen::VectorXd& q);
   const Eigen::VectorXd& servo_targets() const;
 
@@ -77,6 +78,8 @@ class Simulation {
   // Ground truth for metrics and tests.
   const Eigen::VectorXd& true_joint_angles() const;
   Eigen::Vector3d center_of_mass() const;
+  // The COM where the robot was placed; SimConfig::max_distance is measured from it.
+  const Eigen::Vector3d& start_center_of_mass() const;
   Eigen::Vector3d center_of_mass_velocity() const;
   // Lateral tilt of the root link (torso): asin of its y axis' vertical component. Defined
   // the same standing or crawling prone, where Euler angles would be near gimbal lock.

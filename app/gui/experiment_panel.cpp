@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "app/gui/panels.h"
+#include "core/metrics.h"
 
 namespace sg {
 
@@ -62,8 +63,12 @@ void plot(const SimView& v) {
 void result(const SimView& v) {
   if (!v.result) return;
   const RunResult& r = *v.result;
-  ImGui::Text("%s: mean v = %.2f cm/s, roll variance = %.4f rad^2 over %.1f s", r.mode.c_str(),
-              r.mean_velocity_cm_s, r.roll_variance_rad2, r.duration_s);
+  if (r.velocity_measured)
+    ImGui::Text("%s: mean v = %.2f cm/s, roll variance = %.4f rad^2 over %.1f s", r.mode.c_str(),
+                r.mean_velocity_cm_s, r.roll_variance_rad2, r.duration_s);
+  else  // v(t) is defined from 2T on: a shorter run has no mean velocity, not a zero one
+    ImGui::Text("%s: mean v n/a (needs 2T = %.0f s), roll variance = %.4f rad^2 over %.1f s",
+                r.mode.c_str(), 2 * kVelocityWindow, r.roll_variance_rad2, r.duration_s);
   if (!r.ok) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "ended early: %s", r.error.c_str());
 }
 

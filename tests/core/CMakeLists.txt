@@ -5,3 +5,4 @@ sg_add_test(test_core_metrics test_metrics.cpp test_conditions.cpp LIBS sensegra
 sg_add_test(test_core_crawl test_crawl.cpp LIBS sensegraph_core)
 sg_add_test(test_core_graph_runs test_graph_runs.cpp LIBS sensegraph_core)
 sg_add_test(test_core_more_motions test_more_motions.cpp LIBS sensegraph_core)
+sg_add_test(test_core_blow_up test_blow_up.cpp LIBS sensegraph_core)

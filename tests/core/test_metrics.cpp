@@ -37,6 +37,21 @@ TEST(VelocityMeter, LateralSwingsAverageOut) {
   EXPECT_NEAR(v.mean(), 0.05, 1e-6);
 }
 
+TEST(VelocityMeter, WithoutTheHistoryTheMeanIsTheSameAndNothingIsKept) {
+  // Hours-long runs drop the v(t) series; the metrics must not change with it.
+  VelocityMeter with(0.01), without(0.01, kVelocityWindow, false);
+  for (int i = 0; i < 3000; ++i) {
+    const double t = i * 0.01;
+    const Eigen::Vector3d com(0.05 * t + 0.01 * std::sin(3 * t), 0.02 * std::cos(t), 0);
+    with.add(com);
+    without.add(com);
+  }
+  EXPECT_TRUE(without.history().empty());
+  EXPECT_EQ(with.history().size(), 3000u - 800u + 1u);
+  EXPECT_DOUBLE_EQ(without.mean(), with.mean());
+  EXPECT_DOUBLE_EQ(without.current(), with.current());
+}
+
 TEST(VelocityMeter, StandingStillIsZero) {
   VelocityMeter v(0.01);
   for (int i = 0; i < 900; ++i) v.add(Eigen::Vector3d(1, 2, 3));
