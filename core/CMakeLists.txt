@@ -18,6 +18,7 @@ add_library(sensegraph_core STATIC
   run_result.cpp
   simulation.cpp
   terrain.cpp
+  urdf_number_check.cpp
   urdf_structure_check.cpp
 )
 target_include_directories(sensegraph_core PUBLIC ${PROJECT_SOURCE_DIR})

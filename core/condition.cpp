@@ -1,5 +1,6 @@
 #include "core/condition.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -42,6 +43,7 @@ Condition Condition::parse(std::string_view spec, const std::string& label) {
   std::istringstream in{std::string(spec)};
   while (std::getline(in, item, ',')) parts.push_back(trim(item));
   if (parts.empty()) throw InputError(label, 0, "empty condition (try 'flat')");
+  std::vector<std::string> seen;  // keys so far
   for (const std::string& part : parts) {
     if (part.empty())
       throw InputError(label, 0, "empty item in condition '" + std::string(spec) + "'");
@@ -49,6 +51,10 @@ Condition Condition::parse(std::string_view spec, const std::string& label) {
     const std::string key = part.substr(0, sep);
     const std::string value = sep == std::string::npos ? "" : trim(part.substr(sep + 1));
     const bool has_value = sep != std::string::npos;
+    // "friction=0.1,friction=0.5" would otherwise quietly mean the last one.
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      throw InputError(label, 0, "'" + key + "' is given twice in '" + std::string(spec) + "'");
+    seen.push_back(key);
     auto need_value = [&] {
       if (!has_value || value.empty())
         throw InputError(label, 0, "'" + key + "' needs a value, e.g. " + key + "=0.5");

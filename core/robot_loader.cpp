@@ -6,14 +6,13 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
-#include <sstream>
 
 #include "core/robot_side_file.h"
 #include "core/urdf_structure_check.h"
 #include "keyframes/input_error.h"
+#include "keyframes/input_file.h"
 
 namespace sg {
 
@@ -278,14 +277,6 @@ void check_same_robot(const UrdfOutline& outline, const urdf::ModelInterface& ur
   }
 }
 
-std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 }  // namespace
 
 RobotModel parse_robot_urdf(const std::string& text, const std::string& file) {
@@ -316,7 +307,7 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& file) {
 }
 
 RobotModel load_robot(const std::string& urdf_path, const std::string& side_file_path) {
-  RobotModel model = parse_robot_urdf(read_text_file(urdf_path), urdf_path);
+  RobotModel model = parse_robot_urdf(read_input_file(urdf_path), urdf_path);
   std::string side = side_file_path;
   if (side.empty()) {
     std::filesystem::path p(urdf_path);

@@ -69,9 +69,15 @@ static void apply_side_document(RobotModel& model, const JsonDocument& doc) {
   const auto version = top.find("version");
   if (version == top.end() || !version->is_number_integer())
     doc.fail(root / "version", "'version' must be an integer");
+  if (version->is_number_unsigned() && version->get<std::uint64_t>() > 1)
+    doc.fail(root / "version", "format version " + version->dump() +
+                                   " is newer than this sensegraph reads (version 1); update "
+                                   "sensegraph to read this file");
   if (!version->is_number_unsigned() || version->get<std::uint64_t>() != 1)
     doc.fail(root / "version",
              "unsupported version " + version->dump() + " (this build reads version 1)");
+  if (top.contains("description") && !top["description"].is_string())
+    doc.fail(root / "description", "'description' must be a string");
 
   if (top.contains("servo_defaults"))
     for (RobotJoint& j : model.joints) apply_servo(doc, root / "servo_defaults", j.servo);

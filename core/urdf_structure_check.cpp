@@ -5,7 +5,9 @@
 #include <cctype>
 #include <set>
 
+#include "core/urdf_number_check.h"
 #include "keyframes/input_error.h"
+#include "keyframes/json_document.h"
 
 namespace sg {
 
@@ -48,7 +50,18 @@ void check_collision_geometry(const XMLElement* link, const std::string& link_na
 
 UrdfOutline check_urdf_structure(const std::string& text, const std::string& file) {
   tinyxml2::XMLDocument doc;
-  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(file, 1, "empty file");
+  const tinyxml2::XMLError parsed = doc.Parse(text.data(), text.size());
+  // A file cut short (an interrupted copy) makes tinyxml2 blame the element left open, or just
+  // say "parsing"; the problem is at the end, so say that there. A mismatched closing tag is a
+  // typo rather than a cut, and keeps tinyxml2's line.
+  if (parsed != tinyxml2::XML_SUCCESS && parsed != tinyxml2::XML_ERROR_MISMATCHED_ELEMENT &&
+      text.find("</robot>") == std::string::npos) {
+    throw InputError(file, line_of_offset(text, text.size()),
+                     "malformed XML: the file ends before </robot> (truncated?)");
+  }
+  if (parsed != tinyxml2::XML_SUCCESS) {
     // tinyxml2 names the error ("XML_ERROR_MISMATCHED_ELEMENT") and, in its message, the
     // element; turn that into words: "malformed XML: mismatched element (XMLElement name=robot)".
     std::string what = doc.ErrorName() ? doc.ErrorName() : "XML_ERROR";
@@ -67,6 +80,7 @@ UrdfOutline check_urdf_structure(const std::string& text, const std::string& fil
   UrdfOutline out;
   out.robot_name = attr(robot, "name");
   if (out.robot_name.empty()) throw InputError(file, robot->GetLineNum(), "<robot> has no name");
+  check_urdf_numbers(*robot, file);
 
   for (const XMLElement* l = robot->FirstChildElement("link"); l;
        l = l->NextSiblingElement("link")) {

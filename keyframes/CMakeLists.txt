@@ -6,6 +6,7 @@ add_library(sensegraph_keyframes STATIC
   atomic_file.cpp
   edit_history.cpp
   input_error.cpp
+  input_file.cpp
   interpolation.cpp
   json_document.cpp
   mirror.cpp

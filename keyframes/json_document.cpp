@@ -1,27 +1,17 @@
 #include "keyframes/json_document.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdint>
 #include <cstdlib>
-#include <cstring>
 #include <utility>
 #include <vector>
 
 #include "keyframes/input_error.h"
+#include "keyframes/input_file.h"
 
 namespace sg {
 
 namespace {
-
-// Motion files are a few hundred kilobytes at most; anything this big is a wrong path (a log, a
-// video) and reading it whole would only waste memory.
-constexpr std::size_t kMaxFileBytes = std::size_t{64} << 20;
 
 // Motion files nest four levels deep. The pointers recorded for a value grow with its depth,
 // so a pathological file of nothing but '[' would cost memory quadratic in its size.
@@ -283,42 +273,7 @@ JsonDocument JsonDocument::parse(std::string_view text, const std::string& file_
 }
 
 JsonDocument JsonDocument::load_file(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw InputError(path, 0, std::string("cannot open file: ") + std::strerror(errno));
-  // Closes fd on every path out of this function.
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
-
-  struct stat info {};
-  if (::fstat(fd, &info) != 0) {
-    throw InputError(path, 0, std::string("cannot open file: ") + std::strerror(errno));
-  }
-  if (S_ISDIR(info.st_mode)) {
-    throw InputError(path, 0, std::string("cannot open file: ") + std::strerror(EISDIR));
-  }
-  const std::string too_large = "file too large (more than 64 MiB); not a motion file?";
-  if (S_ISREG(info.st_mode) && static_cast<std::uintmax_t>(info.st_size) > kMaxFileBytes) {
-    throw InputError(path, 0, too_large);
-  }
-  // For other files the size from fstat means nothing (pipes and /proc files report 0), so
-  // the limit is also enforced on what is actually read.
-  std::string text;
-  char buffer[1 << 16];
-  while (true) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw InputError(path, 0, std::string("cannot read file: ") + std::strerror(errno));
-    }
-    if (n == 0) break;
-    text.append(buffer, static_cast<std::size_t>(n));
-    if (text.size() > kMaxFileBytes) {
-      throw InputError(path, 0, too_large);
-    }
-  }
-  return parse(text, path);
+  return parse(read_input_file(path), path);
 }
 
 int JsonDocument::line_of(const nlohmann::json::json_pointer& ptr) const {

@@ -17,7 +17,8 @@ class JsonDocument {
   // (and column in the reason) of the offending byte. Also rejected that way: empty text, a
   // number beyond double range, a duplicate key in an object, nesting deeper than 512 levels.
   static JsonDocument parse(std::string_view text, const std::string& file_label);
-  // Reads and parses a file; an unreadable file throws InputError(path, 0, reason).
+  // Reads (read_input_file: at most kMaxInputFileBytes) and parses a file; an unreadable or
+  // oversized file throws InputError(path, 0, reason).
   static JsonDocument load_file(const std::string& path);
 
   const nlohmann::json& root() const { return root_; }

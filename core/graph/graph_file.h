@@ -40,8 +40,16 @@ MotionGraph graph_from_json(std::string_view text, const std::string& file_label
 void save_graph(const MotionGraph& graph, const std::string& path);
 MotionGraph load_graph(const std::string& path);
 
-// Throws InputError(file, 0, reason) unless the graph was recorded with exactly these joints
-// and FSRs, in this order: a graph from another robot would command the wrong servos.
+// load_graph() for driving a robot with these joints and FSRs: a graph recorded with other
+// names, another order or another count throws InputError at the line of the file's
+// "joint_names" (or "fsr_names"), with check_compatible()'s reason.
+MotionGraph load_graph_for_robot(const std::string& path,
+                                 const std::vector<std::string>& joint_names,
+                                 const std::vector<std::string>& fsr_names);
+
+// For a graph in memory: throws InputError(file, 0, reason) unless the graph was recorded with
+// exactly these joints and FSRs, in this order: a graph from another robot would command the wrong
+// servos.
 void check_compatible(const MotionGraph& graph, const std::vector<std::string>& joint_names,
                       const std::vector<std::string>& fsr_names, const std::string& file);
 

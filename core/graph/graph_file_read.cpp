@@ -5,6 +5,7 @@
 #include <set>
 #include <string>
 
+#include "core/graph/graph_compatibility.h"
 #include "core/graph/graph_file.h"
 #include "keyframes/input_error.h"
 #include "keyframes/json_document.h"
@@ -131,8 +132,9 @@ void read_header(const Reader& r) {
   const std::int64_t version = r.integer(root / "version", "\"version\"", 1);
   if (version > kGraphFileVersion) {
     r.fail(root / "version", "graph file version " + std::to_string(version) +
-                                 " is newer than this program reads (" +
-                                 std::to_string(kGraphFileVersion) + "); update sensegraph");
+                                 " is newer than this sensegraph reads (version " +
+                                 std::to_string(kGraphFileVersion) +
+                                 "); update sensegraph to read this file");
   }
   r.object(root, {"format", "version", "metadata", "nodes", "edges"}, "the graph file");
 }
@@ -261,10 +263,25 @@ void read_edges(const Reader& r, MotionGraph& g) {
   }
 }
 
-MotionGraph graph_from_document(const JsonDocument& doc) {
+struct RobotNames {
+  const std::vector<std::string>& joints;
+  const std::vector<std::string>& fsrs;
+};
+
+// robot: also check, right after the metadata, that the graph was recorded on this robot, so
+// that a graph of another robot is named as such at its "joint_names" line rather than being
+// read to the end first.
+MotionGraph graph_from_document(const JsonDocument& doc, const RobotNames* robot = nullptr) {
   const Reader reader(doc);
   read_header(reader);
   MotionGraph graph(read_metadata(reader));
+  if (robot) {
+    if (const auto m = graph_robot_mismatch(graph.metadata(), robot->joints, robot->fsrs)) {
+      Pointer at = Pointer("/metadata") / m->field;
+      if (m->index) at /= *m->index;
+      doc.fail(at, m->reason);
+    }
+  }
   read_nodes(reader, graph);
   read_edges(reader, graph);
   return graph;
@@ -278,6 +295,13 @@ MotionGraph graph_from_json(std::string_view text, const std::string& file_label
 
 MotionGraph load_graph(const std::string& path) {
   return graph_from_document(JsonDocument::load_file(path));
+}
+
+MotionGraph load_graph_for_robot(const std::string& path,
+                                 const std::vector<std::string>& joint_names,
+                                 const std::vector<std::string>& fsr_names) {
+  const RobotNames robot{joint_names, fsr_names};
+  return graph_from_document(JsonDocument::load_file(path), &robot);
 }
 
 }  // namespace sg

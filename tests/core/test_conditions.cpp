@@ -49,6 +49,24 @@ TEST(Condition, RejectsBadSpecs) {
   expect_bad("friction=nan", "needs a number");
 }
 
+// Unknown keys, keys given twice, values of the wrong kind and numbers that are not finite or
+// overflow a double: each one line naming the item.
+TEST(Condition, RejectsUnknownRepeatedAndNonFiniteItems) {
+  expect_bad("foo=1",
+             "unknown condition 'foo' (known: flat, friction=F, mass=M, slope=DEG, "
+             "rough[:SEED], noise)");
+  expect_bad("friction=0.1,friction=0.5", "'friction' is given twice");
+  expect_bad("rough,rough:3", "'rough' is given twice");
+  expect_bad("noise=1", "takes no value");
+  expect_bad("mass=", "needs a value");
+  expect_bad("slope=ten", "'slope' needs a number, got 'ten'");
+  expect_bad("friction=inf", "needs a number");
+  expect_bad("mass=-nan", "needs a number");
+  expect_bad("slope=1e400", "needs a number");
+  expect_bad("rough:-1", "seed must be a non-negative integer");
+  expect_bad("rough:99999999999999999999", "seed must be a non-negative integer");
+}
+
 TEST(RoughTerrain, FollowsThePapersRecipe) {
   const RoughTerrainRecipe recipe;
   const Terrain t = make_terrain(Condition::parse("rough:5"), 1, recipe);

@@ -2,7 +2,10 @@
 // with the line of the element at fault.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "core/kinematics.h"
 #include "core/robot_loader.h"
@@ -176,6 +179,76 @@ TEST(RobotLoader, RejectsNamesTheXmlReadersReadDifferently) {
   expect_rejected(marker, 11, "link 'marker\\x0");
 }
 
+// A URDF cut short (an interrupted copy) is reported at its end, wherever the cut is.
+TEST(RobotLoader, RejectsATruncatedFileAtItsEnd) {
+  const std::string whole = kTwoLinks;
+  for (const std::string& before : {std::string("<joint name=\"fix\""), std::string("velocity="),
+                                    std::string("</robot>"), std::string("ixx=\"0.01\"")}) {
+    const std::string cut = whole.substr(0, whole.find(before));
+    expect_rejected(cut, 1 + static_cast<int>(std::count(cut.begin(), cut.end(), '\n')),
+                    "malformed XML: the file ends before </robot> (truncated?)");
+  }
+  expect_rejected("\n\n", 1, "empty file");
+}
+
+TEST(RobotLoader, RejectsDuplicateLinkNames) {
+  expect_rejected(with(R"(<link name="marker"/>)", R"(<link name="tip"/>)"), 11,
+                  "duplicate link 'tip' (first at line 7)");
+}
+
+// A joint tree with no root at all: every link is some joint's child.
+TEST(RobotLoader, RejectsACycleWithoutARoot) {
+  const std::string s = with("</robot>", R"(  <joint name="back" type="fixed">
+    <parent link="marker"/><child link="base"/>
+  </joint>
+</robot>)");
+  expect_rejected(s, 3, "the joints form a cycle through link 'base'");
+}
+
+// urdfdom would refuse a malformed number without a line, and reads "nan" into a limit or an
+// origin that would only show as a robot exploding in ODE: each is refused where it is.
+TEST(RobotLoader, RejectsNumbersThatAreNotFinite) {
+  expect_rejected(with(R"(lower="-1")", R"(lower="nan")"), 15,
+                  "joint 'j1': <limit> lower=\"nan\": 'nan' is not a finite number");
+  expect_rejected(with(R"(upper="1")", R"(upper="inf")"), 15, "'inf' is not a finite number");
+  expect_rejected(with(R"(<origin xyz="0 0 0.1"/>)", R"(<origin xyz="0 -inf 0.1"/>)"), 14,
+                  "joint 'j1': <origin> xyz=\"0 -inf 0.1\": '-inf' is not a finite number");
+  expect_rejected(with(R"(<mass value="0.5"/>)", R"(<mass value="1e400"/>)"), 8,
+                  "link 'tip': <mass> value=\"1e400\": '1e400' is out of range for a double");
+  expect_rejected(with(R"(radius="0.02")", R"(radius="NaN")"), 9, "'NaN' is not a finite number");
+  expect_rejected(with(R"(<mass value="1"/>)", R"(<mass value="-1"/>)"), 4,
+                  "link 'base': <mass> value=\"-1\": a mass cannot be negative");
+}
+
+TEST(RobotLoader, RejectsMalformedNumbersAtTheirLine) {
+  expect_rejected(with(R"(<axis xyz="0 1 0"/>)", R"(<axis xyz="0 1"/>)"), 14,
+                  "<axis> xyz=\"0 1\": needs 3 numbers, has 2");
+  expect_rejected(with(R"(effort="3")", R"(effort="three")"), 15,
+                  "<limit> effort=\"three\": 'three' is not a number");
+  expect_rejected(with(R"(<box size="0.1 0.1 0.1"/>)", R"(<box size="0.1,0.1,0.1"/>)"), 5,
+                  "link 'base': <box> size=\"0.1,0.1,0.1\": '0.1,0.1,0.1' is not a number");
+}
+
+TEST(RobotLoader, AnOversizedOrFolderPathIsAnInputError) {
+  const std::string huge = testing::TempDir() + "sg_huge_robot.urdf";
+  { std::ofstream(huge) << kTwoLinks; }
+  std::filesystem::resize_file(huge, (std::uintmax_t{64} << 20) + 1);  // sparse: no disk used
+  try {
+    load_robot(huge);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 0);
+    EXPECT_EQ(e.reason().rfind("file too large (more than 64 MiB", 0), 0u) << e.what();
+  }
+  std::filesystem::remove(huge);
+  try {
+    load_robot("/");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.reason(), "cannot open file: Is a directory");
+  }
+}
+
 TEST(RobotLoader, UnreadableFileNamesIt) {
   try {
     load_robot("/nonexistent/robot.urdf");
@@ -202,7 +275,8 @@ TEST(RobotSideFile, RejectsUnknownJointsAndBadNumbers) {
       "{\"format\": \"sensegraph-robot-side\", \"version\": 1,\n \"servo_defaults\": {\n\"kp\": "
       "-3}}",
       3, "positive");
-  expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 2}", 1, "unsupported version");
+  expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 2}", 1,
+             "format version 2 is newer than this sensegraph reads (version 1)");
   expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 1, \"sensor\": {}}", 1,
              "unknown field 'sensor'");
   expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 1,", 1, "malformed JSON");
@@ -258,9 +332,38 @@ TEST(RobotSideFile, RejectsAFormatOrVersionOfTheWrongType) {
   expect_bad(R"({"format": null, "version": 1})", "'format' must be");
   expect_bad(R"({"version": 1})", "'format' must be");
   expect_bad(R"({"format": "sensegraph-robot-side", "version": 4294967297})",
-             "unsupported version 4294967297");
+             "format version 4294967297 is newer");
   expect_bad(R"({"format": "sensegraph-robot-side", "version": -1})", "unsupported version -1");
   expect_bad(R"({"format": "sensegraph-robot-side", "version": 1.0})", "must be an integer");
+}
+
+// Every kind of value in a side file with the wrong type, a joint given twice, numbers that
+// are not finite, and a file cut short: each at its line.
+TEST(RobotSideFile, RejectsWrongTypesDuplicateJointsAndNonFiniteNumbers) {
+  RobotModel r = parse_robot_urdf(kTwoLinks, "arm.urdf");
+  auto expect_bad = [&](const std::string& body, int line, const std::string& reason) {
+    const std::string text = "{\"format\": \"sensegraph-robot-side\", \"version\": 1,\n" + body;
+    try {
+      apply_side_file_text(r, text, "arm.json");
+      FAIL() << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "arm.json");
+      EXPECT_EQ(e.line(), line) << e.what();
+      EXPECT_NE(e.reason().find(reason), std::string::npos) << e.what();
+    }
+  };
+  expect_bad("\"description\": 5}", 2, "'description' must be a string");
+  expect_bad("\"servo_defaults\": [1]}", 2, "'/servo_defaults' must be an object");
+  expect_bad("\"servos\": {\"j1\": 3}}", 2, "'/servos/j1' must be an object");
+  expect_bad("\"servos\": {\"j1\": {\"kp\": \"30\"}}}", 2, "'kp' must be a number");
+  expect_bad("\"sensors\": {\"noise\": 1}}", 2, "'noise' must be true or false");
+  expect_bad("\"sensors\": {\"fsr_sigma_n\": null}}", 2, "'fsr_sigma_n' must be a number");
+  expect_bad("\"servos\": {\"j1\": {\"kp\": 3},\n  \"j1\": {\"kd\": 0}}}", 3,
+             "duplicate key \"j1\" (first at line 2)");
+  expect_bad("\"servo_defaults\": {\"max_speed\": 1e400}}", 2, "out of range for a double");
+  expect_bad("\"servo_defaults\": {\"kd\": NaN}}", 2, "malformed JSON: invalid literal");
+  expect_bad("\"servo_defaults\": {\"kd\": -Infinity}}", 2, "malformed JSON");
+  expect_bad("\"servo_defaults\": {\"kd\":\n", 3, "malformed JSON: ");
 }
 
 }  // namespace

@@ -187,7 +187,8 @@ TEST(GraphFile, RejectsOtherFormatsAndNewerVersions) {
   expect_rejected(replaced(good, "sensegraph-graph", "sensegraph-motion"), 2,
                   "format is \"sensegraph-motion\"");
   expect_rejected(replaced(good, "\"version\": 1", "\"version\": 2"), 3,
-                  "version 2 is newer than this program reads (1)");
+                  "graph file version 2 is newer than this sensegraph reads (version 1); update "
+                  "sensegraph to read this file");
   expect_rejected(replaced(good, "\"version\": 1", "\"version\": \"1\""), 3, "must be an integer");
   expect_rejected(replaced(good, "\"version\": 1", "\"version\": 0"), 3, "must be >= 1");
 }
@@ -249,6 +250,97 @@ TEST(GraphFile, RejectsDwellCountsWhoseSumOverflows) {
   expect_rejected(replaced(replaced(good, "\"weight\":2", "\"weight\":9223372036854775807"),
                            "[[3,1],[5,1]]", "[[3,9223372036854775806],[5,1],[6,1]]"),
                   26, "dwell counts add up to more than 9223372036854775807");
+}
+
+// A file cut anywhere (an interrupted copy, a full disk) is malformed at its last line.
+TEST(GraphFile, RejectsATruncatedFileAtItsEnd) {
+  const std::string good = graph_to_json(small_graph());
+  for (const std::size_t cut : {good.size() - 2, good.size() / 2, std::size_t{30}}) {
+    const std::string part = good.substr(0, cut);
+    expect_rejected(part, 1 + static_cast<int>(std::count(part.begin(), part.end(), '\n')),
+                    "malformed JSON: ");
+  }
+}
+
+TEST(GraphFile, RejectsAWrongTypeInEachKindOfField) {
+  const std::string good = graph_to_json(small_graph());
+  expect_rejected(replaced(good, "\"motion\": \"crawl\"", "\"motion\": 3"), 5, "must be a string");
+  expect_rejected(replaced(good, "\"joint_names\": [\"knee\"]", "\"joint_names\": \"knee\""), 7,
+                  "\"joint_names\" must be an array");
+  expect_rejected(replaced(good, "\"joint_names\": [\"knee\"]", "\"joint_names\": [7]"), 7,
+                  "\"joint_names\" entries must be a string");
+  expect_rejected(replaced(good, "\"executions\": 0", "\"executions\": 0.5"), 16,
+                  "must be an integer");
+  expect_rejected(replaced(good, "\"angles\":[0.2]", "\"angles\":{\"knee\":0.2}"), 22,
+                  "node 1 \"angles\" must be an array");
+  expect_rejected(replaced(good, "\"angles\":[0.2]", "\"angles\":[\"0.2\"]"), 22,
+                  "node 1 \"angles\" values must be a number");
+  expect_rejected(replaced(good,
+                           "{\"id\":2,\"time\":0.5,\"angles\":[0.3],\"forces\":[0.0],"
+                           "\"created_at\":0.004,\"execution\":0,\"origin\":\"offline\","
+                           "\"visits\":0}",
+                           "[2]"),
+                  23, "node 2 must be an object");
+  expect_rejected(replaced(good, "\"weight\":2", "\"weight\":true"), 26, "must be an integer");
+  expect_rejected(replaced(good, "[[3,1],[5,1]]", "{\"3\":1}"), 26, "\"dwell\" must be an array");
+}
+
+TEST(GraphFile, RejectsDuplicateJointAndFsrNames) {
+  GraphMetadata m = small_metadata();
+  m.joint_names = {"hip", "knee"};
+  m.encoder_sigma = Eigen::Vector2d(0.005, 0.005);
+  const std::string text = graph_to_json(MotionGraph(m));
+  expect_rejected(replaced(text, "[\"hip\",\"knee\"]", "[\"knee\",\"knee\"]"), 7,
+                  "duplicate name \"knee\" in \"joint_names\"");
+  m.fsr_names = {"toe", "heel"};
+  m.fsr_sigma = Eigen::Vector2d(0.1, 0.1);
+  expect_rejected(
+      replaced(graph_to_json(MotionGraph(m)), "[\"toe\",\"heel\"]", "[\"toe\",\"toe\"]"), 8,
+      "duplicate name \"toe\" in \"fsr_names\"");
+}
+
+TEST(GraphFile, RejectsAnOversizedFileBeforeParsing) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("sg_graph_huge_" + std::to_string(::getpid()) + ".json");
+  save_graph(small_graph(), path.string());
+  std::filesystem::resize_file(path, (std::uintmax_t{64} << 20) + 1);  // sparse
+  try {
+    load_graph(path.string());
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 0);
+    EXPECT_EQ(e.reason().rfind("file too large (more than 64 MiB", 0), 0u) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+// Replaying needs the robot the graph was recorded on: another joint name, another joint
+// order or another number of joints or FSRs is refused at the line of the names.
+TEST(GraphFile, LoadForRobotNamesTheLineOfTheNamesThatDiffer) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("sg_graph_robot_" + std::to_string(::getpid()) + ".json");
+  save_graph(small_graph(), path.string());
+  EXPECT_EQ(load_graph_for_robot(path.string(), {"knee"}, {"foot"}).node_count(), 3u);
+  const auto expect_refused = [&](const std::vector<std::string>& joints,
+                                  const std::vector<std::string>& fsrs, int line,
+                                  const std::string& reason) {
+    try {
+      load_graph_for_robot(path.string(), joints, fsrs);
+      ADD_FAILURE() << reason;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), path.string());
+      EXPECT_EQ(e.line(), line) << e.what();
+      EXPECT_EQ(e.reason(), reason);
+    }
+  };
+  expect_refused({"hip"}, {"foot"}, 7,
+                 "graph was recorded on robot 'vision4g': its joint 0 is 'knee', this robot's is "
+                 "'hip'");
+  expect_refused({"knee", "hip"}, {"foot"}, 7,
+                 "graph was recorded on robot 'vision4g' with 1 joints, this robot has 2");
+  expect_refused({"knee"}, {}, 8,
+                 "graph was recorded on robot 'vision4g' with 1 FSRs, this robot has 0");
+  std::filesystem::remove(path);
 }
 
 TEST(GraphFile, CheckCompatibleComparesJointsAndFsrsInOrder) {

@@ -2,8 +2,10 @@ sg_add_test(keyframes_tests
   test_angle_units.cpp
   test_atomic_file.cpp
   test_edit_history.cpp
+  test_input_file.cpp
   test_json_document.cpp
   test_mirror.cpp
+  test_motion_bad_input.cpp
   test_motion_edit.cpp
   test_motion_file.cpp
   test_motion_sample.cpp
