@@ -88,7 +88,12 @@ int cmd_figures(const Arguments& argv) {
   }
   const std::string graph_path = args.require("graph");
   const std::filesystem::path out = args.require("out");
-  const MotionGraph graph = load_graph(graph_path);
+  const RobotModel robot = load_robot(args.get("robot", builtin_robot_path()));
+  // A graph of a robot we do not have still gets its figures (Fig. 3 then draws joint-angle
+  // bars), but a robot asked for by name must be the graph's: its postures are the point.
+  const MotionGraph graph =
+      args.has("robot") ? load_graph_for_robot(graph_path, robot.joint_names(), robot.fsr_names())
+                        : load_graph(graph_path);
   std::vector<MotionGraph> trace_graphs;
   std::vector<std::string> trace_paths = args.all("replay");
   for (const std::string& path : trace_paths) {
@@ -107,7 +112,6 @@ int cmd_figures(const Arguments& argv) {
   } catch (const std::invalid_argument& e) {
     throw InputError(kCommand, 0, std::string("Fig. 3: ") + e.what());
   }
-  const RobotModel robot = load_robot(args.get("robot", builtin_robot_path()));
 
   std::error_code ec;
   std::filesystem::create_directories(out, ec);

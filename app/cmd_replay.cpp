@@ -46,8 +46,8 @@ int cmd_replay(const Arguments& argv) {
   }
   const std::string graph_path = args.require("graph");
   const RobotModel robot = load_robot(args.get("robot", builtin_robot_path()));
-  const MotionGraph loaded = load_graph(graph_path);
-  check_compatible(loaded, robot.joint_names(), robot.fsr_names(), graph_path);
+  const MotionGraph loaded =
+      load_graph_for_robot(graph_path, robot.joint_names(), robot.fsr_names());
   Condition condition = Condition::parse(args.get("condition", "flat"));
   if (args.has("noise")) condition.servo_noise = true;
   SimConfig config;

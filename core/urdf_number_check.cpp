@@ -20,18 +20,23 @@ using tinyxml2::XMLElement;
 struct NumericAttribute {
   const char* element;
   const char* attribute;
-  int count;  // how many numbers the attribute holds
+  int count;      // how many numbers the attribute holds
+  bool required;  // urdfdom refuses the element without it (and does not say where)
 };
 
-// What urdfdom parses as numbers, by element name (wherever the element appears).
+// What urdfdom parses as numbers, by element name (wherever the element appears in a link or a
+// joint). The optional ones default to 0 or identity.
 constexpr NumericAttribute kNumeric[] = {
-    {"origin", "xyz", 3},       {"origin", "rpy", 3},        {"axis", "xyz", 3},
-    {"limit", "lower", 1},      {"limit", "upper", 1},       {"limit", "effort", 1},
-    {"limit", "velocity", 1},   {"mass", "value", 1},        {"inertia", "ixx", 1},
-    {"inertia", "ixy", 1},      {"inertia", "ixz", 1},       {"inertia", "iyy", 1},
-    {"inertia", "iyz", 1},      {"inertia", "izz", 1},       {"box", "size", 3},
-    {"cylinder", "radius", 1},  {"cylinder", "length", 1},   {"sphere", "radius", 1},
-    {"dynamics", "damping", 1}, {"dynamics", "friction", 1},
+    {"origin", "xyz", 3, false},       {"origin", "rpy", 3, false},
+    {"axis", "xyz", 3, false},         {"limit", "lower", 1, false},
+    {"limit", "upper", 1, false},      {"limit", "effort", 1, true},
+    {"limit", "velocity", 1, true},    {"mass", "value", 1, true},
+    {"inertia", "ixx", 1, true},       {"inertia", "ixy", 1, true},
+    {"inertia", "ixz", 1, true},       {"inertia", "iyy", 1, true},
+    {"inertia", "iyz", 1, true},       {"inertia", "izz", 1, true},
+    {"box", "size", 3, true},          {"cylinder", "radius", 1, true},
+    {"cylinder", "length", 1, true},   {"sphere", "radius", 1, true},
+    {"dynamics", "damping", 1, false}, {"dynamics", "friction", 1, false},
 };
 
 // The attribute's numbers, or a reason why it does not hold `count` finite ones.
@@ -57,43 +62,60 @@ std::string number_problem(const std::string& value, int count, std::vector<doub
   return "";
 }
 
+std::string prefixed(const std::string& owner, const std::string& text) {
+  return owner.empty() ? text : owner + ": " + text;
+}
+
 void check_attributes(const XMLElement& e, const std::string& owner, const std::string& file) {
   std::vector<double> numbers;
   for (const NumericAttribute& n : kNumeric) {
     if (std::strcmp(e.Name(), n.element) != 0) continue;
+    const std::string tag = std::string("<") + n.element + ">";
     const char* value = e.Attribute(n.attribute);
-    if (!value) continue;  // urdfdom's defaults apply
+    if (!value) {
+      if (n.required)
+        throw InputError(file, e.GetLineNum(),
+                         prefixed(owner, tag + " has no " + n.attribute + " attribute"));
+      continue;
+    }
     const std::string problem = number_problem(value, n.count, numbers);
-    const std::string where = (owner.empty() ? "" : owner + ": ") + "<" + n.element + "> " +
-                              n.attribute + "=\"" + value + "\"";
+    const std::string where = prefixed(owner, tag + " " + n.attribute + "=\"" + value + "\"");
     if (!problem.empty()) throw InputError(file, e.GetLineNum(), where + ": " + problem);
     if (std::strcmp(n.element, "mass") == 0 && numbers[0] < 0)
       throw InputError(file, e.GetLineNum(), where + ": a mass cannot be negative");
+  }
+  if (std::strcmp(e.Name(), "inertial") == 0) {
+    for (const char* child : {"mass", "inertia"}) {
+      if (!e.FirstChildElement(child))
+        throw InputError(file, e.GetLineNum(),
+                         prefixed(owner, std::string("<inertial> has no <") + child + ">"));
+    }
   }
 }
 
 }  // namespace
 
 void check_urdf_numbers(const XMLElement& robot, const std::string& file) {
-  // Depth first in document order, with an explicit stack: a fuzzed file can nest deeply.
+  // Only links and joints: urdfdom ignores <gazebo> and <transmission>, whose contents follow
+  // other rules. Depth first in document order, with an explicit stack (a fuzzed file can
+  // nest deeply).
   struct Visit {
     const XMLElement* element;
     std::string owner;  // "link 'tip'", "joint 'j1'": the enclosing link or joint
   };
-  std::vector<Visit> stack{{&robot, ""}};
-  while (!stack.empty()) {
-    Visit v = std::move(stack.back());
-    stack.pop_back();
-    const XMLElement& e = *v.element;
-    if (std::strcmp(e.Name(), "link") == 0 || std::strcmp(e.Name(), "joint") == 0) {
-      const char* name = e.Attribute("name");
-      v.owner = std::string(e.Name()) + " '" + (name ? name : "") + "'";
+  for (const XMLElement* top = robot.FirstChildElement(); top; top = top->NextSiblingElement()) {
+    if (std::strcmp(top->Name(), "link") != 0 && std::strcmp(top->Name(), "joint") != 0) continue;
+    const char* name = top->Attribute("name");
+    std::vector<Visit> stack{{top, std::string(top->Name()) + " '" + (name ? name : "") + "'"}};
+    while (!stack.empty()) {
+      const Visit v = std::move(stack.back());
+      stack.pop_back();
+      check_attributes(*v.element, v.owner, file);
+      const std::size_t first_child = stack.size();
+      for (const XMLElement* c = v.element->FirstChildElement(); c; c = c->NextSiblingElement())
+        stack.push_back({c, v.owner});
+      std::reverse(stack.begin() + static_cast<std::ptrdiff_t>(first_child), stack.end());
     }
-    check_attributes(e, v.owner, file);
-    const std::size_t first_child = stack.size();
-    for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement())
-      stack.push_back({c, v.owner});
-    std::reverse(stack.begin() + static_cast<std::ptrdiff_t>(first_child), stack.end());
   }
 }
 

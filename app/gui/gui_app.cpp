@@ -90,8 +90,7 @@ void GuiApp::post(const std::string& text, bool error) {
 
 void GuiApp::open(const std::string& path) {
   if (looks_like_graph_file(path)) {
-    MotionGraph g = load_graph(path);
-    check_compatible(g, robot->joint_names(), robot->fsr_names(), path);
+    MotionGraph g = load_graph_for_robot(path, robot->joint_names(), robot->fsr_names());
     const std::size_t n = g.node_count(), e = g.edge_count();
     experiment.set_graph(std::make_shared<const MotionGraph>(std::move(g)), path);
     graph_view.selected.reset();

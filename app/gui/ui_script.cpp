@@ -3,10 +3,10 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 #include "keyframes/input_error.h"
+#include "keyframes/input_file.h"
 
 namespace sg {
 
@@ -144,12 +144,8 @@ std::vector<UiAction> parse_ui_script(const std::string& text, const std::string
 }
 
 std::vector<UiAction> load_ui_script(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
-  if (text.size() > (1u << 20)) throw InputError(path, 0, "script larger than 1 MiB");
+  // A script is a few hundred lines; the size is checked before anything is read.
+  const std::string text = read_input_file(path, std::size_t{1} << 20);
   if (text.find('\0') != std::string::npos) throw InputError(path, 0, "not a text file");
   return parse_ui_script(text, path);
 }

@@ -13,3 +13,9 @@ sg_add_test(test_app_gui test_gui_headless.cpp LIBS sensegraph_gui
   ENVIRONMENT ${SG_APP_TEST_ENV})
 target_compile_definitions(test_app_gui PRIVATE SG_SENSEGRAPH_EXE="$<TARGET_FILE:sensegraph>")
 add_dependencies(test_app_gui sensegraph)
+# Runs the sensegraph executable on bad files and options: one line, exit code 2, nothing written.
+sg_add_test(test_app_bad_input_commands test_bad_input_commands.cpp LIBS sensegraph_core
+  ENVIRONMENT ${SG_APP_TEST_ENV})
+target_compile_definitions(test_app_bad_input_commands PRIVATE
+  SG_SENSEGRAPH_EXE="$<TARGET_FILE:sensegraph>")
+add_dependencies(test_app_bad_input_commands sensegraph)

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/graph/graph_file.h"
 #include "keyframes/angle_units.h"
 #include "keyframes/motion_file.h"
 #include "render/png_io.h"
@@ -240,6 +241,28 @@ TEST(GuiHeadless, ABadFileIsAMessageAndTheOpenDocumentIsKept) {
   bool shown = false;
   for (const auto& m : info["messages"])
     shown |= m.get<std::string>().find(bad) != std::string::npos;
+  EXPECT_TRUE(shown);
+  EXPECT_EQ(load_motion(dir / "kept.json", test::humanoid().joint_limits()), test::crawl_motion());
+}
+
+// A graph recorded on another robot (test::ring: two joints) would command the wrong servos:
+// the app says so at the line of its joint names and keeps what it had open.
+TEST(GuiHeadless, AGraphOfAnotherRobotIsAMessageAndTheOpenDocumentIsKept) {
+  TempDir dir("gui_other_robot");
+  const std::string doc = copy_crawl(dir);
+  const std::string graph = dir / "ring.json";
+  save_graph(test::ring(), graph);
+  const std::string shot = dir / "message.png";
+  const Outcome r = run_headless(dir, "load " + doc + "\nload " + graph + "\nscreenshot " + shot +
+                                          "\nsave " + (dir / "kept.json") + "\n");
+  EXPECT_EQ(r.code, 2);  // an action failed
+  const std::string message = graph + ":7: graph was recorded with 2 joints, this robot has 22";
+  EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  const auto info = frame_info(shot);
+  EXPECT_EQ(info["document"], "crawl.json");
+  bool shown = false;
+  for (const auto& m : info["messages"])
+    shown |= m.get<std::string>().find(message) != std::string::npos;
   EXPECT_TRUE(shown);
   EXPECT_EQ(load_motion(dir / "kept.json", test::humanoid().joint_limits()), test::crawl_motion());
 }

@@ -2,6 +2,9 @@
 // rejected with its line number before anything runs.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "app/gui/ui_script.h"
 #include "keyframes/input_error.h"
 
@@ -99,6 +102,22 @@ TEST(UiScript, AnEmptyScriptIsNoActions) {
 
 TEST(UiScript, AMissingFileIsAnInputError) {
   EXPECT_THROW(load_ui_script("/nonexistent/script.txt"), InputError);
+}
+
+TEST(UiScript, AFolderOrAnOversizedFileIsAnInputError) {
+  const std::string dir = ::testing::TempDir();
+  EXPECT_THROW(load_ui_script(dir), InputError);
+  const std::string huge = dir + "sg_huge_script.txt";
+  { std::ofstream(huge) << "frames 1\n"; }
+  std::filesystem::resize_file(huge, (std::uintmax_t{1} << 20) + 1);  // sparse
+  try {
+    load_ui_script(huge);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 0);
+    EXPECT_EQ(e.reason().rfind("file too large (more than 1 MiB", 0), 0u) << e.what();
+  }
+  std::filesystem::remove(huge);
 }
 
 }  // namespace

@@ -229,6 +229,14 @@ TEST(RobotLoader, RejectsMalformedNumbersAtTheirLine) {
                   "link 'base': <box> size=\"0.1,0.1,0.1\": '0.1,0.1,0.1' is not a number");
 }
 
+// urdfdom refuses these too, but without a line ("joint limit: no effort").
+TEST(RobotLoader, RejectsMissingNumbersUrdfdomRequiresAtTheirLine) {
+  expect_rejected(with(R"( effort="3")", ""), 15, "joint 'j1': <limit> has no effort attribute");
+  expect_rejected(with(R"( length="0.2")", ""), 9,
+                  "link 'tip': <cylinder> has no length attribute");
+  expect_rejected(with(R"(<mass value="1"/>)", ""), 4, "link 'base': <inertial> has no <mass>");
+}
+
 TEST(RobotLoader, AnOversizedOrFolderPathIsAnInputError) {
   const std::string huge = testing::TempDir() + "sg_huge_robot.urdf";
   { std::ofstream(huge) << kTwoLinks; }

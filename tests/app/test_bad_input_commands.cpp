@@ -1,0 +1,300 @@
+// Bad input given to the `sensegraph` executable: whatever the file or option, the program
+// prints exactly one line `file:line: reason` (or `file: reason` for the file as a whole) on
+// stderr, exits with code 2 and writes no output file. docs/errors.md lists these cases.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/graph/graph_file.h"
+#include "tests/core/robot_fixture.h"
+#include "tests/render/figure_fixtures.h"
+
+namespace sg {
+namespace {
+
+namespace fs = std::filesystem;
+using test::TempDir;
+
+struct Outcome {
+  int code = -1;
+  std::string err;
+};
+
+std::string read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+Outcome run(const TempDir& dir, const std::string& arguments) {
+  std::string command = SG_SENSEGRAPH_EXE;
+  command += " " + arguments + " > /dev/null 2> ";
+  command += dir / "stderr.txt";
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(dir / "stderr.txt")};
+}
+
+// Exit code 2 and one line on stderr that starts with `where` ("file:line: ") and contains
+// `reason`.
+void expect_bad_input(const Outcome& o, const std::string& where, const std::string& reason) {
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << "not one line:\n" << o.err;
+  EXPECT_EQ(o.err.rfind(where, 0), 0u) << "expected '" << where << "' at the start of: " << o.err;
+  EXPECT_NE(o.err.find(reason), std::string::npos) << o.err;
+}
+
+std::string crawl_text() {
+  return read(test::asset("assets/motions/crawl.json"));
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test setup: '" << from << "' not in the file";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+int line_of(const std::string& text, const std::string& needle) {
+  const std::string before = text.substr(0, text.find(needle));
+  return 1 + static_cast<int>(std::count(before.begin(), before.end(), '\n'));
+}
+
+// A graph of the built-in robot's sensors with the given joint names: one node, valid in
+// itself, so that only the robot it was recorded on is wrong.
+void save_graph_with_joints(const std::vector<std::string>& joints, const std::string& path) {
+  const RobotModel& robot = test::humanoid();
+  GraphMetadata m;
+  m.motion_name = "crawl";
+  m.robot_name = "other";
+  m.joint_names = joints;
+  m.fsr_names = robot.fsr_names();
+  m.encoder_sigma = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(joints.size()), 0.0175);
+  m.fsr_sigma = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(m.fsr_names.size()), 0.5);
+  m.period = 2.4;
+  MotionGraph g(m);
+  g.add_node({Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints.size())),
+              Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.fsr_names.size())), 0.0},
+             0.0, 0, Origin::Offline);
+  save_graph(g, path);
+}
+
+// --- motion files (play, record) -------------------------------------------------------------
+
+TEST(BadInputCommands, ATruncatedMotionIsMalformedAtItsLastLine) {
+  TempDir dir("bad_motion_cut");
+  const std::string whole = crawl_text();
+  const std::string part = whole.substr(0, whole.size() / 2);
+  const std::string motion = dir / "cut.json";
+  write(motion, part);
+  const int last = 1 + static_cast<int>(std::count(part.begin(), part.end(), '\n'));
+  const std::string out = dir / "out.json";
+  expect_bad_input(run(dir, "play --motion " + motion + " --duration 1 --json " + out),
+                   motion + ":" + std::to_string(last) + ": ", "malformed JSON");
+  EXPECT_FALSE(fs::exists(out));
+  const std::string graph = dir / "graph.json";
+  expect_bad_input(run(dir, "record --motion " + motion + " --runs 1 --out " + graph),
+                   motion + ":" + std::to_string(last) + ": ", "malformed JSON");
+  EXPECT_FALSE(fs::exists(graph));
+}
+
+TEST(BadInputCommands, AnOversizedMotionIsRefusedBeforeReading) {
+  TempDir dir("bad_motion_huge");
+  const std::string motion = dir / "huge.json";
+  write(motion, crawl_text());
+  fs::resize_file(motion, std::uintmax_t{1} << 30);  // sparse: a GiB that takes no disk
+  const std::string out = dir / "out.json";
+  expect_bad_input(run(dir, "play --motion " + motion + " --json " + out), motion + ": ",
+                   "file too large (more than 64 MiB");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(BadInputCommands, WrongTypesDuplicateJointsAndNonFiniteNumbersInAMotion) {
+  TempDir dir("bad_motion_values");
+  const std::string good = crawl_text();
+  const std::string motion = dir / "bad.json";
+  const std::string out = dir / "out.json";
+  const auto expect_refused = [&](const std::string& text, int line, const std::string& reason) {
+    write(motion, text);
+    expect_bad_input(run(dir, "play --motion " + motion + " --duration 1 --json " + out),
+                     motion + ":" + std::to_string(line) + ": ", reason);
+    EXPECT_FALSE(fs::exists(out));
+  };
+  const int period_line = line_of(good, "\"period\"");
+  expect_refused(replaced(good, "\"period\": 1.529", "\"period\": \"2.4\""), period_line,
+                 "\"period\" must be a number, not a string");
+  expect_refused(replaced(good, "\"period\": 1.529", "\"period\": 1e400"), period_line,
+                 "number 1e400 is out of range for a double");
+  expect_refused(replaced(good, "\"period\": 1.529", "\"period\": NaN"), period_line,
+                 "malformed JSON: invalid literal");
+  const int joint_line = line_of(good, "\"waist_yaw\"");  // the second of the two
+  expect_refused(replaced(good, "\"neck_yaw\"", "\"waist_yaw\""), joint_line,
+                 "duplicate key \"waist_yaw\"");
+  expect_refused(replaced(good, "\"version\": 1", "\"version\": 2"), 3,
+                 "format version 2 is newer than this sensegraph reads (version 1)");
+}
+
+// --- robot files (inspect --robot, --side) ---------------------------------------------------
+
+constexpr const char* kArm = R"(<?xml version="1.0"?>
+<robot name="arm">
+  <link name="base"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <link name="tip"><inertial><mass value="0.5"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="j1" type="revolute">
+    <parent link="base"/><child link="tip"/>
+    <axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="6"/>
+  </joint>
+</robot>
+)";
+
+TEST(BadInputCommands, BadRobotFilesNameTheirLine) {
+  TempDir dir("bad_robot");
+  const std::string urdf = dir / "arm.urdf";
+  const auto expect_refused = [&](const std::string& text, int line, const std::string& reason) {
+    write(urdf, text);
+    expect_bad_input(run(dir, "inspect --robot " + urdf), urdf + ":" + std::to_string(line) + ": ",
+                     reason);
+  };
+  write(urdf, kArm);
+  ASSERT_EQ(run(dir, "inspect --robot " + urdf).code, 0) << read(dir / "stderr.txt");
+  const std::string arm = kArm;
+  const std::string cut = arm.substr(0, arm.find("<joint"));
+  expect_refused(cut, 1 + static_cast<int>(std::count(cut.begin(), cut.end(), '\n')),
+                 "malformed XML: the file ends before </robot> (truncated?)");
+  expect_refused(replaced(arm, "<link name=\"tip\">", "<link name=\"base\">"), 4,
+                 "duplicate link 'base'");
+  expect_refused(
+      replaced(arm, "</robot>",
+               R"(<joint name="j1" type="fixed"><parent link="tip"/><child link="base"/></joint>
+</robot>)"),
+      9, "duplicate joint 'j1' (first at line 5)");
+  expect_refused(
+      replaced(arm, "</robot>",
+               R"(<joint name="back" type="fixed"><parent link="tip"/><child link="base"/></joint>
+</robot>)"),
+      3, "the joints form a cycle");
+  expect_refused(replaced(arm, "</robot>", "<link name=\"stray\"/>\n</robot>"), 9,
+                 "the robot is not one tree: links 'base' and 'stray' both have no parent joint");
+  expect_refused(replaced(arm, "lower=\"-1\"", "lower=\"nan\""), 7, "'nan' is not a finite number");
+  expect_refused(replaced(arm, "xyz=\"0 1 0\"", "xyz=\"0 inf 0\""), 7,
+                 "'inf' is not a finite number");
+}
+
+TEST(BadInputCommands, BadSideFilesNameTheirLine) {
+  TempDir dir("bad_side");
+  const std::string urdf = dir / "arm.urdf";
+  write(urdf, kArm);
+  const std::string side = dir / "arm.json";
+  write(side,
+        "{\"format\": \"sensegraph-robot-side\", \"version\": 1,\n \"servos\": {\"j1\": {},\n"
+        " \"j1\": {}}}\n");
+  expect_bad_input(run(dir, "inspect --robot " + urdf), side + ":3: ", "duplicate key \"j1\"");
+  write(side,
+        "{\"format\": \"sensegraph-robot-side\", \"version\": 1,\n \"servo_defaults\": "
+        "{\"kp\": \"30\"}}\n");
+  expect_bad_input(run(dir, "inspect --robot " + urdf + " --side " + side),
+                   side + ":2: ", "'kp' must be a number");
+}
+
+// --- graph files (replay, figures) -----------------------------------------------------------
+
+TEST(BadInputCommands, BadGraphFilesNameTheirLineAndWriteNothing) {
+  TempDir dir("bad_graph");
+  const std::string graph = dir / "graph.json";
+  save_graph_with_joints(test::humanoid().joint_names(), graph);
+  const std::string good = read(graph);
+  const std::string out = dir / "result.json";
+  const auto expect_refused = [&](const std::string& text, int line, const std::string& reason) {
+    write(graph, text);
+    expect_bad_input(run(dir, "replay --graph " + graph + " --duration 1 --json " + out),
+                     graph + ":" + std::to_string(line) + ": ", reason);
+    EXPECT_FALSE(fs::exists(out));
+  };
+  const std::string part = good.substr(0, good.size() / 2);
+  expect_refused(part, 1 + static_cast<int>(std::count(part.begin(), part.end(), '\n')),
+                 "malformed JSON");
+  expect_refused(replaced(good, "\"version\": 1", "\"version\": 7"), 3,
+                 "graph file version 7 is newer than this sensegraph reads (version 1)");
+  expect_refused(replaced(good, "\"delta\": 2.0", "\"delta\": [2.0]"), line_of(good, "\"delta\""),
+                 "\"delta\" must be a number");
+  expect_refused(replaced(good, "\"delta\": 2.0", "\"delta\": 1e400"), line_of(good, "\"delta\""),
+                 "out of range for a double");
+  expect_refused(replaced(good, "\"neck_yaw\"", "\"waist_yaw\""), line_of(good, "\"joint_names\""),
+                 "duplicate name \"waist_yaw\" in \"joint_names\"");
+}
+
+// A graph recorded on another robot would command the wrong servos: refused at the line of
+// its joint names, whether a name or the number of joints differs.
+TEST(BadInputCommands, AGraphOfAnotherRobotIsRefusedForReplay) {
+  TempDir dir("bad_graph_robot");
+  std::vector<std::string> joints = test::humanoid().joint_names();
+  const std::string out = dir / "result.json";
+  const std::string trace = dir / "trace.json";
+  joints[3] = "knee";
+  const std::string renamed = dir / "renamed.json";
+  save_graph_with_joints(joints, renamed);
+  const int line = line_of(read(renamed), "\"joint_names\"");
+  expect_bad_input(
+      run(dir, "replay --graph " + renamed + " --duration 1 --json " + out + " --trace " + trace),
+      renamed + ":" + std::to_string(line) + ": ",
+      "graph was recorded on robot 'other': its joint 3 is 'knee', this robot's is '" +
+          test::humanoid().joint_names()[3] + "'");
+  joints.pop_back();
+  const std::string fewer = dir / "fewer.json";
+  save_graph_with_joints(joints, fewer);
+  expect_bad_input(run(dir, "replay --graph " + fewer + " --duration 1 --json " + out),
+                   fewer + ":" + std::to_string(line) + ": ",
+                   "graph was recorded on robot 'other' with 21 joints, this robot has 22");
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(trace));
+  // figures draws any graph, but not with the postures of a robot it was not recorded on.
+  expect_bad_input(
+      run(dir, "figures --graph " + fewer + " --robot " +
+                   test::asset("assets/robot/humanoid22.urdf") + " --out " + (dir / "figs")),
+      fewer + ":" + std::to_string(line) + ": ", "with 21 joints");
+  EXPECT_FALSE(fs::exists(dir / "figs"));
+}
+
+// --- command-line options and conditions -----------------------------------------------------
+
+TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
+  TempDir dir("bad_options");
+  const std::string motion = test::asset("assets/motions/crawl.json");
+  const std::string out = dir / "out.json";
+  const std::string play = "play --motion " + motion + " --json " + out + " ";
+  expect_bad_input(run(dir, play + "--condition foo=1"), "--condition: ",
+                   "unknown condition 'foo' (known: flat, friction=F, mass=M, slope=DEG, "
+                   "rough[:SEED], noise)");
+  expect_bad_input(run(dir, play + "--condition friction=nan"),
+                   "--condition: ", "'friction' needs a number, got 'nan'");
+  expect_bad_input(run(dir, play + "--condition slope=1e400"),
+                   "--condition: ", "'slope' needs a number");
+  expect_bad_input(run(dir, play + "--condition friction=0.5,friction=0.1"),
+                   "--condition: ", "'friction' is given twice");
+  expect_bad_input(run(dir, play + "--condition mass=20"),
+                   "--condition: ", "mass scale must be in (0, 10], got 20");
+  expect_bad_input(run(dir, play + "--duration nan"),
+                   "sensegraph play: ", "option '--duration' needs a number, got 'nan'");
+  expect_bad_input(run(dir, play + "--duration 1e400"),
+                   "sensegraph play: ", "option '--duration' needs a number");
+  expect_bad_input(run(dir, play + "--seed -1"),
+                   "sensegraph play: ", "option '--seed' needs a non-negative integer, got '-1'");
+  expect_bad_input(run(dir, play + "--durration 3"),
+                   "sensegraph play: ", "unknown option '--durration'");
+  expect_bad_input(run(dir, "play --json " + out),
+                   "sensegraph play: ", "missing required option '--motion'");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace sg
