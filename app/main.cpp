@@ -54,7 +54,10 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  std::fprintf(stderr, "sensegraph: unknown command '%s'\n", name.c_str());
-  print_usage(stderr);
+  // One line, like every other bad input.
+  std::string known;
+  for (const Command& c : kCommands) known += std::string(known.empty() ? "" : ", ") + c.name;
+  std::fprintf(stderr, "sensegraph: unknown command '%s' (commands: %s)\n", name.c_str(),
+               known.c_str());
   return 2;
 }

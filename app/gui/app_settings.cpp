@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "keyframes/atomic_file.h"
+#include "keyframes/input_error.h"
+#include "keyframes/input_file.h"
 
 namespace sg {
 
@@ -69,11 +69,17 @@ void AppSettings::save(const std::filesystem::path& file) const {
 
 AppSettings AppSettings::load(const std::filesystem::path& file, std::string* problem) {
   AppSettings s;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return s;
-  std::ostringstream text;
-  text << in.rdbuf();
-  const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) return s;  // first start: nothing saved yet
+  std::string text;
+  try {
+    // A settings file is a few hundred bytes: anything above 1 MiB is not ours.
+    text = read_input_file(file.string(), std::size_t{1} << 20);
+  } catch (const InputError& e) {
+    if (problem) *problem = std::string(e.what()) + "; using the defaults";
+    return s;
+  }
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) {
     if (problem) *problem = file.string() + ": not JSON settings; using the defaults";
     return s;

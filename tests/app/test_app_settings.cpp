@@ -63,6 +63,20 @@ TEST(AppSettings, BadValuesFallBackToDefaultsAndAreNamed) {
   std::filesystem::remove_all(folder);
 }
 
+TEST(AppSettings, AnOversizedOrUnreadableFileGivesTheDefaultsAndSaysSo) {
+  const auto folder = temp_folder("huge");
+  std::filesystem::create_directories(folder / "settings.json");  // a folder, not a file
+  std::string problem;
+  EXPECT_EQ(AppSettings::load(folder / "settings.json", &problem), AppSettings{});
+  EXPECT_NE(problem.find("Is a directory; using the defaults"), std::string::npos) << problem;
+  std::filesystem::remove(folder / "settings.json");
+  std::ofstream(folder / "settings.json") << R"({"runs": 7})";
+  std::filesystem::resize_file(folder / "settings.json", (std::uintmax_t{1} << 20) + 1);
+  EXPECT_EQ(AppSettings::load(folder / "settings.json", &problem), AppSettings{});
+  EXPECT_NE(problem.find("file too large (more than 1 MiB"), std::string::npos) << problem;
+  std::filesystem::remove_all(folder);
+}
+
 TEST(AppSettings, TheFolderFollowsXdgConfigHome) {
   const char* old = std::getenv("XDG_CONFIG_HOME");
   const std::string saved = old ? old : "";

@@ -293,6 +293,15 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
                    "sensegraph play: ", "unknown option '--durration'");
   expect_bad_input(run(dir, "play --json " + out),
                    "sensegraph play: ", "missing required option '--motion'");
+  expect_bad_input(run(dir, play + "--seed 1 --seed 2"),
+                   "sensegraph play: ", "option '--seed' given twice");
+  expect_bad_input(run(dir, play + "--duration"),
+                   "sensegraph play: ", "option '--duration' needs a value");
+  expect_bad_input(run(dir, play + "--condition noise"),
+                   "--condition: ", "'noise' applies to graph replay");
+  expect_bad_input(run(dir, "frobnicate --json " + out), "sensegraph: ",
+                   "unknown command 'frobnicate' (commands: play, record, replay, paper, figures, "
+                   "snapshot, gui, inspect)");
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -120,5 +120,18 @@ TEST(UiScript, AFolderOrAnOversizedFileIsAnInputError) {
   std::filesystem::remove(huge);
 }
 
+TEST(UiScript, ABinaryFileIsAnInputError) {
+  const std::string path = ::testing::TempDir() + "sg_binary_script.txt";
+  std::ofstream(path, std::ios::binary) << std::string("frames 1\n\0\x01", 11);
+  try {
+    load_ui_script(path);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 0);
+    EXPECT_EQ(e.reason(), "not a text file");
+  }
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace sg

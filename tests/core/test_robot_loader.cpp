@@ -159,6 +159,29 @@ TEST(RobotLoader, RejectsDisconnectedTrees) {
                   12, "not one tree");
 }
 
+TEST(RobotLoader, RejectsALinkWithTwoParents) {
+  expect_rejected(with("</robot>", R"(  <joint name="again" type="fixed">
+    <parent link="base"/><child link="tip"/>
+  </joint>
+</robot>)"),
+                  22, "link 'tip' has two parent joints");
+}
+
+// A safety net without a line: what urdfdom refuses beyond the checks above (here a URDF of a
+// newer version than urdfdom reads) is still one InputError naming the file.
+TEST(RobotLoader, WhatUrdfdomRefusesBeyondTheChecksIsStillAnInputError) {
+  try {
+    parse_robot_urdf(with(R"(<robot name="arm">)", R"(<robot name="arm" version="2.0">)"),
+                     "bad.urdf");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 0);
+    EXPECT_EQ(e.reason(),
+              "urdfdom rejected the file: Invalid 'version' specified; only version 1.0 is "
+              "currently supported");
+  }
+}
+
 TEST(RobotLoader, RejectsInvertedLimits) {
   expect_rejected(with(R"(lower="-1" upper="1")", R"(lower="1" upper="-1")"), 15,
                   "lower limit must be below");
