@@ -20,6 +20,8 @@ const std::vector<OptionSpec> kOptions = {
     {"frame-info", false, "",
      "with each screenshot also write PNG.json: panel rectangles and graph nodes drawn"},
     {"robot", true, "URDF", "robot file (default: the built-in humanoid22)"},
+    {"autosave-seconds", true, "S",
+     "autosave unsaved edits every S seconds (default: the settings, 5)"},
 };
 
 void parse_size(const std::string& text, int& w, int& h) {
@@ -55,6 +57,11 @@ int cmd_gui(const Arguments& argv) {
   o.frame_info = args.has("frame-info");
   o.robot = args.get("robot");
   if (args.has("size")) parse_size(args.get("size"), o.width, o.height);
+  if (args.has("autosave-seconds")) {
+    o.autosave_seconds = args.get_double("autosave-seconds", 0);
+    if (!(o.autosave_seconds >= 0.1 && o.autosave_seconds <= 86400))
+      throw InputError("sensegraph gui", 0, "--autosave-seconds must be 0.1 to 86400 seconds");
+  }
   if (o.headless && o.script.empty() && o.screenshot.empty())
     throw InputError("sensegraph gui", 0,
                      "--headless needs --script or --screenshot (there is no one to look)");

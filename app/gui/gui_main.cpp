@@ -36,6 +36,8 @@ int run_gui(const GuiOptions& o) {
   AppSettings settings = keep_settings && !config.empty()
                              ? AppSettings::load(config / "settings.json", &settings_problem)
                              : AppSettings{};
+  const double stored_autosave_seconds = settings.autosave_seconds;
+  if (o.autosave_seconds > 0) settings.autosave_seconds = o.autosave_seconds;
   const int width = o.width ? o.width : (o.headless ? kHeadlessWidth : settings.window_width);
   const int height = o.height ? o.height : (o.headless ? kHeadlessHeight : settings.window_height);
 
@@ -82,6 +84,7 @@ int run_gui(const GuiOptions& o) {
     if (script) failures += script->failures();
     if (keep_settings && !config.empty()) {
       AppSettings s = app.current_settings();
+      s.autosave_seconds = stored_autosave_seconds;
       if (auto* window = dynamic_cast<GlfwPlatform*>(platform.get()))
         window->window_size(s.window_width, s.window_height);
       try {

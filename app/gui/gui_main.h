@@ -15,6 +15,9 @@ struct GuiOptions {
   int width = 0, height = 0;  // 0: the settings' window size (headless: 1280 x 800)
   bool frame_info = false;    // "<shot>.json" beside every screenshot
   std::string robot;          // URDF; "" = the built-in robot
+  // Autosave interval for this session (0: the settings' autosave_seconds); not kept in the
+  // settings, so a test or a one-off session does not change the user's choice.
+  double autosave_seconds = 0;
 };
 
 // Runs the app until the window closes (or, with a script or headless, until the script and

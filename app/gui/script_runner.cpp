@@ -1,6 +1,8 @@
 #include "app/gui/script_runner.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <thread>
 
 #include "keyframes/input_error.h"
 #include "render/png_io.h"
@@ -9,7 +11,10 @@ namespace sg {
 
 namespace {
 constexpr double kWaitTimeout = 600;  // s: a stuck job fails the script instead of hanging CI
-}
+// While a script sleeps the app draws about ten frames a second: enough for its per-frame
+// timers, and little CPU for a software renderer on a shared machine.
+constexpr auto kIdleFrame = std::chrono::milliseconds(100);
+}  // namespace
 
 ScriptRunner::ScriptRunner(std::vector<UiAction> actions, std::string script_label, bool frame_info)
     : actions_(std::move(actions)), label_(std::move(script_label)), frame_info_(frame_info) {}
@@ -20,7 +25,8 @@ void ScriptRunner::add_final_screenshot(const std::string& path) {
 }
 
 bool ScriptRunner::done() const {
-  return next_ >= actions_.size() && frames_left_ == 0 && shot_.empty() && !wait_for_layout_;
+  return next_ >= actions_.size() && frames_left_ == 0 && shot_.empty() && !wait_for_layout_ &&
+         !sleep_until_;
 }
 
 void ScriptRunner::fail(GuiApp& app, const UiAction& action, const std::string& reason) {
@@ -41,7 +47,16 @@ void ScriptRunner::before_frame(GuiApp& app) {
     frames_left_ = 1;
     return;
   }
-  while (next_ < actions_.size() && frames_left_ == 0 && !wait_for_layout_) {
+  if (sleep_until_) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now < *sleep_until_) {
+      std::this_thread::sleep_for(
+          std::min<std::chrono::steady_clock::duration>(*sleep_until_ - now, kIdleFrame));
+      return;  // draw an idle frame
+    }
+    sleep_until_.reset();
+  }
+  while (next_ < actions_.size() && frames_left_ == 0 && !wait_for_layout_ && !sleep_until_) {
     const UiAction& a = actions_[next_++];
     try {
       run(app, a);
@@ -106,6 +121,11 @@ void ScriptRunner::run(GuiApp& app, const UiAction& a) {
       break;
     case UiActionKind::Frames:
       frames_left_ = static_cast<int>(a.number);
+      break;
+    case UiActionKind::Sleep:
+      sleep_until_ = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(a.number));
       break;
     case UiActionKind::View:
       app.set_view_mode(a.text == "viewport" ? ViewMode::Viewport

@@ -8,6 +8,8 @@
 // screenshots show what the user would see; failures() makes the exit code 2.
 #pragma once
 
+#include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,8 @@ class ScriptRunner {
   int frames_left_ = 0;  // frames to draw before the next action
   std::string shot_;     // screenshot due when frames_left_ reaches 0
   bool wait_for_layout_ = false;
+  // `sleep`: idle frames until then (real time, so wall-clock timers such as autosave run).
+  std::optional<std::chrono::steady_clock::time_point> sleep_until_;
   int failures_ = 0;
 };
 

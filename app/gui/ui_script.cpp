@@ -40,6 +40,7 @@ const Spec kSpecs[] = {
     {"replay", UiActionKind::Replay, Args::Number, 0, 3600},
     {"wait", UiActionKind::Wait, Args::None},
     {"frames", UiActionKind::Frames, Args::Number, 1, 10000, true},
+    {"sleep", UiActionKind::Sleep, Args::Number, 0, 3600},
     {"view", UiActionKind::View, Args::Word},
     {"screenshot", UiActionKind::Screenshot, Args::Path},
     {"recover", UiActionKind::Recover, Args::None},

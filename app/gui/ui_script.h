@@ -16,6 +16,7 @@
 //   replay SECONDS                replay the current graph under the condition
 //   wait                          let the simulation thread finish what it is doing
 //   frames N                      render N frames
+//   sleep SECONDS                 stay idle for SECONDS of real time, frames still drawn
 //   view viewport|graph|both      which panels the screenshot emphasises
 //   screenshot PATH               write the current frame as PNG
 //   recover                       accept the offer to recover an autosave (after `load`)
@@ -45,6 +46,7 @@ enum class UiActionKind {
   Replay,
   Wait,
   Frames,
+  Sleep,
   View,
   Screenshot,
   Recover,

@@ -13,3 +13,9 @@ sg_add_test(test_app_gui test_gui_headless.cpp LIBS sensegraph_gui
   ENVIRONMENT ${SG_APP_TEST_ENV})
 target_compile_definitions(test_app_gui PRIVATE SG_SENSEGRAPH_EXE="$<TARGET_FILE:sensegraph>")
 add_dependencies(test_app_gui sensegraph)
+# Kills a headless edit session with SIGKILL and recovers its autosave in the next one.
+sg_add_test(test_app_gui_crash_recovery test_gui_crash_recovery.cpp LIBS sensegraph_gui
+  ENVIRONMENT ${SG_APP_TEST_ENV})
+target_compile_definitions(test_app_gui_crash_recovery PRIVATE
+  SG_SENSEGRAPH_EXE="$<TARGET_FILE:sensegraph>")
+add_dependencies(test_app_gui_crash_recovery sensegraph)

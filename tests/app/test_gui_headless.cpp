@@ -16,6 +16,7 @@
 #include "render/png_io.h"
 #include "render/scene_colors.h"
 #include "render/time_hue.h"
+#include "tests/app/tmpfs_mount.h"
 #include "tests/core/robot_fixture.h"
 #include "tests/render/figure_fixtures.h"
 
@@ -59,6 +60,25 @@ std::string copy_crawl(const TempDir& dir) {
   std::filesystem::copy_file(test::asset("assets/motions/crawl.json"), path,
                              std::filesystem::copy_options::overwrite_existing);
   return path;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// A save's temporary file ("NAME.tmp-PID-N", keyframes/atomic_file.h) left in a folder.
+bool has_temporary(const std::filesystem::path& dir) {
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().filename().string().find(".tmp-") != std::string::npos) return true;
+  return false;
+}
+
+// Whether one of the messages on screen in a screenshot's frame contains text.
+bool message_shown(const nlohmann::json& info, const std::string& text) {
+  for (const auto& m : info["messages"])
+    if (m.get<std::string>().find(text) != std::string::npos) return true;
+  return false;
 }
 
 double angle_deg(const Motion& m, std::size_t key, const std::string& joint) {
@@ -242,6 +262,69 @@ TEST(GuiHeadless, ABadFileIsAMessageAndTheOpenDocumentIsKept) {
     shown |= m.get<std::string>().find(bad) != std::string::npos;
   EXPECT_TRUE(shown);
   EXPECT_EQ(load_motion(dir / "kept.json", test::humanoid().joint_limits()), test::crawl_motion());
+}
+
+TEST(GuiHeadless, AFailedSaveIsAMessageAndTheDocumentStaysOpenAndDirty) {
+  TempDir dir("gui_failed_save");
+  const std::string doc = copy_crawl(dir);
+  const std::string before = slurp(doc);
+  const std::string missing = dir / "missing/edited.json";
+  // A non-empty folder where the file should go: the data is written and synced, then the
+  // rename fails, the latest step a save can fail at.
+  const std::string occupied = dir / "occupied";
+  std::filesystem::create_directory(occupied);
+  std::ofstream(occupied + "/inside") << "precious";
+  const std::string shot = dir / "failed.png";
+  const Outcome r = run_headless(dir, "load " + doc +
+                                          "\nselect l_shoulder_pitch 3\nset l_shoulder_pitch -60\n"
+                                          "save " +
+                                          missing + "\nsave " + occupied + "\nscreenshot " + shot +
+                                          "\nsave " + (dir / "kept.json") + "\n");
+  EXPECT_EQ(r.code, 2);  // the failed saves; the script went on
+  EXPECT_NE(r.err.find("script.txt:4: " + missing + ": cannot save: No such file or directory"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("script.txt:5: " + occupied + ": cannot save: Is a directory"),
+            std::string::npos)
+      << r.err;
+  const auto info = frame_info(shot);
+  EXPECT_EQ(info["document"], "crawl.json*");  // still crawl.json's, still unsaved
+  EXPECT_TRUE(message_shown(info, missing + ": cannot save: No such file or directory")) << info;
+  EXPECT_TRUE(message_shown(info, occupied + ": cannot save: Is a directory")) << info;
+  // The edit was still there to save elsewhere; nothing else changed.
+  const auto limits = test::humanoid().joint_limits();
+  EXPECT_DOUBLE_EQ(angle_deg(load_motion(dir / "kept.json", limits), 3, "l_shoulder_pitch"), -60);
+  EXPECT_EQ(slurp(doc), before);
+  EXPECT_FALSE(std::filesystem::exists(dir / "missing"));
+  EXPECT_EQ(slurp(occupied + "/inside"), "precious");
+  EXPECT_FALSE(has_temporary(dir.path()));
+}
+
+TEST(GuiHeadless, SavingOnAReadOnlyDiskIsAMessageAndTheEditCanBeSavedElsewhere) {
+  // Ctrl+S over the document's own file, on a file system that refuses writes even to root.
+  TempDir dir("gui_readonly_save");
+  test::TmpfsMount disk(dir.path() / "disk", 64 * 1024);
+  if (!disk.ok()) GTEST_SKIP() << disk.error();
+  const std::string doc = (disk.folder() / "crawl.json").string();
+  std::filesystem::copy_file(test::asset("assets/motions/crawl.json"), doc);
+  const std::string before = slurp(doc);
+  if (!disk.make_read_only()) GTEST_SKIP() << disk.error();
+  const std::string shot = dir / "readonly.png";
+  const Outcome r = run_headless(
+      dir, "load " + doc + "\nselect r_elbow_pitch 7\nset r_elbow_pitch -40\nsave\nscreenshot " +
+               shot + "\nsave " + (dir / "kept.json") + "\n");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("script.txt:4: " + doc + ": cannot save: Read-only file system"),
+            std::string::npos)
+      << r.err;
+  const auto info = frame_info(shot);
+  EXPECT_EQ(info["document"], "crawl.json*");
+  EXPECT_TRUE(message_shown(info, "Read-only file system")) << info;
+  EXPECT_DOUBLE_EQ(angle_deg(load_motion(dir / "kept.json", test::humanoid().joint_limits()), 7,
+                             "r_elbow_pitch"),
+                   -40);
+  EXPECT_EQ(slurp(doc), before);
+  EXPECT_FALSE(has_temporary(disk.folder()));
 }
 
 TEST(GuiHeadless, AnAutosaveNewerThanItsFileIsOfferedAndRecovered) {

@@ -1,16 +1,23 @@
-// The editor's document: nothing is lost when a save fails, autosaves survive a crash and
-// are offered back, a clean save removes them.
+// The editor's document: nothing is lost when a save fails (a read-only folder, a full disk, a
+// file size limit), autosaves survive a crash and are offered back, a clean save removes them.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "app/gui/motion_document.h"
 #include "keyframes/input_error.h"
 #include "keyframes/motion_edit.h"
 #include "keyframes/motion_file.h"
+#include "tests/app/tmpfs_mount.h"
 #include "tests/core/robot_fixture.h"
 
 namespace sg {
@@ -48,6 +55,24 @@ std::string slurp(const std::string& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+// Every entry of a folder, so that a test can tell no temporary file was left behind.
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// The message of the std::runtime_error that save throws, "" if it did not throw.
+std::string save_error(const std::function<void()>& save) {
+  try {
+    save();
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST_F(MotionDocumentTest, AnEditMakesItDirtyAndSavingMakesItClean) {
   MotionDocument doc = MotionDocument::open(path_, limits());
   EXPECT_FALSE(doc.dirty());
@@ -72,6 +97,89 @@ TEST_F(MotionDocumentTest, AFailedSaveKeepsTheOldFileAndTheDocumentDirty) {
   EXPECT_TRUE(doc.dirty());
   EXPECT_DOUBLE_EQ(doc.motion().keys[0].angles[0], 0.2);
   EXPECT_EQ(slurp(path_), before);
+}
+
+using MotionDocumentDeathTest = MotionDocumentTest;
+
+TEST_F(MotionDocumentDeathTest, ASaveBeyondTheFileSizeLimitKeepsTheOldFileAndTheEdit) {
+  // A file size limit makes write() fail part-way (EFBIG), as a full disk would, whatever the
+  // user's privileges. It is set in a child process so that the test runner keeps its own;
+  // the child reports what it saw on stderr and exits 0 only if everything was kept.
+  const std::string before = slurp(path_);
+  const auto edit_and_save_under_the_limit = [&] {
+    MotionDocument doc = MotionDocument::open(path_, limits());
+    doc.history().perform(std::make_unique<SetAngle>(0, 0, 0.2));
+    std::signal(SIGXFSZ, SIG_IGN);   // get EFBIG instead of being killed
+    const rlimit limit{1024, 1024};  // crawl.json is some 9.6 kB
+    setrlimit(RLIMIT_FSIZE, &limit);
+    const std::string save = save_error([&] { doc.save(); });
+    const std::string autosave = save_error([&] { doc.autosave(); });
+    const bool kept = doc.dirty() && doc.path() == path_ && doc.motion().keys[0].angles[0] == 0.2;
+    std::fprintf(stderr, "save: '%s'\nautosave: '%s'\nkept: %d\n", save.c_str(), autosave.c_str(),
+                 kept);
+    std::exit(save == path_ + ": cannot save: File too large" &&
+                      autosave.find("File too large") != std::string::npos && kept
+                  ? 0
+                  : 1);
+  };
+  EXPECT_EXIT(edit_and_save_under_the_limit(), ::testing::ExitedWithCode(0), "");
+  EXPECT_EQ(slurp(path_), before);
+  EXPECT_EQ(entries(dir_), std::vector<std::string>{"crawl.json"});  // no temporary, no autosave
+}
+
+TEST_F(MotionDocumentTest, ASaveOnAFullDiskFailsWithNoSpaceAndKeepsTheOldFileAndTheEdit) {
+  test::TmpfsMount disk(dir_ / "disk", 64 * 1024);
+  if (!disk.ok()) GTEST_SKIP() << disk.error();
+  const std::string path = (disk.folder() / "crawl.json").string();
+  fs::copy_file(path_, path);
+  const std::string before = slurp(path);
+  MotionDocument doc = MotionDocument::open(path, limits());
+  doc.history().perform(std::make_unique<SetAngle>(0, 0, 0.2));
+  ASSERT_TRUE(disk.fill("filler"));
+
+  EXPECT_EQ(save_error([&] { doc.save(); }), path + ": cannot save: No space left on device");
+  EXPECT_NE(save_error([&] { doc.autosave(); }).find("No space left on device"), std::string::npos);
+  EXPECT_TRUE(doc.dirty());
+  EXPECT_EQ(doc.path(), path);
+  EXPECT_DOUBLE_EQ(doc.motion().keys[0].angles[0], 0.2);
+  EXPECT_EQ(slurp(path), before);
+  EXPECT_EQ(entries(disk.folder()), (std::vector<std::string>{"crawl.json", "filler"}));
+
+  // Once there is room again the same document saves its edit.
+  fs::remove(disk.folder() / "filler");
+  doc.save();
+  EXPECT_FALSE(doc.dirty());
+  EXPECT_DOUBLE_EQ(load_motion(path, limits()).keys[0].angles[0], 0.2);
+  EXPECT_EQ(entries(disk.folder()), std::vector<std::string>{"crawl.json"});
+}
+
+TEST_F(MotionDocumentTest, ASaveOnAReadOnlyDiskFailsEvenForRootAndKeepsTheOldFileAndTheEdit) {
+  // The chmod test above is skipped for root; a read-only file system stops root too.
+  test::TmpfsMount disk(dir_ / "disk", 64 * 1024);
+  if (!disk.ok()) GTEST_SKIP() << disk.error();
+  const std::string path = (disk.folder() / "crawl.json").string();
+  fs::copy_file(path_, path);
+  const std::string before = slurp(path);
+  MotionDocument doc = MotionDocument::open(path, limits());
+  doc.history().perform(std::make_unique<SetAngle>(0, 0, 0.2));
+  if (!disk.make_read_only()) GTEST_SKIP() << disk.error();
+
+  EXPECT_EQ(save_error([&] { doc.save(); }), path + ": cannot save: Read-only file system");
+  const std::string other = (disk.folder() / "other.json").string();
+  EXPECT_EQ(save_error([&] { doc.save_as(other); }),
+            other + ": cannot save: Read-only file system");
+  EXPECT_NE(save_error([&] { doc.autosave(); }).find("Read-only file system"), std::string::npos);
+  EXPECT_TRUE(doc.dirty());
+  EXPECT_EQ(doc.path(), path);
+  EXPECT_DOUBLE_EQ(doc.motion().keys[0].angles[0], 0.2);
+  EXPECT_EQ(slurp(path), before);
+  EXPECT_EQ(entries(disk.folder()), std::vector<std::string>{"crawl.json"});
+
+  // Save As onto a writable disk keeps the edit.
+  const std::string elsewhere = (dir_ / "elsewhere.json").string();
+  doc.save_as(elsewhere);
+  EXPECT_FALSE(doc.dirty());
+  EXPECT_DOUBLE_EQ(load_motion(elsewhere, limits()).keys[0].angles[0], 0.2);
 }
 
 TEST_F(MotionDocumentTest, SavingIntoAFolderThatIsNotThereChangesNothing) {

@@ -92,6 +92,18 @@ TEST(UiScript, ParsesTheAppsOwnActions) {
   expect_rejected("node -1\n", 1, "outside");
 }
 
+TEST(UiScript, SleepTakesSecondsOfRealTime) {
+  const auto a = parse_ui_script("sleep 0.5\nsleep 0\n", "s.txt");
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a[0].kind, UiActionKind::Sleep);
+  EXPECT_DOUBLE_EQ(a[0].number, 0.5);
+  EXPECT_STREQ(ui_action_name(a[0].kind), "sleep");
+  expect_rejected("sleep\n", 1, "takes 1 argument, got 0");
+  expect_rejected("sleep -1\n", 1, "outside");
+  expect_rejected("sleep 3601\n", 1, "outside");
+  expect_rejected("sleep soon\n", 1, "not a number");
+}
+
 TEST(UiScript, AnEmptyScriptIsNoActions) {
   EXPECT_TRUE(parse_ui_script("", "e.txt").empty());
   EXPECT_TRUE(parse_ui_script("# only a comment\n\n   \n", "e.txt").empty());
