@@ -4,7 +4,11 @@
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 
+#include <cstdio>
+#include <filesystem>
 #include <stdexcept>
+
+#include "keyframes/atomic_file.h"
 
 namespace sg {
 
@@ -13,7 +17,13 @@ ImGuiSession::ImGuiSession(Platform& platform, const std::string& ini_path)
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = ini_path_.empty() ? nullptr : ini_path_.c_str();
+  // ImGui's own ini writer (fopen "wt", fwrite) would leave a truncated layout after a crash
+  // or a full disk; without a file name it only raises io.WantSaveIniSettings and the
+  // session writes the file atomically.
+  io.IniFilename = nullptr;
+  std::error_code ec;
+  if (!ini_path_.empty() && std::filesystem::exists(ini_path_, ec))
+    ImGui::LoadIniSettingsFromDisk(ini_path_.c_str());
   ImGui::StyleColorsDark();
   ImGuiStyle& style = ImGui::GetStyle();
   style.WindowRounding = 2;
@@ -28,6 +38,7 @@ ImGuiSession::ImGuiSession(Platform& platform, const std::string& ini_path)
 }
 
 ImGuiSession::~ImGuiSession() {
+  save_layout();  // what ImGui's shutdown does with a file name
   ImGui_ImplOpenGL3_Shutdown();
   platform_.shutdown_imgui();
   ImGui::DestroyContext();
@@ -41,6 +52,22 @@ void ImGuiSession::begin_frame() {
 
 void ImGuiSession::end_frame() {
   ImGui::Render();
+  if (ImGui::GetIO().WantSaveIniSettings) save_layout();
+}
+
+void ImGuiSession::save_layout() {
+  ImGui::GetIO().WantSaveIniSettings = false;  // ImGui leaves clearing it to the application
+  if (ini_path_.empty()) return;
+  std::size_t size = 0;
+  const char* ini = ImGui::SaveIniSettingsToMemory(&size);
+  try {
+    write_file_atomically(ini_path_, std::string(ini, size));
+  } catch (const std::exception& e) {
+    // The layout is a convenience: say so once, not at every change of a window.
+    if (!layout_error_shown_)
+      std::fprintf(stderr, "sensegraph gui: layout not saved: %s\n", e.what());
+    layout_error_shown_ = true;
+  }
 }
 
 void ImGuiSession::draw_frame() {

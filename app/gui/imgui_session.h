@@ -16,6 +16,8 @@ class ImGuiSession {
  public:
   // ini_path: where ImGui keeps the window layout ("" = nowhere, as headless does, so that a
   // script sees the default layout every time). The platform's context must be current.
+  // The file is read here and written by the session, atomically (keyframes/atomic_file.h),
+  // when ImGui asks for it and at the end: ImGui's own writer truncates the file in place.
   ImGuiSession(Platform& platform, const std::string& ini_path);
   ~ImGuiSession();
   ImGuiSession(const ImGuiSession&) = delete;
@@ -26,8 +28,11 @@ class ImGuiSession {
   void draw_frame();
 
  private:
+  void save_layout();
+
   Platform& platform_;
-  std::string ini_path_;  // ImGui keeps the pointer: the string must outlive the context
+  std::string ini_path_;
+  bool layout_error_shown_ = false;
 };
 
 }  // namespace sg

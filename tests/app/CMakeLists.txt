@@ -6,6 +6,8 @@ sg_add_test(test_app_motion_document test_motion_document.cpp LIBS sensegraph_gu
 sg_add_test(test_app_editor test_editor.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_settings test_app_settings.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_graph_view test_graph_view.cpp LIBS sensegraph_gui)
+sg_add_test(test_app_imgui_session test_imgui_session.cpp LIBS sensegraph_gui
+  ENVIRONMENT ${SG_APP_TEST_ENV})
 sg_add_test(test_app_graph_layout_worker test_graph_layout_worker.cpp LIBS sensegraph_gui
   ENVIRONMENT ${SG_APP_TEST_ENV})
 # Runs the sensegraph executable itself: headless scripts, and once a GLFW window under Xvfb.
