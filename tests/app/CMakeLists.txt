@@ -6,6 +6,8 @@ sg_add_test(test_app_motion_document test_motion_document.cpp LIBS sensegraph_gu
 sg_add_test(test_app_editor test_editor.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_settings test_app_settings.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_graph_view test_graph_view.cpp LIBS sensegraph_gui)
+sg_add_test(test_app_imgui_session test_imgui_session.cpp LIBS sensegraph_gui
+  ENVIRONMENT ${SG_APP_TEST_ENV})
 sg_add_test(test_app_graph_layout_worker test_graph_layout_worker.cpp LIBS sensegraph_gui
   ENVIRONMENT ${SG_APP_TEST_ENV})
 # Runs the sensegraph executable itself: headless scripts, and once a GLFW window under Xvfb.
@@ -19,3 +21,9 @@ sg_add_test(test_app_bad_input_commands test_bad_input_commands.cpp LIBS sensegr
 target_compile_definitions(test_app_bad_input_commands PRIVATE
   SG_SENSEGRAPH_EXE="$<TARGET_FILE:sensegraph>")
 add_dependencies(test_app_bad_input_commands sensegraph)
+# Kills a headless edit session with SIGKILL and recovers its autosave in the next one.
+sg_add_test(test_app_gui_crash_recovery test_gui_crash_recovery.cpp LIBS sensegraph_gui
+  ENVIRONMENT ${SG_APP_TEST_ENV})
+target_compile_definitions(test_app_gui_crash_recovery PRIVATE
+  SG_SENSEGRAPH_EXE="$<TARGET_FILE:sensegraph>")
+add_dependencies(test_app_gui_crash_recovery sensegraph)
