@@ -38,12 +38,14 @@ add_library(sensegraph_gui STATIC
   motion_document.cpp
   panel_layout.cpp
   sim_worker.cpp
+  key_chord.cpp
   ui_script.cpp
   # platforms and the frame loop
   glfw_platform.cpp
   gui_main.cpp
   headless_platform.cpp
   imgui_session.cpp
+  key_press.cpp
   script_runner.cpp
   viewport_texture.cpp
   # the app and its panels

@@ -25,6 +25,11 @@ std::string frame_info_json(const FrameInfo& info) {
   j["selected_node"] = info.selected_node ? nlohmann::json(*info.selected_node) : nullptr;
   j["document"] = info.document;
   j["messages"] = info.messages;
+  j["sim"] = {{"job", info.sim_job}, {"running", info.sim_running}, {"paused", info.sim_paused}};
+  j["help"] = info.help;
+  j["selected_key"] = info.selected_key ? nlohmann::json(*info.selected_key) : nullptr;
+  j["keys"] = info.keys;
+  j["playhead"] = info.playhead;
   nlohmann::json nodes = nlohmann::json::array();
   for (const DrawnNode& n : info.nodes)
     nodes.push_back({{"id", n.id},

@@ -33,6 +33,14 @@ struct FrameInfo {
   std::optional<NodeId> selected_node;
   std::string document;               // the window title's document part, "crawl.json*"
   std::vector<std::string> messages;  // the messages on screen
+  // What a key press changes, for the tests of the shortcuts: the simulation job shown
+  // ("none", "play", "record", "replay") and its state, the help window, the editor's state.
+  std::string sim_job = "none";
+  bool sim_running = false, sim_paused = false;
+  bool help = false;
+  std::optional<std::size_t> selected_key;  // the key the pose panel edits
+  std::size_t keys = 0;                     // in the open motion
+  double playhead = 0;                      // s
 };
 
 std::string frame_info_json(const FrameInfo& info);

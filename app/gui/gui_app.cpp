@@ -32,6 +32,21 @@ bool looks_like_graph_file(const std::string& path) {
          std::string::npos;
 }
 
+// The job's name in the frame info.
+const char* sim_job_name(SimJobKind kind) {
+  switch (kind) {
+    case SimJobKind::Play:
+      return "play";
+    case SimJobKind::Record:
+      return "record";
+    case SimJobKind::Replay:
+      return "replay";
+    case SimJobKind::None:
+      break;
+  }
+  return "none";
+}
+
 }  // namespace
 
 GuiApp::GuiApp(std::shared_ptr<const RobotModel> robot_model, AppSettings settings,
@@ -281,6 +296,14 @@ void GuiApp::frame(Platform& platform) {
   frame_info.viewport_source = viewport_source_name(viewport.source);
   frame_info.selected_node = graph_view.selected;
   for (const Message* m : messages.visible()) frame_info.messages.push_back(m->text);
+  const SimView& sim = experiment.view();
+  frame_info.sim_job = sim_job_name(sim.job);
+  frame_info.sim_running = sim.running;
+  frame_info.sim_paused = sim.paused;
+  frame_info.help = show_help;
+  frame_info.selected_key = editor.selected_key();
+  frame_info.keys = editor.motion().keys.size();
+  frame_info.playhead = editor.playhead();
   const std::string title = "sensegraph - " + editor.document().title();
   if (title != title_) {
     platform.set_title(title);

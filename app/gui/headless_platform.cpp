@@ -9,6 +9,20 @@ namespace sg {
 
 HeadlessPlatform::HeadlessPlatform(int width, int height) : context_(width, height) {}
 
+void HeadlessPlatform::init_imgui() {
+  // What the GLFW backend does for its window: without a map, ImGui::GetKeyIndex(ImGuiKey_Z)
+  // is -1 and no shortcut can be pressed, not even by a script.
+  ImGuiIO& io = ImGui::GetIO();
+  static_assert(kNamedKeyBase + ImGuiKey_COUNT <= sizeof(ImGuiIO::KeysDown) / sizeof(bool));
+  for (int k = 0; k < ImGuiKey_COUNT; ++k) io.KeyMap[k] = kNamedKeyBase + k;
+  io.KeyMap[ImGuiKey_A] = letter_key('A');
+  io.KeyMap[ImGuiKey_C] = letter_key('C');
+  io.KeyMap[ImGuiKey_V] = letter_key('V');
+  io.KeyMap[ImGuiKey_X] = letter_key('X');
+  io.KeyMap[ImGuiKey_Y] = letter_key('Y');
+  io.KeyMap[ImGuiKey_Z] = letter_key('Z');
+}
+
 void HeadlessPlatform::new_frame() {
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize =

@@ -1,5 +1,6 @@
 // The platform of `sensegraph gui --headless`: an offscreen OSMesa context of a fixed size, no
-// input, and a fixed time step, so that a script gives the same frames on every run.
+// mouse, and a fixed time step, so that a script gives the same frames on every run. Keys come
+// only from the script's `key` action, through the io.KeyMap set up here.
 #pragma once
 
 #include "app/gui/platform.h"
@@ -14,7 +15,7 @@ class HeadlessPlatform final : public Platform {
 
   GlContext& context() override { return context_; }
   bool headless() const override { return true; }
-  void init_imgui() override {}
+  void init_imgui() override;
   void shutdown_imgui() override {}
   void poll_events() override {}
   void new_frame() override;
@@ -26,6 +27,9 @@ class HeadlessPlatform final : public Platform {
   int letter_key(char upper_case_letter) const override { return upper_case_letter; }
 
   static constexpr double kFrameTime = 1.0 / 60.0;  // s: what each headless frame advances
+  // io.KeysDown index of ImGui's named key k (Space, Delete, ...) is kNamedKeyBase + k: above
+  // the ASCII letters, which keep their upper-case code (letter_key, as in GLFW).
+  static constexpr int kNamedKeyBase = 256;
 
  private:
   OsMesaContext context_;

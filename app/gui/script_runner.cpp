@@ -20,7 +20,8 @@ void ScriptRunner::add_final_screenshot(const std::string& path) {
 }
 
 bool ScriptRunner::done() const {
-  return next_ >= actions_.size() && frames_left_ == 0 && shot_.empty() && !wait_for_layout_;
+  return next_ >= actions_.size() && frames_left_ == 0 && shot_.empty() && !wait_for_layout_ &&
+         !held_key_;
 }
 
 void ScriptRunner::fail(GuiApp& app, const UiAction& action, const std::string& reason) {
@@ -33,6 +34,13 @@ void ScriptRunner::fail(GuiApp& app, const UiAction& action, const std::string& 
 
 void ScriptRunner::before_frame(GuiApp& app) {
   if (frames_left_ > 0) return;
+  if (held_key_) {
+    // The key goes up in a frame of its own: pressed again at once, ImGui would see it held.
+    set_key_chord(*held_key_, false);
+    held_key_.reset();
+    frames_left_ = 1;
+    return;
+  }
   if (wait_for_layout_) {
     // The frame after `wait` asked for the final graph's layout: let it finish, then draw
     // one frame that takes it.
@@ -122,6 +130,13 @@ void ScriptRunner::run(GuiApp& app, const UiAction& a) {
     case UiActionKind::Node:
       app.select_node(static_cast<NodeId>(a.number));
       break;
+    case UiActionKind::Key: {
+      const KeyChord chord = parse_key_chord(a.text);
+      set_key_chord(chord, true);
+      held_key_ = chord;
+      frames_left_ = 1;  // the frame that sees it pressed
+      break;
+    }
   }
 }
 

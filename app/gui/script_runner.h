@@ -8,10 +8,12 @@
 // screenshots show what the user would see; failures() makes the exit code 2.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/gui/gui_app.h"
+#include "app/gui/key_chord.h"
 #include "app/gui/ui_script.h"
 
 namespace sg {
@@ -39,6 +41,7 @@ class ScriptRunner {
   int frames_left_ = 0;  // frames to draw before the next action
   std::string shot_;     // screenshot due when frames_left_ reaches 0
   bool wait_for_layout_ = false;
+  std::optional<KeyChord> held_key_;  // `key`: pressed for one frame, released for the next
   int failures_ = 0;
 };
 

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <stdexcept>
 
+#include "app/gui/key_chord.h"
 #include "keyframes/input_error.h"
 #include "keyframes/input_file.h"
 
@@ -44,6 +46,7 @@ const Spec kSpecs[] = {
     {"screenshot", UiActionKind::Screenshot, Args::Path},
     {"recover", UiActionKind::Recover, Args::None},
     {"node", UiActionKind::Node, Args::Number, 0, kBig, true},
+    {"key", UiActionKind::Key, Args::Word},
 };
 
 std::vector<std::string> split_words(const std::string& line) {
@@ -138,6 +141,13 @@ std::vector<UiAction> parse_ui_script(const std::string& text, const std::string
     if (a.kind == UiActionKind::View && a.text != "viewport" && a.text != "graph" &&
         a.text != "both")
       throw InputError(file, line, "view: '" + a.text + "' is not viewport, graph or both");
+    if (a.kind == UiActionKind::Key) {
+      try {
+        parse_key_chord(a.text);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(file, line, std::string("key: ") + e.what());
+      }
+    }
     actions.push_back(std::move(a));
   }
   return actions;

@@ -20,6 +20,7 @@
 //   screenshot PATH               write the current frame as PNG
 //   recover                       accept the offer to recover an autosave (after `load`)
 //   node ID                       click graph node ID in the graph view (inspect its posture)
+//   key CHORD                     press a key for one frame (ctrl+z, space, right; key_chord.h)
 //
 // Parsing checks every line before anything runs, so a bad script fails with
 // `file:line: reason` and does nothing.
@@ -49,12 +50,13 @@ enum class UiActionKind {
   Screenshot,
   Recover,
   Node,
+  Key,
 };
 
 struct UiAction {
   UiActionKind kind;
   int line = 0;         // 1-based line in the script
-  std::string text;     // PATH, JOINT, SPEC or view name
+  std::string text;     // PATH, JOINT, SPEC, view name or key chord
   double number = 0;    // KEY, DEGREES, TIME, SECONDS, RUNS, N, ID
   std::string display;  // the line as written, for logs
 };

@@ -6,8 +6,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "app/gui/app_settings.h"
+#include "app/gui/gui_app.h"
+#include "tests/core/robot_fixture.h"
 
 namespace sg {
 namespace {
@@ -74,6 +77,54 @@ TEST(AppSettings, AnOversizedOrUnreadableFileGivesTheDefaultsAndSaysSo) {
   std::filesystem::resize_file(folder / "settings.json", (std::uintmax_t{1} << 20) + 1);
   EXPECT_EQ(AppSettings::load(folder / "settings.json", &problem), AppSettings{});
   EXPECT_NE(problem.find("file too large (more than 1 MiB"), std::string::npos) << problem;
+  std::filesystem::remove_all(folder);
+}
+
+// What run_gui does around an interactive session, without its window: the app starts from
+// the settings file, the user changes the experiment, the camera and opens a file, and
+// current_settings() is what is saved at exit; the next start shows every choice again.
+TEST(AppSettings, ASessionsChoicesAreSavedAtExitAndBackAtTheNextStart) {
+  const auto folder = temp_folder("session");
+  const auto file = folder / "settings.json";
+  const auto robot = std::make_shared<const RobotModel>(test::humanoid());
+  const std::string crawl = test::asset("assets/motions/crawl.json");
+  AppSettings at_exit;
+  std::string condition;
+  {
+    std::string problem;
+    GuiApp app(robot, AppSettings::load(file, &problem), /*headless=*/false);
+    EXPECT_TRUE(problem.empty());
+    EXPECT_EQ(app.current_settings(), AppSettings{});  // the first start: the defaults
+    app.experiment.set_condition("friction=0.1,slope=10");
+    condition = app.experiment.condition_text();
+    app.experiment.seed = 42;
+    app.experiment.runs = 20;
+    app.experiment.play_seconds = 4;
+    app.experiment.set_speed(0.25);
+    app.viewport.preset = "side";
+    app.viewport.follow = false;
+    app.show_help = true;
+    app.open(crawl);
+    at_exit = app.current_settings();
+    at_exit.window_width = 1000;  // run_gui asks the GLFW window for these
+    at_exit.window_height = 700;
+    at_exit.save(file);
+  }
+  std::string problem;
+  GuiApp next(robot, AppSettings::load(file, &problem), /*headless=*/false);
+  EXPECT_TRUE(problem.empty()) << problem;
+  EXPECT_EQ(next.experiment.condition_text(), condition);
+  EXPECT_EQ(next.experiment.seed, 42u);
+  EXPECT_EQ(next.experiment.runs, 20);
+  EXPECT_EQ(next.experiment.play_seconds, 4);
+  EXPECT_EQ(next.experiment.speed, 0.25);
+  EXPECT_EQ(next.viewport.preset, "side");
+  EXPECT_FALSE(next.viewport.follow);
+  EXPECT_TRUE(next.show_help);
+  EXPECT_EQ(next.settings().recent_files, std::vector<std::string>{crawl});
+  EXPECT_EQ(next.settings().window_width, 1000);
+  EXPECT_EQ(next.settings().window_height, 700);
+  EXPECT_EQ(next.current_settings(), at_exit);
   std::filesystem::remove_all(folder);
 }
 

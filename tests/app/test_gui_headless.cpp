@@ -282,13 +282,194 @@ TEST(GuiHeadless, AnAutosaveNewerThanItsFileIsOfferedAndRecovered) {
   EXPECT_EQ(run_headless(dir, "load " + doc + "\nrecover\n").code, 2);
 }
 
+// --- the keyboard shortcuts (docs/app.md#keyboard), pressed by the script's `key` ---------
+
+Motion load_saved(const std::string& path) {
+  return load_motion(path, test::humanoid().joint_limits());
+}
+
+TEST(GuiKeys, CtrlZUndoesAndCtrlYOrCtrlShiftZRedo) {
+  TempDir dir("gui_keys_undo");
+  const std::string doc = copy_crawl(dir);
+  const Outcome r =
+      run_headless(dir, "load " + doc +
+                            "\nselect l_shoulder_pitch 3\nset l_shoulder_pitch -60\n"
+                            "key ctrl+z\nsave " +
+                            (dir / "undone.json") + "\nkey ctrl+y\nsave " + (dir / "redone.json") +
+                            "\nkey ctrl+z\nkey ctrl+shift+z\n"
+                            "save " +
+                            (dir / "redone_shift.json") + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(load_saved(dir / "undone.json"), test::crawl_motion());
+  EXPECT_DOUBLE_EQ(angle_deg(load_saved(dir / "redone.json"), 3, "l_shoulder_pitch"), -60);
+  EXPECT_DOUBLE_EQ(angle_deg(load_saved(dir / "redone_shift.json"), 3, "l_shoulder_pitch"), -60);
+}
+
+TEST(GuiKeys, CtrlSSavesOverTheFile) {
+  TempDir dir("gui_keys_save");
+  const std::string doc = copy_crawl(dir);
+  const std::string edited = dir / "edited.png", saved = dir / "saved.png";
+  const Outcome r = run_headless(dir, "load " + doc +
+                                          "\nselect r_elbow_pitch 2\nset r_elbow_pitch -30\n"
+                                          "screenshot " +
+                                          edited + "\nkey ctrl+s\nscreenshot " + saved + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(frame_info(edited)["document"], "crawl.json*");
+  EXPECT_EQ(frame_info(saved)["document"], "crawl.json");
+  EXPECT_DOUBLE_EQ(angle_deg(load_saved(doc), 2, "r_elbow_pitch"), -30);
+}
+
+TEST(GuiKeys, DeleteRemovesTheSelectedKey) {
+  TempDir dir("gui_keys_delete");
+  const std::string doc = copy_crawl(dir);
+  const std::string shot = dir / "deleted.png";
+  const Outcome r = run_headless(dir, "load " + doc + "\nselect 0 3\nkey delete\nscreenshot " +
+                                          shot + "\nsave " + (dir / "deleted.json") + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Motion original = test::crawl_motion();
+  const Motion m = load_saved(dir / "deleted.json");
+  ASSERT_EQ(m.keys.size(), original.keys.size() - 1);
+  EXPECT_EQ(m.keys[3], original.keys[4]);
+  const auto info = frame_info(shot);
+  EXPECT_EQ(info["keys"], original.keys.size() - 1);
+  EXPECT_EQ(info["selected_key"], 3);  // the key after the deleted one
+}
+
+// Insert adds a key at the playhead, which End moves off the keys of a new motion (one key at
+// 0 s, timeline to 1 s). On a key's time (Home here) it is refused with a message.
+TEST(GuiKeys, InsertAddsAKeyAtThePlayhead) {
+  TempDir dir("gui_keys_insert");
+  const std::string inserted = dir / "inserted.png", refused = dir / "refused.png";
+  const Outcome r = run_headless(dir, "key end\nkey insert\nscreenshot " + inserted + "\nsave " +
+                                          (dir / "inserted.json") + "\nkey home\nkey insert\n" +
+                                          "screenshot " + refused + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Motion m = load_saved(dir / "inserted.json");
+  ASSERT_EQ(m.keys.size(), 2u);
+  EXPECT_DOUBLE_EQ(m.keys[1].time, 1.0);
+  EXPECT_EQ(m.keys[1].angles, m.keys[0].angles);  // the pose the motion has there
+  const auto info = frame_info(inserted);
+  EXPECT_EQ(info["keys"], 2);
+  EXPECT_EQ(info["selected_key"], 1);
+  const auto after = frame_info(refused);
+  EXPECT_EQ(after["keys"], 2);
+  EXPECT_DOUBLE_EQ(after["playhead"].get<double>(), 0.0);
+  bool said = false;
+  for (const auto& message : after["messages"])
+    said |= message.get<std::string>().rfind("insert key: ", 0) == 0;
+  EXPECT_TRUE(said) << after["messages"];
+}
+
+TEST(GuiKeys, LeftAndRightSelectThePreviousAndNextKeyHomeAndEndMoveThePlayhead) {
+  TempDir dir("gui_keys_arrows");
+  const std::string doc = copy_crawl(dir);
+  const std::string right = dir / "right.png", left = dir / "left.png", wrap = dir / "wrap.png",
+                    home = dir / "home.png", end = dir / "end.png";
+  const Outcome r = run_headless(
+      dir, "load " + doc + "\nselect l_shoulder_pitch 3\nkey right\nscreenshot " + right +
+               "\nset l_shoulder_pitch -50\nkey left\nkey left\nscreenshot " + left +
+               "\nset l_shoulder_pitch -40\nsave " + (dir / "edited.json") +
+               "\nselect 0 0\nkey left\nscreenshot " + wrap + "\nkey home\nscreenshot " + home +
+               "\nkey end\nscreenshot " + end + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Motion original = test::crawl_motion();
+  const auto after_right = frame_info(right);
+  EXPECT_EQ(after_right["selected_key"], 4);
+  EXPECT_DOUBLE_EQ(after_right["playhead"].get<double>(), original.keys[4].time);
+  EXPECT_EQ(after_right["viewport_source"], "editor");
+  EXPECT_EQ(frame_info(left)["selected_key"], 2);
+  // The edits landed on the keys the arrows selected, and only there.
+  Motion expected = original;
+  const auto j = static_cast<std::size_t>(original.joint_index("l_shoulder_pitch"));
+  expected.keys[4].angles[j] = degrees_to_radians(-50);
+  expected.keys[2].angles[j] = degrees_to_radians(-40);
+  const Motion edited = load_saved(dir / "edited.json");
+  EXPECT_DOUBLE_EQ(angle_deg(edited, 4, "l_shoulder_pitch"), -50);
+  EXPECT_DOUBLE_EQ(angle_deg(edited, 2, "l_shoulder_pitch"), -40);
+  EXPECT_EQ(edited.keys, expected.keys);
+  // crawl loops: left of the first key is the last.
+  EXPECT_EQ(frame_info(wrap)["selected_key"], original.keys.size() - 1);
+  EXPECT_DOUBLE_EQ(frame_info(home)["playhead"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(frame_info(end)["playhead"].get<double>(), original.period);
+}
+
+TEST(GuiKeys, SpaceStartsThePlayInTheSimulation) {
+  TempDir dir("gui_keys_play");
+  const std::string before = dir / "before.png", played = dir / "played.png";
+  const Outcome r = run_headless(dir, "load " + copy_crawl(dir) + "\nscreenshot " + before +
+                                          "\nkey space\nwait\nscreenshot " + played + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto idle = frame_info(before);
+  EXPECT_EQ(idle["sim"]["job"], "none");
+  EXPECT_EQ(idle["viewport_source"], "editor");
+  const auto info = frame_info(played);
+  EXPECT_EQ(info["sim"]["job"], "play");
+  EXPECT_FALSE(info["sim"]["running"].get<bool>());  // `wait` let it finish
+  EXPECT_EQ(info["viewport_source"], "simulation");
+}
+
+// Pausing needs a job that is still running when the key comes: an hour of simulated time
+// (the script runs jobs as fast as they go), which the app stops when the script ends.
+TEST(GuiKeys, SpacePausesARunningPlayAndResumesIt) {
+  TempDir dir("gui_keys_pause");
+  const std::string running = dir / "running.png", paused = dir / "paused.png",
+                    resumed = dir / "resumed.png";
+  const Outcome r = run_headless(dir, "load " + copy_crawl(dir) + "\nplay 3600\nscreenshot " +
+                                          running + "\nkey space\nscreenshot " + paused +
+                                          "\nkey space\nscreenshot " + resumed + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto before = frame_info(running)["sim"];
+  ASSERT_TRUE(before["running"].get<bool>()) << before;  // else Space would start a new play
+  EXPECT_FALSE(before["paused"].get<bool>());
+  const auto during = frame_info(paused)["sim"];
+  EXPECT_EQ(during["job"], "play");
+  EXPECT_TRUE(during["running"].get<bool>());
+  EXPECT_TRUE(during["paused"].get<bool>());
+  const auto after = frame_info(resumed)["sim"];
+  EXPECT_TRUE(after["running"].get<bool>());
+  EXPECT_FALSE(after["paused"].get<bool>());
+}
+
+TEST(GuiKeys, HOpensAndClosesTheHelp) {
+  TempDir dir("gui_keys_help");
+  const std::string closed = dir / "closed.png", open = dir / "open.png", again = dir / "again.png";
+  const Outcome r = run_headless(dir, "screenshot " + closed + "\nkey h\nscreenshot " + open +
+                                          "\nkey h\nscreenshot " + again + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(frame_info(closed)["help"].get<bool>());
+  EXPECT_TRUE(frame_info(open)["help"].get<bool>());
+  EXPECT_FALSE(frame_info(again)["help"].get<bool>());
+}
+
+// Ctrl+O opens the path dialog with its field focused: the letters typed then are the path,
+// not shortcuts (H would open the help), and Enter opens it.
+TEST(GuiKeys, KeysGoToAFocusedTextFieldNotToTheShortcuts) {
+  TempDir dir("gui_keys_field");
+  const std::string typing = dir / "typing.png", after = dir / "after.png";
+  const Outcome r = run_headless(
+      dir, "load " + copy_crawl(dir) + "\nkey ctrl+o\nframes 2\nkey h\nkey q\n" + "screenshot " +
+               typing + "\nkey enter\nkey h\nscreenshot " + after + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;  // the failed open is the user's, not the script's
+  EXPECT_FALSE(frame_info(typing)["help"].get<bool>());
+  const auto info = frame_info(after);
+  EXPECT_TRUE(info["help"].get<bool>());  // the dialog closed: H is a shortcut again
+  bool opened_hq = false;
+  for (const auto& message : info["messages"])
+    opened_hq |= message.get<std::string>().find("hq") != std::string::npos;
+  EXPECT_TRUE(opened_hq) << info["messages"];
+  EXPECT_EQ(info["document"], "crawl.json");
+}
+
 TEST(GuiWindow, TheRealGlfwWindowRunsUnderXvfb) {
   if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
     GTEST_SKIP() << "xvfb-run is not installed";
   TempDir dir("gui_xvfb");
   const std::string shot = dir / "window.png";
   const std::string script = dir / "script.txt";
-  std::ofstream(script) << "load " << copy_crawl(dir) << "\nframes 2\n";
+  // The shortcuts through the GLFW backend's io.KeyMap: an edit undone by Ctrl+Z, the help by H.
+  std::ofstream(script) << "load " << copy_crawl(dir)
+                        << "\nframes 2\nselect l_shoulder_pitch 3\nset l_shoulder_pitch -60\n"
+                        << "key ctrl+z\nsave " << (dir / "undone.json") << "\nkey h\n";
   // detect_leaks=0 for this one process: libGL dlopens Mesa's DRI driver and unloads it at
   // exit, so LeakSanitizer reports its 112 bytes from an "<unknown module>" that no
   // suppression by library name can match. The headless tests keep leak checking.
@@ -302,7 +483,9 @@ TEST(GuiWindow, TheRealGlfwWindowRunsUnderXvfb) {
   const Image im = read_png(shot);
   EXPECT_EQ(im.width, 960);
   EXPECT_EQ(im.height, 640);
-  EXPECT_EQ(frame_info(shot)["document"], "crawl.json");
+  EXPECT_EQ(frame_info(shot)["document"], "undone.json");
+  EXPECT_TRUE(frame_info(shot)["help"].get<bool>());
+  EXPECT_EQ(load_saved(dir / "undone.json"), test::crawl_motion());
   std::set<std::array<std::uint8_t, 4>> colours;
   for (int y = 0; y < im.height; y += 4)
     for (int x = 0; x < im.width; x += 4) colours.insert(im.at(x, y));

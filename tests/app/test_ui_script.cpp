@@ -1,10 +1,13 @@
 // The headless UI script: every action parses to what it says, and every bad line is
 // rejected with its line number before anything runs.
 #include <gtest/gtest.h>
+#include <imgui.h>
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
+#include "app/gui/key_chord.h"
 #include "app/gui/ui_script.h"
 #include "keyframes/input_error.h"
 
@@ -93,6 +96,73 @@ TEST(UiScript, ParsesTheAppsOwnActions) {
   expect_rejected("node\n", 1, "takes 1 argument, got 0");
   expect_rejected("node 1.5\n", 1, "not a whole number");
   expect_rejected("node -1\n", 1, "outside");
+}
+
+TEST(UiScript, ParsesKeyChords) {
+  const auto a =
+      parse_ui_script("key ctrl+z\nkey Ctrl+Shift+Z\nkey space\nkey right\nkey h\n", "s.txt");
+  ASSERT_EQ(a.size(), 5u);
+  EXPECT_EQ(a[0].kind, UiActionKind::Key);
+  EXPECT_EQ(a[0].text, "ctrl+z");
+  EXPECT_STREQ(ui_action_name(a[0].kind), "key");
+  EXPECT_EQ(a[4].line, 5);
+
+  const KeyChord redo = parse_key_chord(a[1].text);
+  EXPECT_TRUE(redo.ctrl);
+  EXPECT_TRUE(redo.shift);
+  EXPECT_FALSE(redo.alt);
+  EXPECT_EQ(redo.key, ChordKey::Letter);
+  EXPECT_EQ(redo.letter, 'Z');
+  EXPECT_EQ(parse_key_chord("h").letter, 'H');
+  EXPECT_FALSE(parse_key_chord("h").ctrl);
+  EXPECT_EQ(parse_key_chord("space").key, ChordKey::Space);
+  EXPECT_EQ(parse_key_chord("left").key, ChordKey::Left);
+  const KeyChord alt_delete = parse_key_chord("ALT+Delete");
+  EXPECT_TRUE(alt_delete.alt);
+  EXPECT_EQ(alt_delete.key, ChordKey::Delete);
+}
+
+// The press goes where ImGui looks: io.KeysDown at the io.KeyMap index for the keys ImGui
+// names, at the ASCII code for other letters, the modifiers, and a typed character for a plain
+// letter (a window system sends one too); the release clears it all.
+TEST(UiScript, AKeyChordIsPressedThroughImGuisKeyInput) {
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.KeyMap[ImGuiKey_Z] = 'Z';
+  io.KeyMap[ImGuiKey_Delete] = 300;
+  set_key_chord(parse_key_chord("ctrl+shift+z"), true);
+  EXPECT_TRUE(io.KeysDown['Z']);
+  EXPECT_TRUE(io.KeyCtrl);
+  EXPECT_TRUE(io.KeyShift);
+  EXPECT_FALSE(io.KeyAlt);
+  EXPECT_EQ(io.InputQueueCharacters.Size, 0);  // no character with Ctrl held
+  set_key_chord(parse_key_chord("ctrl+shift+z"), false);
+  EXPECT_FALSE(io.KeysDown['Z']);
+  EXPECT_FALSE(io.KeyCtrl);
+  EXPECT_FALSE(io.KeyShift);
+  set_key_chord(parse_key_chord("delete"), true);
+  EXPECT_TRUE(io.KeysDown[300]);
+  set_key_chord(parse_key_chord("delete"), false);
+  set_key_chord(parse_key_chord("h"), true);
+  EXPECT_TRUE(io.KeysDown['H']);
+  ASSERT_EQ(io.InputQueueCharacters.Size, 1);
+  EXPECT_EQ(io.InputQueueCharacters[0], 'h');
+  set_key_chord(parse_key_chord("h"), false);
+  // Without a map entry the press would be lost: it fails instead.
+  EXPECT_THROW(set_key_chord(parse_key_chord("home"), true), std::runtime_error);
+  ImGui::DestroyContext();
+}
+
+TEST(UiScript, RejectsBadKeyChordsBeforeAnythingRuns) {
+  expect_rejected("frames 1\nkey ctrl+q+z\n", 2, "key: 'ctrl+q+z' names two keys");
+  expect_rejected("key f13\n", 1, "key: unknown key 'f13' (ctrl, shift, alt");
+  expect_rejected("key ctrl+\n", 1, "key: 'ctrl+' has an empty part");
+  expect_rejected("key +\n", 1, "has an empty part");
+  expect_rejected("key ctrl+shift\n", 1, "has modifiers but no key");
+  expect_rejected("key ctrl+ctrl+z\n", 1, "names ctrl twice");
+  expect_rejected("key\n", 1, "takes 1 argument, got 0");
+  expect_rejected("key ctrl z\n", 1, "takes 1 argument, got 2");
+  EXPECT_THROW(parse_key_chord(""), std::invalid_argument);
 }
 
 TEST(UiScript, AnEmptyScriptIsNoActions) {

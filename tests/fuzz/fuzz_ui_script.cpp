@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "app/gui/key_chord.h"
 #include "app/gui/ui_script.h"
 #include "keyframes/input_error.h"
 
@@ -24,8 +25,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     previous_line = a.line;
     using K = sg::UiActionKind;
     const bool needs_text = a.kind == K::Load || a.kind == K::Select || a.kind == K::Set ||
-                            a.kind == K::Condition || a.kind == K::View || a.kind == K::Screenshot;
+                            a.kind == K::Condition || a.kind == K::View ||
+                            a.kind == K::Screenshot || a.kind == K::Key;
     if (needs_text && a.text.empty()) std::abort();
+    // The runner parses an accepted chord again and does not expect it to throw.
+    if (a.kind == K::Key) sg::parse_key_chord(a.text);
   }
   return 0;
 }
