@@ -393,6 +393,20 @@ TEST(GuiKeys, LeftAndRightSelectThePreviousAndNextKeyHomeAndEndMoveThePlayhead) 
   EXPECT_DOUBLE_EQ(frame_info(end)["playhead"].get<double>(), original.period);
 }
 
+TEST(GuiKeys, CtrlCCopiesTheSelectedKeysPoseAndCtrlVPastesItOnAnother) {
+  TempDir dir("gui_keys_copy");
+  const Outcome r = run_headless(
+      dir, "load " + copy_crawl(dir) + "\nselect 0 2\nkey ctrl+c\nselect 0 5\nkey ctrl+v\nsave " +
+               (dir / "pasted.json") + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Motion original = test::crawl_motion();
+  ASSERT_NE(original.keys[5].angles, original.keys[2].angles);
+  const Motion m = load_saved(dir / "pasted.json");
+  EXPECT_EQ(m.keys[5].angles, original.keys[2].angles);
+  EXPECT_EQ(m.keys[5].time, original.keys[5].time);
+  EXPECT_EQ(m.keys[2], original.keys[2]);
+}
+
 TEST(GuiKeys, SpaceStartsThePlayInTheSimulation) {
   TempDir dir("gui_keys_play");
   const std::string before = dir / "before.png", played = dir / "played.png";
