@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/gui/gui_app.h"
+#include "app/gui/key_chord.h"
 #include "app/gui/ui_script.h"
 
 namespace sg {
@@ -43,6 +44,7 @@ class ScriptRunner {
   bool wait_for_layout_ = false;
   // `sleep`: idle frames until then (real time, so wall-clock timers such as autosave run).
   std::optional<std::chrono::steady_clock::time_point> sleep_until_;
+  std::optional<KeyChord> held_key_;  // `key`: pressed for one frame, released for the next
   int failures_ = 0;
 };
 
