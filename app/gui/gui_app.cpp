@@ -345,6 +345,9 @@ std::uintptr_t GuiApp::viewport_texture() const {
 void GuiApp::handle_shortcuts(Platform& platform) {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput) return;  // typing in a field: keys belong to it
+  // A question ("Recover autosave?", "Unsaved changes") or a menu is open: keys must not act
+  // on the document behind it.
+  if (ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
   const bool ctrl = io.KeyCtrl;
   auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
   auto named = [&](ImGuiKey key, bool repeat = false) {
