@@ -402,8 +402,12 @@ void GuiApp::autosave_tick() {
   last_autosave_ = Clock::now();
   try {
     editor.document().autosave();
+    last_autosave_error_.clear();
   } catch (const std::exception& e) {
-    post(std::string("autosave failed: ") + e.what(), true);
+    // Said once per cause: a full disk would otherwise repeat it every few seconds.
+    const std::string message = std::string("autosave failed: ") + e.what();
+    if (message != last_autosave_error_) post(message, true);
+    last_autosave_error_ = message;
   }
 }
 

@@ -151,6 +151,7 @@ class GuiApp {
   bool confirm_quit_ = false;
   bool recovery_popup_ = false;  // open the recovery question on the next frame
   std::chrono::steady_clock::time_point last_autosave_;
+  std::string last_autosave_error_;  // the failure last posted, until an autosave succeeds
   std::string title_;
 };
 

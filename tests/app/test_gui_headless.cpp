@@ -323,6 +323,28 @@ TEST(GuiHeadless, AFailedSaveIsAMessageAndTheDocumentStaysOpenAndDirty) {
   EXPECT_FALSE(has_temporary(dir.path()));
 }
 
+TEST(GuiHeadless, AnAutosaveThatKeepsFailingIsSaidOnce) {
+  // Every 0.2 s for 1.5 s the autosave fails on the read-only disk: one message, not seven.
+  TempDir dir("gui_autosave_fails");
+  test::TmpfsMount disk(dir.path() / "disk", 64 * 1024);
+  if (!disk.ok()) GTEST_SKIP() << disk.error();
+  const std::string doc = (disk.folder() / "crawl.json").string();
+  std::filesystem::copy_file(test::asset("assets/motions/crawl.json"), doc);
+  if (!disk.make_read_only()) GTEST_SKIP() << disk.error();
+  const std::string shot = dir / "autosave.png";
+  const Outcome r = run_gui(dir,
+                            "load " + doc + "\nselect r_elbow_pitch 7\nset r_elbow_pitch -40\n" +
+                                "sleep 1.5\nscreenshot " + shot + "\n",
+                            "--headless --frame-info --size 1280x800 --autosave-seconds 0.2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto info = frame_info(shot);
+  int failures = 0;
+  for (const auto& m : info["messages"])
+    failures += m.get<std::string>().find("autosave failed") != std::string::npos;
+  EXPECT_EQ(failures, 1) << info;
+  EXPECT_TRUE(message_shown(info, "Read-only file system")) << info;
+}
+
 TEST(GuiHeadless, SavingOnAReadOnlyDiskIsAMessageAndTheEditCanBeSavedElsewhere) {
   // Ctrl+S over the document's own file, on a file system that refuses writes even to root.
   TempDir dir("gui_readonly_save");
