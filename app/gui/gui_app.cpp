@@ -348,6 +348,9 @@ void GuiApp::handle_shortcuts(Platform& platform) {
   // A question ("Recover autosave?", "Unsaved changes") or a menu is open: keys must not act
   // on the document behind it.
   if (ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
+  // No shortcut uses Alt: Alt+key belongs to the window manager, and Alt+Delete must not
+  // delete keys.
+  if (io.KeyAlt) return;
   const bool ctrl = io.KeyCtrl;
   auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
   auto named = [&](ImGuiKey key, bool repeat = false) {

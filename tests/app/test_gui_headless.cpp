@@ -440,6 +440,18 @@ TEST(GuiKeys, DeleteRemovesTheSelectedKey) {
   EXPECT_EQ(info["selected_key"], 3);  // the key after the deleted one
 }
 
+TEST(GuiKeys, AltWithAShortcutsKeyDoesNothing) {
+  TempDir dir("gui_keys_alt");
+  const std::string doc = copy_crawl(dir);
+  const std::string shot = dir / "alt.png";
+  const Outcome r = run_headless(dir, "load " + doc + "\nselect 0 3\nkey alt+delete\nkey alt+h\n" +
+                                          "screenshot " + shot + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto info = frame_info(shot);
+  EXPECT_EQ(info["keys"], test::crawl_motion().keys.size());
+  EXPECT_EQ(info["help"], false);
+}
+
 // Insert adds a key at the playhead, which End moves off the keys of a new motion (one key at
 // 0 s, timeline to 1 s). On a key's time (Home here) it is refused with a message.
 TEST(GuiKeys, InsertAddsAKeyAtThePlayhead) {
