@@ -30,52 +30,48 @@ void check_condition(const std::string& error) {
 }
 }  // namespace
 
-void Experiment::play(const Motion& motion, double seconds) {
+SimRequest Experiment::request(SimJobKind kind) const {
   check_condition(condition_error_);
+  SimRequest r;
+  r.kind = kind;
+  r.condition = condition_;
+  r.seed = seed;
+  r.speed = speed;
+  return r;
+}
+
+void Experiment::start(SimRequest r, std::uint64_t job_base, bool adopted) {
+  worker_.start(std::move(r));
+  job_base_ = job_base;
+  job_adopted_ = adopted;
+}
+
+void Experiment::play(const Motion& motion, double seconds) {
+  SimRequest r = request(SimJobKind::Play);
   if (condition_.servo_noise)
     throw std::invalid_argument(
         "the 'noise' condition applies to graph replay: an open-loop run has no servo noise");
-  SimRequest r;
-  r.kind = SimJobKind::Play;
   r.motion = motion;
-  r.condition = condition_;
-  r.seed = seed;
   r.seconds = seconds;
-  r.speed = speed;
-  worker_.start(std::move(r));
-  job_base_ = 0;
-  job_adopted_ = true;
+  start(std::move(r), 0, true);
 }
 
 void Experiment::record(const Motion& motion, int run_count) {
-  check_condition(condition_error_);
+  SimRequest r = request(SimJobKind::Record);
   if (condition_.servo_noise)
     throw std::invalid_argument("the 'noise' condition applies to graph replay, not recording");
-  SimRequest r;
-  r.kind = SimJobKind::Record;
   r.motion = motion;
-  r.condition = condition_;
-  r.seed = seed;
   r.runs = run_count;
-  r.speed = speed;
-  worker_.start(std::move(r));
-  job_base_ = next_base_++;
-  job_adopted_ = false;
+  // Its graph takes over the view once the recording ends (sync()).
+  start(std::move(r), next_base_++, false);
 }
 
 void Experiment::replay(double seconds) {
-  check_condition(condition_error_);
+  SimRequest r = request(SimJobKind::Replay);
   if (!graph_) throw std::invalid_argument("no graph to replay: record or open one first");
-  SimRequest r;
-  r.kind = SimJobKind::Replay;
   r.graph = graph_;
-  r.condition = condition_;
-  r.seed = seed;
   r.seconds = seconds;
-  r.speed = speed;
-  worker_.start(std::move(r));
-  job_base_ = graph_base_;
-  job_adopted_ = true;
+  start(std::move(r), graph_base_, true);
 }
 
 void Experiment::sync() {

@@ -60,6 +60,11 @@ class Experiment {
   DisplayedGraph displayed_graph() const;
 
  private:
+  // A request of this kind with the panel's condition, seed and speed (throws on a bad
+  // condition), and starting it with the graph base its view will use.
+  SimRequest request(SimJobKind kind) const;
+  void start(SimRequest r, std::uint64_t job_base, bool adopted);
+
   std::shared_ptr<const RobotModel> robot_;
   SimWorker worker_;
   SimView view_;
