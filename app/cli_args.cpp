@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 
 namespace sg {
 

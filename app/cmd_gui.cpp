@@ -5,7 +5,7 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/gui/gui_main.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 
 namespace sg {
 

@@ -4,7 +4,7 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
-#include "core/robot_loader.h"
+#include "core/robot/robot_loader.h"
 
 namespace sg {
 

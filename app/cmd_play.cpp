@@ -4,10 +4,10 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/progress_bar.h"
-#include "core/open_loop_run.h"
-#include "core/robot_loader.h"
-#include "keyframes/atomic_file.h"
-#include "keyframes/input_error.h"
+#include "core/experiment/open_loop_run.h"
+#include "core/robot/robot_loader.h"
+#include "keyframes/io/atomic_file.h"
+#include "keyframes/io/input_error.h"
 #include "keyframes/motion_file.h"
 
 namespace sg {

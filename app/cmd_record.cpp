@@ -5,9 +5,9 @@
 #include "app/commands.h"
 #include "app/progress_bar.h"
 #include "core/graph/graph_file.h"
-#include "core/graph_runs.h"
-#include "core/robot_loader.h"
-#include "keyframes/input_error.h"
+#include "core/experiment/graph_runs.h"
+#include "core/robot/robot_loader.h"
+#include "keyframes/io/input_error.h"
 #include "keyframes/motion_file.h"
 
 namespace sg {

@@ -6,10 +6,10 @@
 #include "app/progress_bar.h"
 #include "core/graph/graph_file.h"
 #include "core/graph/graph_pruning.h"
-#include "core/graph_runs.h"
-#include "core/robot_loader.h"
-#include "keyframes/atomic_file.h"
-#include "keyframes/input_error.h"
+#include "core/experiment/graph_runs.h"
+#include "core/robot/robot_loader.h"
+#include "keyframes/io/atomic_file.h"
+#include "keyframes/io/input_error.h"
 
 namespace sg {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "app/commands.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 
 namespace {
 

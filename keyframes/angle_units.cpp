@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "keyframes/number_text.h"
+#include "keyframes/io/number_text.h"
 
 namespace sg {
 

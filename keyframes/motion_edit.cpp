@@ -7,7 +7,7 @@
 
 #include "keyframes/mirror.h"
 #include "keyframes/motion_validate.h"
-#include "keyframes/number_text.h"
+#include "keyframes/io/number_text.h"
 
 namespace sg {
 

@@ -5,11 +5,11 @@
 #include <unordered_map>
 
 #include "keyframes/angle_units.h"
-#include "keyframes/input_error.h"
-#include "keyframes/json_document.h"
+#include "keyframes/io/input_error.h"
+#include "keyframes/io/json_document.h"
 #include "keyframes/motion_file.h"
-#include "keyframes/name_suggestion.h"
-#include "keyframes/number_text.h"
+#include "keyframes/io/name_suggestion.h"
+#include "keyframes/io/number_text.h"
 
 namespace sg {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "keyframes/angle_units.h"
-#include "keyframes/name_suggestion.h"
-#include "keyframes/number_text.h"
+#include "keyframes/io/name_suggestion.h"
+#include "keyframes/io/number_text.h"
 
 namespace sg {
 

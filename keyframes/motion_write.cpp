@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "keyframes/angle_units.h"
-#include "keyframes/atomic_file.h"
+#include "keyframes/io/atomic_file.h"
 #include "keyframes/motion_file.h"
 
 namespace sg {

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "core/robot_model.h"
+#include "core/robot/robot_model.h"
 
 namespace sg {
 

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "core/paper_protocol.h"
-#include "keyframes/atomic_file.h"
+#include "core/experiment/paper_protocol.h"
+#include "keyframes/io/atomic_file.h"
 #include "render/figure_region.h"
 #include "render/graph_layout.h"
 #include "render/path_figure.h"

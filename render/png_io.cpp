@@ -8,8 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "keyframes/atomic_file.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/atomic_file.h"
+#include "keyframes/io/input_error.h"
 
 namespace sg {
 

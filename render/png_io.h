@@ -1,4 +1,4 @@
-// PNG files through libpng (Debian libpng-dev). Writing is atomic (keyframes/atomic_file.h):
+// PNG files through libpng (Debian libpng-dev). Writing is atomic (keyframes/io/atomic_file.h):
 // a failed or interrupted write never leaves a half-written image. The compression level is a
 // parameter because it dominates the cost of many frames: level 1 is ~4x faster than 6 here
 // (STACK.md: 11 ms against 41-51 ms for a 1280x720 frame).

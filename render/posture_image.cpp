@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "core/kinematics.h"
-#include "core/terrain.h"
+#include "core/robot/kinematics.h"
+#include "core/sim/terrain.h"
 #include "render/osmesa_context.h"
 #include "render/robot_camera.h"
 #include "render/robot_renderer.h"

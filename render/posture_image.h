@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/robot_model.h"
+#include "core/robot/robot_model.h"
 #include "render/camera.h"
 #include "render/image.h"
 

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "core/kinematics.h"
-#include "keyframes/atomic_file.h"
+#include "core/robot/kinematics.h"
+#include "keyframes/io/atomic_file.h"
 #include "render/cairo_output.h"
 
 namespace sg {

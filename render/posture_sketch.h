@@ -1,7 +1,7 @@
 // Stand-in posture pictures for Fig. 3 until the OpenGL thumbnails of render/posture_image are
 // integrated: PNGs drawn with cairo from a node's joint angles alone.
 //
-// stick_figure_postures: the robot's skeleton by forward kinematics (core/kinematics.h), seen
+// stick_figure_postures: the robot's skeleton by forward kinematics (core/robot/kinematics.h), seen
 //   from its left side, left limbs blue and right limbs red, the torso placed in root_rpy (the
 //   recording's start orientation, GraphMetadata::start_rpy: nodes do not store the torso's).
 // joint_angle_postures: a bar per joint angle, for graphs whose joints the robot model lacks.
@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "core/robot_model.h"
+#include "core/robot/robot_model.h"
 #include "render/posture_provider.h"
 
 namespace sg {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/graph/motion_graph.h"
-#include "core/robot_model.h"
+#include "core/robot/robot_model.h"
 #include "render/posture_provider.h"
 
 namespace sg {

@@ -5,7 +5,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "core/robot_model.h"
+#include "core/robot/robot_model.h"
 #include "render/camera.h"
 
 namespace sg {

@@ -7,8 +7,8 @@
 #include <array>
 #include <vector>
 
-#include "core/robot_model.h"
-#include "core/terrain.h"
+#include "core/robot/robot_model.h"
+#include "core/sim/terrain.h"
 #include "render/hsv_color.h"
 
 namespace sg {

@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "core/robot_model.h"
+#include "core/robot/robot_model.h"
 #include "render/hsv_color.h"
 
 namespace sg {

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "core/simulation.h"
+#include "core/sim/simulation.h"
 #include "render/scene.h"
 
 namespace sg {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 
 namespace sg {
 

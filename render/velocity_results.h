@@ -1,5 +1,5 @@
 // The velocity numbers the plots show, read from the results.json that `sensegraph paper`
-// writes (core/paper_protocol.h, paper_results_json): per condition, every open-loop and graph
+// writes (core/experiment/paper_protocol.h, paper_results_json): per condition, every open-loop and graph
 // run with its mean velocity and its v(t) series, and the paper's own values beside them.
 #pragma once
 
@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "keyframes/json_document.h"
+#include "keyframes/io/json_document.h"
 
 namespace sg {
 

@@ -20,3 +20,6 @@ add_subdirectory(bench)
 add_subdirectory(render)
 add_subdirectory(app)
 add_subdirectory(soak)
+# Includes point one way between the parts (keyframes/io <- keyframes <- core/robot <- core/sim
+# <- core/experiment -> core/graph; render -> core; no GL or UI under core/).
+add_test(NAME IncludeLayers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_include_layers.sh ${PROJECT_SOURCE_DIR})

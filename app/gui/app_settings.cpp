@@ -4,9 +4,9 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
-#include "keyframes/atomic_file.h"
-#include "keyframes/input_error.h"
-#include "keyframes/input_file.h"
+#include "keyframes/io/atomic_file.h"
+#include "keyframes/io/input_error.h"
+#include "keyframes/io/input_file.h"
 
 namespace sg {
 

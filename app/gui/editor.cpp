@@ -6,9 +6,9 @@
 #include <stdexcept>
 
 #include "keyframes/angle_units.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 #include "keyframes/motion_edit.h"
-#include "keyframes/name_suggestion.h"
+#include "keyframes/io/name_suggestion.h"
 
 namespace sg {
 

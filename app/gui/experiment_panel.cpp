@@ -5,7 +5,7 @@
 #include <cstring>
 
 #include "app/gui/panels.h"
-#include "core/metrics.h"
+#include "core/experiment/metrics.h"
 
 namespace sg {
 

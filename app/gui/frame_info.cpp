@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "keyframes/atomic_file.h"
+#include "keyframes/io/atomic_file.h"
 
 namespace sg {
 

@@ -11,8 +11,8 @@
 #include "app/gui/viewport_scene.h"
 #include "app/gui/viewport_texture.h"
 #include "core/graph/graph_file.h"
-#include "core/terrain.h"
-#include "keyframes/input_error.h"
+#include "core/sim/terrain.h"
+#include "keyframes/io/input_error.h"
 #include "render/robot_camera.h"
 #include "render/robot_renderer.h"
 

@@ -9,7 +9,7 @@
 #include "app/gui/headless_platform.h"
 #include "app/gui/imgui_session.h"
 #include "app/gui/script_runner.h"
-#include "core/robot_loader.h"
+#include "core/robot/robot_loader.h"
 
 namespace sg {
 

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "keyframes/atomic_file.h"
+#include "keyframes/io/atomic_file.h"
 
 namespace sg {
 

@@ -16,7 +16,7 @@ class ImGuiSession {
  public:
   // ini_path: where ImGui keeps the window layout ("" = nowhere, as headless does, so that a
   // script sees the default layout every time). The platform's context must be current.
-  // The file is read here and written by the session, atomically (keyframes/atomic_file.h),
+  // The file is read here and written by the session, atomically (keyframes/io/atomic_file.h),
   // when ImGui asks for it and at the end: ImGui's own writer truncates the file in place.
   ImGuiSession(Platform& platform, const std::string& ini_path);
   ~ImGuiSession();

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <system_error>
 
-#include "keyframes/atomic_file.h"
+#include "keyframes/io/atomic_file.h"
 #include "keyframes/motion_file.h"
 
 namespace sg {

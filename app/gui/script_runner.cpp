@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <thread>
 
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 #include "render/png_io.h"
 
 namespace sg {

@@ -5,10 +5,10 @@
 
 #include "core/graph/graph_player.h"
 #include "core/graph/graph_pruning.h"
-#include "core/graph_runs.h"
-#include "core/metrics.h"
-#include "core/open_loop_run.h"
-#include "core/simulation.h"
+#include "core/experiment/graph_runs.h"
+#include "core/experiment/metrics.h"
+#include "core/experiment/open_loop_run.h"
+#include "core/sim/simulation.h"
 
 namespace sg {
 

@@ -18,11 +18,11 @@
 #include <thread>
 #include <vector>
 
-#include "core/condition.h"
+#include "core/sim/condition.h"
 #include "core/graph/motion_graph.h"
-#include "core/robot_model.h"
-#include "core/run_result.h"
-#include "core/terrain.h"
+#include "core/robot/robot_model.h"
+#include "core/experiment/run_result.h"
+#include "core/sim/terrain.h"
 #include "keyframes/motion.h"
 
 namespace sg {

@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "app/gui/key_chord.h"
-#include "keyframes/input_error.h"
-#include "keyframes/input_file.h"
+#include "keyframes/io/input_error.h"
+#include "keyframes/io/input_file.h"
 
 namespace sg {
 

@@ -1,6 +1,6 @@
 #include "app/gui/viewport_scene.h"
 
-#include "core/open_loop_run.h"
+#include "core/experiment/open_loop_run.h"
 #include "render/posture_image.h"
 #include "render/scene_colors.h"
 

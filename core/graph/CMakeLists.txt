@@ -1,6 +1,6 @@
 # The graph layer of Sec. II: sensory states and their normalisation, the state-transition
-# graph, its recorder (II-A), pruning, the player (II-B), nearest-node search, servo noise
-# (III-C) and the graph file. Pure algorithms: no simulation, no GUI.
+# graph, its recorder (II-A), pruning, the player (II-B), nearest-node search and the graph
+# file. Pure algorithms: no simulation, no GUI.
 target_sources(sensegraph_core PRIVATE
   dwell_histogram.cpp
   graph_compatibility.cpp
@@ -15,7 +15,6 @@ target_sources(sensegraph_core PRIVATE
   motion_graph.cpp
   motor_command.cpp
   nearest_node_index.cpp
-  noise.cpp
   normaliser.cpp
   replay_trace.cpp
   state_metric.cpp

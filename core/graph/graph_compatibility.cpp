@@ -1,7 +1,7 @@
 #include "core/graph/graph_compatibility.h"
 
 #include "core/graph/graph_file.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 
 namespace sg {
 

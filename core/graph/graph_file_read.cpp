@@ -7,8 +7,8 @@
 
 #include "core/graph/graph_compatibility.h"
 #include "core/graph/graph_file.h"
-#include "keyframes/input_error.h"
-#include "keyframes/json_document.h"
+#include "keyframes/io/input_error.h"
+#include "keyframes/io/json_document.h"
 
 namespace sg {
 

@@ -1,7 +1,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/graph/graph_file.h"
-#include "keyframes/atomic_file.h"
+#include "keyframes/io/atomic_file.h"
 
 namespace sg {
 

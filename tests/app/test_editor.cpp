@@ -4,7 +4,7 @@
 
 #include "app/gui/editor.h"
 #include "keyframes/angle_units.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 #include "tests/core/robot_fixture.h"
 
 namespace sg {

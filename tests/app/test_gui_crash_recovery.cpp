@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "keyframes/angle_units.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 #include "keyframes/motion_file.h"
 #include "tests/core/robot_fixture.h"
 #include "tests/render/figure_fixtures.h"

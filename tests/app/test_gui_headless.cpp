@@ -68,7 +68,7 @@ std::string slurp(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// A save's temporary file ("NAME.tmp-PID-N", keyframes/atomic_file.h) left in a folder.
+// A save's temporary file ("NAME.tmp-PID-N", keyframes/io/atomic_file.h) left in a folder.
 bool has_temporary(const std::filesystem::path& dir) {
   for (const auto& entry : std::filesystem::directory_iterator(dir))
     if (entry.path().filename().string().find(".tmp-") != std::string::npos) return true;

@@ -14,7 +14,7 @@
 #include <functional>
 
 #include "app/gui/motion_document.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 #include "keyframes/motion_edit.h"
 #include "keyframes/motion_file.h"
 #include "tests/app/tmpfs_mount.h"

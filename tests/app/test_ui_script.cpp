@@ -9,7 +9,7 @@
 
 #include "app/gui/key_chord.h"
 #include "app/gui/ui_script.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 
 namespace sg {
 namespace {

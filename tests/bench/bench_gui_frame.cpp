@@ -20,7 +20,7 @@
 #include "app/gui/gui_app.h"
 #include "app/gui/headless_platform.h"
 #include "app/gui/imgui_session.h"
-#include "core/robot_loader.h"
+#include "core/robot/robot_loader.h"
 #include "keyframes/motion_file.h"
 
 namespace {

@@ -12,9 +12,9 @@
 
 #include <memory>
 
-#include "core/open_loop_run.h"
-#include "core/robot_loader.h"
-#include "core/simulation.h"
+#include "core/experiment/open_loop_run.h"
+#include "core/robot/robot_loader.h"
+#include "core/sim/simulation.h"
 #include "keyframes/motion_file.h"
 #include "render/osmesa_context.h"
 #include "render/png_io.h"

@@ -6,10 +6,10 @@
 // the metrics. Run in one process and compare the ratio (machines are shared and noisy).
 #include <benchmark/benchmark.h>
 
-#include "core/metrics.h"
-#include "core/open_loop_run.h"
-#include "core/robot_loader.h"
-#include "core/simulation.h"
+#include "core/experiment/metrics.h"
+#include "core/experiment/open_loop_run.h"
+#include "core/robot/robot_loader.h"
+#include "core/sim/simulation.h"
 #include "keyframes/motion_file.h"
 
 namespace {

@@ -8,3 +8,4 @@ sg_add_test(test_core_more_motions test_more_motions.cpp LIBS sensegraph_core)
 # ODE's state after an internal error is left allocated on purpose (ode_failed_step.supp).
 sg_add_test(test_core_blow_up test_blow_up.cpp LIBS sensegraph_core
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/ode_failed_step.supp")
+sg_add_test(test_core_servo_noise test_servo_noise.cpp LIBS sensegraph_core)

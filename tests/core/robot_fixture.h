@@ -7,8 +7,8 @@
 #include <cmath>
 #include <string>
 
-#include "core/robot_loader.h"
-#include "core/robot_model.h"
+#include "core/robot/robot_loader.h"
+#include "core/robot/robot_model.h"
 #include "keyframes/motion_file.h"
 
 namespace sg::test {

@@ -8,10 +8,10 @@
 #include <memory>
 #include <optional>
 
-#include "core/open_loop_run.h"
-#include "core/paper_protocol.h"
-#include "core/parallel_runs.h"
-#include "core/simulation.h"
+#include "core/experiment/open_loop_run.h"
+#include "core/experiment/paper_protocol.h"
+#include "core/experiment/parallel_runs.h"
+#include "core/sim/simulation.h"
 #include "robot_fixture.h"
 
 namespace sg {

@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/condition.h"
-#include "core/terrain.h"
-#include "keyframes/input_error.h"
+#include "core/sim/condition.h"
+#include "core/sim/terrain.h"
+#include "keyframes/io/input_error.h"
 
 namespace sg {
 namespace {

@@ -2,7 +2,7 @@
 // it crawls forward on hands and knees — torso off the floor, upright in roll.
 #include <gtest/gtest.h>
 
-#include "core/open_loop_run.h"
+#include "core/experiment/open_loop_run.h"
 #include "keyframes/motion_file.h"
 #include "robot_fixture.h"
 

@@ -5,8 +5,8 @@
 #include <thread>
 #include <vector>
 
-#include "core/ode_runtime.h"
-#include "core/simulation.h"
+#include "core/sim/ode_runtime.h"
+#include "core/sim/simulation.h"
 #include "robot_fixture.h"
 
 namespace sg {

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "core/graph/graph_pruning.h"
-#include "core/graph_runs.h"
-#include "core/paper_protocol.h"
-#include "core/parallel_runs.h"
+#include "core/experiment/graph_runs.h"
+#include "core/experiment/paper_protocol.h"
+#include "core/experiment/parallel_runs.h"
 #include "keyframes/motion_file.h"
 #include "robot_fixture.h"
 

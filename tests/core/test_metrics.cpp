@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/metrics.h"
+#include "core/experiment/metrics.h"
 
 namespace sg {
 namespace {

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "core/kinematics.h"
-#include "core/open_loop_run.h"
-#include "core/simulation.h"
+#include "core/robot/kinematics.h"
+#include "core/experiment/open_loop_run.h"
+#include "core/sim/simulation.h"
 #include "robot_fixture.h"
 
 namespace sg {

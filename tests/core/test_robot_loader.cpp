@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/kinematics.h"
-#include "core/robot_loader.h"
-#include "core/robot_side_file.h"
-#include "keyframes/input_error.h"
+#include "core/robot/kinematics.h"
+#include "core/robot/robot_loader.h"
+#include "core/robot/robot_side_file.h"
+#include "keyframes/io/input_error.h"
 #include "robot_fixture.h"
 
 namespace sg {

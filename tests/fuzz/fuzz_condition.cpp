@@ -8,8 +8,8 @@
 #include <string>
 #include <string_view>
 
-#include "core/condition.h"
-#include "keyframes/input_error.h"
+#include "core/sim/condition.h"
+#include "keyframes/io/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view spec(reinterpret_cast<const char*>(data), size);

@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "core/graph/graph_file.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "fuzz_robot.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 #include "keyframes/motion_file.h"
 #include "keyframes/motion_validate.h"
 

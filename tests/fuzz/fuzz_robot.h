@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "core/robot_loader.h"
-#include "core/robot_model.h"
+#include "core/robot/robot_loader.h"
+#include "core/robot/robot_model.h"
 
 namespace sg::fuzz {
 

@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/robot_side_file.h"
+#include "core/robot/robot_side_file.h"
 #include "fuzz_robot.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/robot_loader.h"
-#include "keyframes/input_error.h"
+#include "core/robot/robot_loader.h"
+#include "keyframes/io/input_error.h"
 
 namespace {
 

@@ -9,7 +9,7 @@
 
 #include "app/gui/key_chord.h"
 #include "app/gui/ui_script.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -9,7 +9,7 @@
 #include "core/graph/graph_file.h"
 #include "core/graph/graph_pruning.h"
 #include "core/graph/graph_recorder.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 
 namespace sg {
 namespace {

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "keyframes/angle_units.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 #include "keyframes/motion.h"
 #include "keyframes/motion_file.h"
 

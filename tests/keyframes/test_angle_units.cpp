@@ -6,7 +6,7 @@
 #include <numbers>
 #include <random>
 
-#include "keyframes/number_text.h"
+#include "keyframes/io/number_text.h"
 
 namespace sg {
 namespace {

@@ -1,4 +1,4 @@
-#include "keyframes/atomic_file.h"
+#include "keyframes/io/atomic_file.h"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>

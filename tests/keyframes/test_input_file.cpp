@@ -1,5 +1,5 @@
 // read_input_file(): what every loader refuses before it parses anything.
-#include "keyframes/input_file.h"
+#include "keyframes/io/input_file.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <string>
 
 #include "fixtures.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 
 namespace sg {
 namespace {

@@ -1,4 +1,4 @@
-#include "keyframes/json_document.h"
+#include "keyframes/io/json_document.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -7,7 +7,7 @@
 #include <string>
 
 #include "fixtures.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 
 namespace sg {
 namespace {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "fixtures.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 #include "keyframes/motion_file.h"
 
 namespace sg {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "fixtures.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 #include "keyframes/motion_file.h"
 
 namespace sg {

@@ -1,4 +1,4 @@
-#include "keyframes/name_suggestion.h"
+#include "keyframes/io/name_suggestion.h"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/robot_loader.h"
+#include "core/robot/robot_loader.h"
 #include "figure_fixtures.h"
 #include "render/paper_figures.h"
 #include "render/png_io.h"

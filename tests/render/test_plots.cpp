@@ -7,7 +7,7 @@
 #include <map>
 
 #include "figure_fixtures.h"
-#include "keyframes/input_error.h"
+#include "keyframes/io/input_error.h"
 #include "render/plots.h"
 #include "render/png_io.h"
 

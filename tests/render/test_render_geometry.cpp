@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "core/kinematics.h"
-#include "core/robot_loader.h"
+#include "core/robot/kinematics.h"
+#include "core/robot/robot_loader.h"
 #include "render/camera.h"
 #include "render/mesh_data.h"
 #include "render/scene_colors.h"

@@ -8,9 +8,9 @@
 #include <cstdlib>
 #include <memory>
 
-#include "core/kinematics.h"
-#include "core/robot_loader.h"
-#include "core/terrain.h"
+#include "core/robot/kinematics.h"
+#include "core/robot/robot_loader.h"
+#include "core/sim/terrain.h"
 #include "render/osmesa_context.h"
 #include "render/png_io.h"
 #include "render/posture_image.h"

@@ -25,10 +25,10 @@
 
 #include "core/graph/graph_file.h"
 #include "core/graph/graph_pruning.h"
-#include "core/graph_runs.h"
-#include "core/paper_protocol.h"
-#include "core/robot_loader.h"
-#include "keyframes/atomic_file.h"
+#include "core/experiment/graph_runs.h"
+#include "core/experiment/paper_protocol.h"
+#include "core/robot/robot_loader.h"
+#include "keyframes/io/atomic_file.h"
 #include "keyframes/motion_file.h"
 
 namespace sg {

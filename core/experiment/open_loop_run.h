@@ -1,0 +1,49 @@
+// One open-loop run: the robot is placed in the motion's first posture, held there while it
+// settles, then the key-frame motion q(t) is fed to the servos at every step (feed-forward,
+// no sensory feedback) for the given duration, while the run's metrics are measured.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "core/sim/condition.h"
+#include "core/robot/robot_model.h"
+#include "core/experiment/run_result.h"
+#include "core/sim/simulation.h"
+#include "keyframes/motion.h"
+
+namespace sg {
+
+struct RunOptions {
+  double duration = 240;         // s of motion after settling (the paper measures 4 minutes)
+  double settle_time = 1.0;      // s holding q(0) before the motion's clock starts
+  double metric_period = 0.01;   // s between COM/roll samples for the metrics
+  bool keep_trajectory = false;  // store the COM trajectory in the result
+  // Store v(t) per metric sample in the result (the plots). Off for hours-long runs that
+  // need only the metrics: then a run's memory does not grow with its duration.
+  bool keep_velocity_series = true;
+  // With servo noise (condition `noise`, Sec. III-C) the open-loop baseline is played as the
+  // paper did: linear transitions over transition_time between nominal postures, each
+  // target perturbed by Gaussian noise of standard deviation eta(v).
+  double transition_time = 0.045;  // s, t_T (the paper measured 45 ms in graph replay)
+  std::uint64_t noise_seed = 0;
+  // Called now and then with the fraction done (0..1); may be empty.
+  std::function<void(double)> progress;
+  // Called after every simulation step with the motion time; returning false ends the run
+  // there (the app's stop button). May be empty. It runs on the simulating thread: the app
+  // copies what it draws here, under its own lock.
+  std::function<bool(const Simulation&, double)> on_step;
+};
+
+// Never throws for a run that blows up: the result then has ok = false and the error.
+// Before v(t) is defined (the first 2T = 8 s) eta has no velocity to read and no noise is
+// added (interpretation: noise before 2T).
+RunResult run_open_loop(const RobotModel& robot, const Motion& motion, const Condition& condition,
+                        const SimConfig& config, const RunOptions& options);
+
+// The start posture and orientation of a motion, as the Simulation constructor takes them.
+Eigen::VectorXd start_posture(const Motion& motion);
+Eigen::Vector3d start_rpy(const Motion& motion);
+
+}  // namespace sg

@@ -1,0 +1,69 @@
+// The paper's experiments (Sec. III) as one protocol: record the crawl's graph from open-loop
+// runs on flat ground, then compare open-loop and graph replay in the reference conditions
+// and under each change (friction 10 %, half mass, 20 degree slope, rough terrain), and with
+// servo noise on rough terrain. The paper's own numbers come along for the table.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/experiment/graph_runs.h"
+#include "core/experiment/run_result.h"
+
+namespace sg {
+
+struct PaperProtocol {
+  int record_executions = 100;  // the paper: 100
+  double Delta = 2.0;           // the paper: 2
+  double duration = 240;        // s per run (the paper: 4 minutes)
+  int seeds = 3;                // runs per condition and mode (the paper: one; we show spread)
+  int noise_runs = 30;          // the paper: 30 each way
+  bool quick = false;
+
+  static PaperProtocol full() { return {}; }
+  // A smaller version for CI and a first look (under 2 minutes on 2 cores).
+  static PaperProtocol quick_version() { return {20, 2.0, 60, 1, 3, true}; }
+};
+
+// One row of the paper's Sec. III-B list (cm/s).
+struct PaperReference {
+  std::string condition;
+  std::string label;
+  double open_loop;
+  double graph;
+};
+const std::vector<PaperReference>& paper_references();  // flat, friction, mass, slope, rough
+
+struct ConditionRuns {
+  std::string condition;
+  std::string label;
+  std::vector<RunResult> open_loop, graph;
+};
+
+struct PaperResults {
+  PaperProtocol protocol;
+  std::size_t graph_nodes = 0, graph_edges = 0;
+  std::unique_ptr<MotionGraph> graph;   // as recorded
+  std::unique_ptr<MotionGraph> pruned;  // what the replays used
+  std::vector<ConditionRuns> conditions;
+  ConditionRuns noise;                               // rough terrain with servo noise
+  std::vector<std::unique_ptr<MotionGraph>> traces;  // seed-1 graph replay per condition (Fig. 4)
+  double transition_time_s = 0;                      // t_T measured in the flat graph replays
+  double record_wall_s = 0, wall_time_s = 0;
+  int threads = 1;
+  bool record_ok = true;
+  std::string record_error;
+};
+
+// Runs the protocol with `threads` worker threads. progress(stage, done, total).
+PaperResults run_paper_protocol(
+    const RobotModel& robot, const Motion& motion, const PaperProtocol& protocol, int threads,
+    const std::function<void(const std::string&, int, int)>& progress = {});
+
+std::string paper_results_markdown(const PaperResults& results);
+nlohmann::json paper_results_json(const PaperResults& results);
+
+}  // namespace sg

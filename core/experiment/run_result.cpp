@@ -1,0 +1,76 @@
+#include "core/experiment/run_result.h"
+
+#include <cstdio>
+
+#include "core/experiment/metrics.h"
+
+namespace sg {
+
+nlohmann::json RunResult::to_json(bool with_series) const {
+  nlohmann::json j;
+  j["ok"] = ok;
+  if (!ok) j["error"] = error;
+  j["mode"] = mode;
+  j["motion"] = motion;
+  j["condition"] = condition;
+  j["seed"] = seed;
+  j["duration_s"] = duration_s;
+  j["mean_velocity_cm_s"] = mean_velocity_cm_s;
+  j["velocity_measured"] = velocity_measured;
+  j["roll_variance_rad2"] = roll_variance_rad2;
+  j["roll_mean_rad"] = roll_mean_rad;
+  j["mean_torso_elevation_rad"] = mean_torso_elevation_rad;
+  j["mean_com_height_m"] = mean_com_height_m;
+  j["com_start_m"] = {com_start.x(), com_start.y(), com_start.z()};
+  j["com_end_m"] = {com_end.x(), com_end.y(), com_end.z()};
+  j["forward_progress_m"] = forward_progress_m;
+  j["heading_change_rad"] = heading_change_rad;
+  j["final_torso_elevation_rad"] = final_torso_elevation_rad;
+  j["final_torso_front_z"] = final_torso_front_z;
+  j["fall_time_s"] = fall_time_s;
+  j["wall_time_s"] = wall_time_s;
+  if (graph.present) {
+    j["visited_nodes"] = graph.visited_offline_nodes;
+    j["new_states"] = graph.new_states;
+    j["graph"] = {{"offline_nodes", graph.offline_nodes},
+                  {"visited_offline_nodes", graph.visited_offline_nodes},
+                  {"new_states", graph.new_states},
+                  {"edge_commands", graph.edge_commands},
+                  {"reach_commands", graph.reach_commands},
+                  {"hold_commands", graph.hold_commands},
+                  {"stalled_edges", graph.stalled_edges},
+                  {"mean_transition_time_s", graph.mean_transition_time_s}};
+  }
+  if (with_series) {
+    j["sample_period_s"] = sample_period_s;
+    j["velocity_cm_s"] = velocity_cm_s;
+    nlohmann::json traj = nlohmann::json::array();
+    for (const Eigen::Vector3d& p : com_trajectory) traj.push_back({p.x(), p.y(), p.z()});
+    j["com_trajectory_m"] = traj;
+  }
+  return j;
+}
+
+std::string RunResult::summary() const {
+  char buf[512];
+  if (!ok) {
+    std::snprintf(buf, sizeof buf, "%s %s [%s] seed %llu: FAILED after %.1f s: %s", mode.c_str(),
+                  motion.c_str(), condition.c_str(), static_cast<unsigned long long>(seed),
+                  duration_s, error.c_str());
+  } else {
+    char velocity[64];
+    if (velocity_measured)
+      std::snprintf(velocity, sizeof velocity, "%.2f cm/s", mean_velocity_cm_s);
+    else
+      std::snprintf(velocity, sizeof velocity, "n/a (v(t) needs 2T = %.0f s)", 2 * kVelocityWindow);
+    std::snprintf(buf, sizeof buf,
+                  "%s %s [%s] seed %llu: %.1f s, mean velocity %s, forward %.2f m, roll "
+                  "variance %.4f rad^2%s",
+                  mode.c_str(), motion.c_str(), condition.c_str(),
+                  static_cast<unsigned long long>(seed), duration_s, velocity, forward_progress_m,
+                  roll_variance_rad2, fall_time_s >= 0 ? ", FELL OVER" : "");
+  }
+  return buf;
+}
+
+}  // namespace sg

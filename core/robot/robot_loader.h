@@ -1,0 +1,24 @@
+// Loads a robot from a URDF file (urdfdom) and its side file. The loader is general: any URDF
+// tree of revolute, continuous and fixed joints with box, cylinder and sphere collision shapes
+// loads; fixed joints are merged into their parent link. Every problem is reported as
+// InputError with the URDF line of the element at fault.
+#pragma once
+
+#include <string>
+
+#include "core/robot/robot_model.h"
+
+namespace sg {
+
+// The side file defaults to "<urdf without .urdf>.json" next to the URDF; when it does not
+// exist, default servo and sensor parameters are used and a warning is recorded.
+RobotModel load_robot(const std::string& urdf_path, const std::string& side_file_path = "");
+
+// Parses URDF text; file_label names it in error messages.
+RobotModel parse_robot_urdf(const std::string& urdf_text, const std::string& file_label);
+
+// Path of the built-in robot (assets/robot/humanoid22.urdf), found relative to the
+// executable's install tree or the source tree.
+std::string builtin_robot_path();
+
+}  // namespace sg

@@ -1,0 +1,117 @@
+#include "core/sim/condition.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "keyframes/io/input_error.h"
+
+namespace sg {
+
+namespace {
+
+std::string trim(std::string_view s) {
+  size_t a = 0, b = s.size();
+  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
+  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
+  return std::string(s.substr(a, b - a));
+}
+
+double parse_number(const std::string& key, const std::string& text, const std::string& label) {
+  double v = 0;
+  const char* end = text.data() + text.size();
+  auto [p, ec] = std::from_chars(text.data(), end, v);
+  if (ec != std::errc() || p != end || !std::isfinite(v))
+    throw InputError(label, 0, "'" + key + "' needs a number, got '" + text + "'");
+  return v;
+}
+
+std::string format_number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+Condition Condition::parse(std::string_view spec, const std::string& label) {
+  Condition c;
+  std::vector<std::string> parts;
+  std::string item;
+  std::istringstream in{std::string(spec)};
+  while (std::getline(in, item, ',')) parts.push_back(trim(item));
+  if (parts.empty()) throw InputError(label, 0, "empty condition (try 'flat')");
+  std::vector<std::string> seen;  // keys so far
+  for (const std::string& part : parts) {
+    if (part.empty())
+      throw InputError(label, 0, "empty item in condition '" + std::string(spec) + "'");
+    const size_t sep = part.find_first_of("=:");
+    const std::string key = part.substr(0, sep);
+    const std::string value = sep == std::string::npos ? "" : trim(part.substr(sep + 1));
+    const bool has_value = sep != std::string::npos;
+    // "friction=0.1,friction=0.5" would otherwise quietly mean the last one.
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      throw InputError(label, 0, "'" + key + "' is given twice in '" + std::string(spec) + "'");
+    seen.push_back(key);
+    auto need_value = [&] {
+      if (!has_value || value.empty())
+        throw InputError(label, 0, "'" + key + "' needs a value, e.g. " + key + "=0.5");
+    };
+    auto no_value = [&] {
+      if (has_value) throw InputError(label, 0, "'" + key + "' takes no value");
+    };
+    if (key == "flat") {
+      no_value();
+    } else if (key == "friction") {
+      need_value();
+      c.friction_scale = parse_number(key, value, label);
+      if (c.friction_scale <= 0 || c.friction_scale > 10)
+        throw InputError(label, 0, "friction scale must be in (0, 10], got " + value);
+    } else if (key == "mass") {
+      need_value();
+      c.mass_scale = parse_number(key, value, label);
+      if (c.mass_scale <= 0 || c.mass_scale > 10)
+        throw InputError(label, 0, "mass scale must be in (0, 10], got " + value);
+    } else if (key == "slope") {
+      need_value();
+      c.slope_deg = parse_number(key, value, label);
+      if (std::abs(c.slope_deg) > 45)
+        throw InputError(label, 0, "slope must be within [-45, 45] degrees, got " + value);
+    } else if (key == "rough") {
+      c.rough = true;
+      if (has_value) {
+        std::uint64_t seed = 0;
+        auto [p, ec] = std::from_chars(value.data(), value.data() + value.size(), seed);
+        if (ec != std::errc() || p != value.data() + value.size())
+          throw InputError(
+              label, 0, "rough terrain seed must be a non-negative integer, got '" + value + "'");
+        c.rough_seed = seed;
+      }
+    } else if (key == "noise") {
+      no_value();
+      c.servo_noise = true;
+    } else {
+      throw InputError(label, 0,
+                       "unknown condition '" + key +
+                           "' (known: flat, friction=F, mass=M, slope=DEG, rough[:SEED], noise)");
+    }
+  }
+  return c;
+}
+
+std::string Condition::to_string() const {
+  std::vector<std::string> parts;
+  if (friction_scale != 1.0) parts.push_back("friction=" + format_number(friction_scale));
+  if (mass_scale != 1.0) parts.push_back("mass=" + format_number(mass_scale));
+  if (slope_deg != 0.0) parts.push_back("slope=" + format_number(slope_deg));
+  if (rough) parts.push_back(rough_seed ? "rough:" + std::to_string(*rough_seed) : "rough");
+  if (servo_noise) parts.push_back("noise");
+  if (parts.empty()) return "flat";
+  std::string out = parts[0];
+  for (size_t i = 1; i < parts.size(); ++i) out += "," + parts[i];
+  return out;
+}
+
+}  // namespace sg

@@ -1,0 +1,473 @@
+#include "core/sim/simulation.h"
+
+#include <ode/ode.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "core/robot/kinematics.h"
+#include "core/sim/ode_robot.h"
+#include "core/sim/ode_runtime.h"
+
+namespace sg {
+
+SimulationError::SimulationError(double time, const std::string& reason)
+    : std::runtime_error("simulation blew up at t=" + std::to_string(time) + " s: " + reason),
+      time_(time) {}
+
+namespace {
+
+constexpr int kMaxContactsPerPair = 4;
+constexpr size_t kMaxContacts = 1024;
+
+// A contact joint this step, with the feedback ODE fills during the step.
+struct ActiveContact {
+  int fsr;
+  int link;
+  Eigen::Vector3d position;
+  Eigen::Vector3d normal;  // from the environment into the robot
+};
+
+}  // namespace
+
+struct Simulation::Impl {
+  const RobotModel& robot;
+  Condition condition;
+  SimConfig config;
+  Terrain terrain;
+
+  dWorldID world = nullptr;
+  dSpaceID robot_space = nullptr;
+  dSpaceID env_space = nullptr;
+  dJointGroupID contact_group = nullptr;
+  dThreadingImplementationID threading = nullptr;
+  // ODE raised an internal error inside a step: its threading implementation still holds the
+  // interrupted step's jobs and asserts (aborting the process) if freed, so it is left
+  // allocated, a few kilobytes per failed run (LSan suppression: tests/core/ode_failed_step.supp).
+  bool ode_failed = false;
+  OdeRobot body;
+
+  std::uint32_t ode_random = 0;
+  std::mt19937_64 sensor_rng;
+  double time = 0;
+  long steps = 0;
+  double mu = 1.0;
+
+  Eigen::VectorXd targets, angles, true_angles, forces, raw_forces, filtered_forces;
+  std::vector<ActiveContact> active;
+  std::vector<dJointFeedback> feedback;
+  std::vector<ContactPoint> contact_points;
+  Eigen::Vector3d start_com = Eigen::Vector3d::Zero();
+
+  Impl(const RobotModel& r, const Condition& c, const SimConfig& cfg)
+      : robot(r),
+        condition(c),
+        config(cfg),
+        terrain(make_terrain(c, cfg.seed)),
+        sensor_rng(cfg.seed ^ 0x5eed5eedULL) {
+    feedback.resize(kMaxContacts);
+    active.reserve(kMaxContacts);
+  }
+
+  ~Impl() {
+    if (contact_group) dJointGroupDestroy(contact_group);
+    if (robot_space) dSpaceDestroy(robot_space);
+    if (env_space) dSpaceDestroy(env_space);
+    if (world) dWorldDestroy(world);
+    if (threading && !ode_failed) dThreadingFreeImplementation(threading);
+  }
+
+  void create_world() {
+    ensure_ode_ready_for_this_thread();
+    world = dWorldCreate();
+    // Each world gets its own self-threaded implementation: ODE's default shared one is not
+    // safe when worlds step on several threads (STACK.md).
+    threading = dThreadingAllocateSelfThreadedImplementation();
+    dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading),
+                                         threading);
+    dWorldSetGravity(world, 0, 0, -9.81);
+    dWorldSetQuickStepNumIterations(world, config.iterations);
+    dWorldSetERP(world, 0.2);
+    dWorldSetCFM(world, 1e-6);
+    dWorldSetContactSurfaceLayer(world, 0.0005);
+    robot_space = dSimpleSpaceCreate(nullptr);
+    env_space = dHashSpaceCreate(nullptr);
+    dHashSpaceSetLevels(env_space, -3, 2);
+    contact_group = dJointGroupCreate(0);
+    mu = config.friction * condition.friction_scale;
+
+    const Eigen::Vector3d& n = terrain.plane_normal;
+    dCreatePlane(env_space, n.x(), n.y(), n.z(), 0);
+    for (const TerrainBox& t : terrain.tiles) {
+      dGeomID g = dCreateBox(env_space, t.size.x(), t.size.y(), t.size.z());
+      dGeomSetPosition(g, t.center.x(), t.center.y(), t.center.z());
+      dMatrix3 r;
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) r[i * 4 + j] = t.rotation(i, j);
+        r[i * 4 + 3] = 0;
+      }
+      dGeomSetRotation(g, r);
+    }
+    body.build(world, robot_space, robot, condition.mass_scale);
+  }
+
+  // Is any robot geom touching the environment?
+  bool touches_environment() {
+    bool touching = false;
+    dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), reinterpret_cast<dGeomID>(env_space),
+                   &touching, [](void* data, dGeomID a, dGeomID b) {
+                     dContactGeom c;
+                     if (dCollide(a, b, 1, &c, sizeof(dContactGeom)) > 0)
+                       *static_cast<bool*>(data) = true;
+                   });
+    return touching;
+  }
+
+  void place(const Eigen::VectorXd& q0, const Eigen::Vector3d& rpy) {
+    Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
+    // On a slope the robot starts lying along the ground: tilt it with the surface.
+    root.linear() =
+        rotation_from_rpy(0, -terrain.slope_rad, 0) * rotation_from_rpy(rpy.x(), rpy.y(), rpy.z());
+    std::vector<Eigen::Isometry3d> poses = forward_kinematics(robot, q0, root);
+    body.place(poses);
+    // Lowest point of the robot at z = 0, then up in 1 mm steps until nothing touches.
+    double min_z = INFINITY;
+    for (dGeomID g : body.geoms) {
+      dReal aabb[6];
+      dGeomGetAABB(g, aabb);
+      min_z = std::min(min_z, static_cast<double>(aabb[4]));
+    }
+    double lift = std::isfinite(min_z) ? -min_z : 0.0;
+    for (int i = 0; i < 1000; ++i) {
+      for (Eigen::Isometry3d& p : poses) p.translation().z() += (i == 0 ? lift : 0.001);
+      body.place(poses);
+      if (!touches_environment()) break;
+    }
+    // One more millimetre of clearance so the first step starts without penetration.
+    for (Eigen::Isometry3d& p : poses) p.translation().z() += 0.001;
+    body.place(poses);
+  }
+
+  static void near_callback(void* data, dGeomID a, dGeomID b) {
+    static_cast<Impl*>(data)->collide(a, b);
+  }
+
+  void collide(dGeomID a, dGeomID b) {
+    // Robot geoms carry their FSR index + 1 as data; the environment's carry nothing.
+    if (!dGeomGetData(a)) std::swap(a, b);
+    const intptr_t tag = reinterpret_cast<intptr_t>(dGeomGetData(a));
+    if (tag == 0) return;
+    if (dGeomGetData(b) != nullptr) {  // self-collision
+      dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
+      if (ba == bb || dAreConnected(ba, bb)) return;
+    }
+    dContactGeom cg[kMaxContactsPerPair];
+    const int n = dCollide(a, b, kMaxContactsPerPair, cg, sizeof(dContactGeom));
+    for (int i = 0; i < n && active.size() < kMaxContacts; ++i) {
+      dContact c;
+      std::memset(&c, 0, sizeof(c));
+      c.geom = cg[i];
+      c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      c.surface.mu = mu;
+      // Contact stiffness k and damping c as ODE's ERP and CFM for this time step.
+      const double h = config.dt, k = config.contact_stiffness, d = config.contact_damping;
+      c.surface.soft_erp = h * k / (h * k + d);
+      c.surface.soft_cfm = 1.0 / (h * k + d);
+      dJointID j = dJointCreateContact(world, contact_group, &c);
+      dJointAttach(j, dGeomGetBody(a), dGeomGetBody(b));
+      dJointSetFeedback(j, &feedback[active.size()]);
+      const int fsr = static_cast<int>(tag - 1);
+      active.push_back({fsr, body.geom_link[fsr], to_eigen(cg[i].pos), to_eigen(cg[i].normal)});
+    }
+  }
+
+  void apply_servos() {
+    for (size_t j = 0; j < robot.joints.size(); ++j) {
+      const ServoParams& s = robot.joints[j].servo;
+      const int i = static_cast<int>(j);
+      // A PWM-driven DC motor behind a P controller: duty u = kp * error / stall torque,
+      // saturated at +-1, and the motor torque max_torque * u - b * rate, where the back-EMF
+      // b = max_torque / max_speed (plus kd) damps the joint at every speed, not only at the
+      // torque-speed limit. Written as b * (v_d - rate) with v_d = max_torque * u / b, this is
+      // exactly ODE's hinge motor aiming at v_d with constraint softness CFM = 1 / b: ODE
+      // solves it implicitly, so the heavy damping stays stable on the lightest link at 1 ms.
+      // The force limit is the stall torque (the driver's current limit).
+      const double b = servo_damping(s);
+      const double error = targets[j] - body.hinge_angle(i);
+      const double u = std::clamp(s.kp * error / s.max_torque, -1.0, 1.0);
+      const dJointID h = body.hinges[j];
+      dJointSetHingeParam(h, dParamVel, s.max_torque * u / b);
+      dJointSetHingeParam(h, dParamFMax, s.max_torque);
+    }
+  }
+
+  void read_sensors() {
+    for (size_t j = 0; j < robot.joints.size(); ++j)
+      true_angles[j] = body.hinge_angle(static_cast<int>(j));
+    raw_forces.setZero();
+    contact_points.clear();
+    for (size_t i = 0; i < active.size(); ++i) {
+      const ActiveContact& c = active[i];
+      // feedback f1 is the force on body 1, the robot's body; its component along the
+      // normal (environment -> robot) is what a pressure sensor on that surface feels.
+      const double fn = std::max(0.0, to_eigen(feedback[i].f1).dot(c.normal));
+      raw_forces[c.fsr] += fn;
+      contact_points.push_back({c.fsr, c.position, c.normal, fn});
+    }
+    // The FSR's first-order response (robot_model.h: SensorModel::fsr_time_constant).
+    const double tau = robot.sensors.fsr_time_constant;
+    if (tau > 0) {
+      filtered_forces += (1.0 - std::exp(-config.dt / tau)) * (raw_forces - filtered_forces);
+    } else {
+      filtered_forces = raw_forces;
+    }
+    forces = filtered_forces;
+    angles = true_angles;
+    if (robot.sensors.noise_enabled) {
+      std::normal_distribution<double> unit(0.0, 1.0);
+      for (Eigen::Index j = 0; j < angles.size(); ++j)
+        angles[j] += robot.sensors.encoder_sigma * unit(sensor_rng);
+      for (Eigen::Index f = 0; f < forces.size(); ++f)
+        forces[f] = std::max(0.0, forces[f] + robot.sensors.fsr_sigma * unit(sensor_rng));
+    }
+  }
+
+  void check_sanity() {
+    for (size_t i = 0; i < body.bodies.size(); ++i) {
+      const Eigen::Vector3d p = to_eigen(dBodyGetPosition(body.bodies[i]));
+      const Eigen::Vector3d v = to_eigen(dBodyGetLinearVel(body.bodies[i]));
+      const Eigen::Vector3d w = to_eigen(dBodyGetAngularVel(body.bodies[i]));
+      const std::string& name = robot.links[i].name;
+      if (!p.allFinite() || !v.allFinite() || !w.allFinite())
+        throw SimulationError(time, "non-finite state of link '" + name + "'");
+      if ((p - start_com).norm() > config.max_distance)
+        throw SimulationError(
+            time, "link '" + name + "' flew " + std::to_string((p - start_com).norm()) + " m away");
+      if (v.norm() > 50 || w.norm() > 500)
+        throw SimulationError(time, "link '" + name + "' moves at an impossible speed");
+    }
+    for (size_t j = 0; j < body.hinges.size(); ++j) {
+      dVector3 a1, a2;
+      dJointGetHingeAnchor(body.hinges[j], a1);
+      dJointGetHingeAnchor2(body.hinges[j], a2);
+      const double gap = (to_eigen(a1) - to_eigen(a2)).norm();
+      if (!(gap <= config.max_joint_gap))
+        throw SimulationError(time, "joint '" + robot.joints[j].name + "' torn apart (" +
+                                        std::to_string(gap * 1000) + " mm between its anchors)");
+    }
+  }
+
+  // Swaps this world's ODE random state in for the step and the caller's back in after it,
+  // also when the step throws.
+  struct OwnRandomState {
+    std::uint32_t& own;
+    std::uint32_t saved = ode_random_state();
+    explicit OwnRandomState(std::uint32_t& state) : own(state) { set_ode_random_state(own); }
+    ~OwnRandomState() {
+      own = ode_random_state();
+      set_ode_random_state(saved);
+    }
+  };
+
+  void step() {
+    apply_servos();
+    active.clear();
+    try {
+      // The whole step (collision included) draws from this world's own ODE random state.
+      const OwnRandomState random(ode_random);
+      dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), reinterpret_cast<dGeomID>(env_space),
+                     this, &near_callback);
+      if (config.self_collision) dSpaceCollide(robot_space, this, &near_callback);
+      dWorldQuickStep(world, config.dt);
+    } catch (const OdeInternalError& e) {
+      ode_failed = true;
+      dJointGroupEmpty(contact_group);
+      throw SimulationError(time + config.dt,
+                            std::string("ODE failed inside the step (a non-finite "
+                                        "or singular state): ") +
+                                e.what());
+    }
+    read_sensors();
+    dJointGroupEmpty(contact_group);
+    time += config.dt;
+    ++steps;
+    check_sanity();
+  }
+
+  Eigen::Vector3d com() const {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    double m = 0;
+    for (dBodyID b : body.bodies) {
+      dMass mass;
+      dBodyGetMass(b, &mass);
+      sum += mass.mass * to_eigen(dBodyGetPosition(b));
+      m += mass.mass;
+    }
+    return sum / m;
+  }
+};
+
+Simulation::Simulation(const RobotModel& robot, const Condition& condition, const SimConfig& config,
+                       const Eigen::VectorXd& q0, const Eigen::Vector3d& start_rpy)
+    : impl_(std::make_unique<Impl>(robot, condition, config)) {
+  Impl& s = *impl_;
+  const size_t n = robot.joints.size();
+  if (static_cast<size_t>(q0.size()) != n)
+    throw std::invalid_argument("initial posture has " + std::to_string(q0.size()) +
+                                " angles, robot has " + std::to_string(n) + " joints");
+  s.ode_random = static_cast<std::uint32_t>(config.seed * 2654435761ULL);
+  s.create_world();
+  s.targets = Eigen::VectorXd::Zero(n);
+  s.angles = s.true_angles = Eigen::VectorXd::Zero(n);
+  s.forces = s.raw_forces = s.filtered_forces = Eigen::VectorXd::Zero(robot.fsr_count());
+  s.place(q0, start_rpy);
+  s.start_com = s.com();
+  set_servo_targets(q0);
+  s.read_sensors();
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::set_servo_targets(const Eigen::VectorXd& q) {
+  Impl& s = *impl_;
+  for (size_t j = 0; j < s.robot.joints.size(); ++j) {
+    const RobotJoint& joint = s.robot.joints[j];
+    const double v = q[j];
+    // A NaN target would reach ODE's motors and its state; the run ends here instead.
+    if (!std::isfinite(v))
+      throw SimulationError(s.time, "servo target of joint '" + joint.name + "' is not finite");
+    s.targets[j] = joint.limited ? std::clamp(v, joint.lower, joint.upper) : v;
+  }
+}
+
+const Eigen::VectorXd& Simulation::servo_targets() const {
+  return impl_->targets;
+}
+void Simulation::step() {
+  impl_->step();
+}
+
+void Simulation::settle(double seconds) {
+  const long n = std::lround(seconds / impl_->config.dt);
+  for (long i = 0; i < n; ++i) impl_->step();
+}
+
+void Simulation::step_physics_only() {
+  Impl& s = *impl_;
+  s.apply_servos();
+  s.active.clear();
+  {
+    const Impl::OwnRandomState random(s.ode_random);
+    dSpaceCollide2(reinterpret_cast<dGeomID>(s.robot_space), reinterpret_cast<dGeomID>(s.env_space),
+                   &s, &Impl::near_callback);
+    dWorldQuickStep(s.world, s.config.dt);
+  }
+  dJointGroupEmpty(s.contact_group);
+  s.time += s.config.dt;
+  ++s.steps;
+}
+const Eigen::Vector3d& Simulation::start_center_of_mass() const {
+  return impl_->start_com;
+}
+double Simulation::time() const {
+  return impl_->time;
+}
+long Simulation::step_count() const {
+  return impl_->steps;
+}
+const Eigen::VectorXd& Simulation::joint_angles() const {
+  return impl_->angles;
+}
+const Eigen::VectorXd& Simulation::fsr_forces() const {
+  return impl_->forces;
+}
+const Eigen::VectorXd& Simulation::true_joint_angles() const {
+  return impl_->true_angles;
+}
+Eigen::Vector3d Simulation::center_of_mass() const {
+  return impl_->com();
+}
+
+Eigen::Vector3d Simulation::center_of_mass_velocity() const {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double m = 0;
+  for (dBodyID b : impl_->body.bodies) {
+    dMass mass;
+    dBodyGetMass(b, &mass);
+    sum += mass.mass * to_eigen(dBodyGetLinearVel(b));
+    m += mass.mass;
+  }
+  return sum / m;
+}
+
+double Simulation::torso_roll() const {
+  const Eigen::Matrix3d r = rotation_to_eigen(dBodyGetRotation(impl_->body.bodies[0]));
+  return std::asin(std::clamp(r(2, 1), -1.0, 1.0));
+}
+
+double Simulation::torso_elevation() const {
+  const Eigen::Matrix3d r = rotation_to_eigen(dBodyGetRotation(impl_->body.bodies[0]));
+  return std::asin(std::clamp(r(2, 2), -1.0, 1.0));
+}
+
+double Simulation::torso_front_z() const {
+  return rotation_to_eigen(dBodyGetRotation(impl_->body.bodies[0]))(2, 0);
+}
+
+double Simulation::torso_heading() const {
+  const Eigen::Matrix3d r = rotation_to_eigen(dBodyGetRotation(impl_->body.bodies[0]));
+  // Front (x) plus long (z) axis: horizontal and forward both standing and prone, and
+  // continuous in between.
+  const Eigen::Vector3d axis = r.col(0) + r.col(2);
+  return std::atan2(axis.y(), axis.x());
+}
+
+double Simulation::total_mass() const {
+  return impl_->body.total_mass;
+}
+
+std::vector<Eigen::Isometry3d> Simulation::link_poses() const {
+  std::vector<Eigen::Isometry3d> out;
+  for (size_t i = 0; i < impl_->body.bodies.size(); ++i)
+    out.push_back(impl_->body.link_pose(static_cast<int>(i)));
+  return out;
+}
+
+const std::vector<ContactPoint>& Simulation::contacts() const {
+  return impl_->contact_points;
+}
+const Terrain& Simulation::terrain() const {
+  return impl_->terrain;
+}
+const RobotModel& Simulation::robot() const {
+  return impl_->robot;
+}
+const SimConfig& Simulation::config() const {
+  return impl_->config;
+}
+const Condition& Simulation::condition() const {
+  return impl_->condition;
+}
+
+void Simulation::apply_root_force(const Eigen::Vector3d& f) {
+  dBodyAddForce(impl_->body.bodies[0], f.x(), f.y(), f.z());
+}
+
+std::uint64_t Simulation::state_hash() const {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the raw bytes of the state
+  auto mix = [&h](const dReal* v, int n) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(v);
+    for (size_t i = 0; i < n * sizeof(dReal); ++i) h = (h ^ bytes[i]) * 1099511628211ULL;
+  };
+  for (dBodyID b : impl_->body.bodies) {
+    mix(dBodyGetPosition(b), 3);
+    mix(dBodyGetQuaternion(b), 4);
+    mix(dBodyGetLinearVel(b), 3);
+    mix(dBodyGetAngularVel(b), 3);
+  }
+  return h;
+}
+
+}  // namespace sg

@@ -1,0 +1,113 @@
+// One ODE world holding one robot on one terrain, stepped at a fixed time step. The robot is
+// driven by position servos (set_servo_targets) and read through its sensors: joint encoders
+// and one FSR per collision shape reporting the normal contact force on it. Several
+// Simulations may run on several threads at once; the same seed gives a bit-identical run.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/sim/condition.h"
+#include "core/robot/robot_model.h"
+#include "core/sim/terrain.h"
+
+namespace sg {
+
+struct SimConfig {
+  double dt = 0.001;               // s; see docs/simulation.md for how it was chosen
+  int iterations = 20;             // dWorldQuickStep iterations
+  double friction = 1.0;           // reference Coulomb friction robot/ground (rubber pads on a mat)
+  double contact_stiffness = 5e4;  // N/m, soft contact (servo horn rubber, FSR pads)
+  double contact_damping = 300;    // N s/m
+  bool self_collision = false;     // non-adjacent links against each other
+  double max_distance = 100;       // m from the start: beyond it the run has blown up
+  double max_joint_gap = 0.02;     // m between a hinge's two anchors: beyond it, torn apart
+  std::uint64_t seed = 1;          // ODE constraint order, sensor noise, rough terrain
+};
+
+// The run cannot continue (NaN state, a body flying off, a joint torn apart).
+class SimulationError : public std::runtime_error {
+ public:
+  SimulationError(double time, const std::string& reason);
+  double time() const { return time_; }
+
+ private:
+  double time_;
+};
+
+struct ContactPoint {
+  int fsr = -1;              // which FSR (collision shape) touched
+  Eigen::Vector3d position;  // world
+  Eigen::Vector3d normal;    // from the environment into the robot
+  double normal_force = 0;   // N, after the last step
+};
+
+class Simulation {
+ public:
+  // Places the robot in posture q0 with its root link turned by start_rpy (roll, pitch, yaw in
+  // radians; on a slope it is also tilted with the ground), just clear of the terrain.
+  Simulation(const RobotModel& robot, const Condition& condition, const SimConfig& config,
+             const Eigen::VectorXd& q0, const Eigen::Vector3d& start_rpy = Eigen::Vector3d::Zero());
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Servo targets, one per joint (radians); clamped to the joint limits. A non-finite target
+  // throws SimulationError: the run cannot go on sensibly.
+  void set_servo_targets(const Eigen::VectorXd& q);
+  const Eigen::VectorXd& servo_targets() const;
+
+  // Advances by config().dt; throws SimulationError when the run has blown up.
+  void step();
+  // Steps for `seconds` holding the current servo targets (the settling before a run).
+  void settle(double seconds);
+  // Servo torques, collision and the ODE step only — no sensor readings or blow-up checks.
+  // For the benchmark that measures what the whole loop costs over bare ODE stepping (the
+  // servos stay: without them the robot would collapse onto another contact load).
+  void step_physics_only();
+  double time() const;
+  long step_count() const;
+
+  // Sensors, as of the last step (noise added when the robot's sensor model enables it).
+  const Eigen::VectorXd& joint_angles() const;  // encoders, rad
+  const Eigen::VectorXd& fsr_forces() const;    // N, one per collision shape
+  // Ground truth for metrics and tests.
+  const Eigen::VectorXd& true_joint_angles() const;
+  Eigen::Vector3d center_of_mass() const;
+  // The COM where the robot was placed; SimConfig::max_distance is measured from it.
+  const Eigen::Vector3d& start_center_of_mass() const;
+  Eigen::Vector3d center_of_mass_velocity() const;
+  // Lateral tilt of the root link (torso): asin of its y axis' vertical component. Defined
+  // the same standing or crawling prone, where Euler angles would be near gimbal lock.
+  double torso_roll() const;
+  // Elevation of the torso's long (z) axis above the horizontal: +90 deg standing, ~0 prone.
+  double torso_elevation() const;
+  // Vertical component of the torso's front (chest, x) axis: -1 lying prone, +1 lying on its
+  // back, 0 upright or on its side. Roll cannot tell prone from supine (both are level).
+  double torso_front_z() const;
+  // Direction the robot faces on the ground plane (rad, 0 = +x, counter-clockwise positive):
+  // the horizontal direction of the torso's front (x) plus long (z) axis, which points where
+  // the robot faces both standing upright and crawling prone, continuously in between.
+  double torso_heading() const;
+  double total_mass() const;
+  std::vector<Eigen::Isometry3d> link_poses() const;  // link frames, world
+  const std::vector<ContactPoint>& contacts() const;
+  const Terrain& terrain() const;
+  const RobotModel& robot() const;
+  const SimConfig& config() const;
+  const Condition& condition() const;
+  // Pushes the root link (tests: sliding under low friction).
+  void apply_root_force(const Eigen::Vector3d& force);
+  // Hash of every body's position, orientation and velocity bits (determinism checks).
+  std::uint64_t state_hash() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sg
