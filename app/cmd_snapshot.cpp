@@ -6,7 +6,10 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/progress_bar.h"
+#include "core/experiment/com_trail.h"
+#include "core/experiment/keyframe_source.h"
 #include "core/experiment/open_loop_run.h"
+#include "core/experiment/run_loop.h"
 #include "core/robot/robot_loader.h"
 #include "keyframes/io/input_error.h"
 #include "keyframes/motion_file.h"
@@ -36,9 +39,6 @@ const std::vector<OptionSpec> kOptions = {
     {"robot", true, "URDF", "robot file (default: the built-in humanoid22)"},
     {"out", true, "PNG", "the image to write (written atomically)"},
 };
-
-constexpr double kSettleTime = 1.0;    // s, as run_open_loop settles before the motion starts
-constexpr double kTrailPeriod = 0.02;  // s between centre-of-mass trail points
 
 int image_size(const CliArgs& args, const char* name, int fallback) {
   const std::uint64_t v = args.get_uint(name, static_cast<std::uint64_t>(fallback));
@@ -102,22 +102,25 @@ int cmd_snapshot(const Arguments& argv) {
   if (!(scene_options.max_fsr_force > 0))
     throw InputError("sensegraph snapshot", 0, "--fsr-max must be positive");
 
-  // The run, as run_open_loop plays it: settle in the start posture, then q(t) to the servos.
+  // The run, as run_open_loop plays it (the run loop on a simulation kept for the picture):
+  // settle in the start posture, then q(t) to the servos, the trail as an observer.
   Simulation sim(robot, condition, config, start_posture(motion), start_rpy(motion));
   sim.settle(kSettleTime);
-  std::vector<Eigen::Vector3d> trail = {sim.center_of_mass()};
-  const long steps = std::lround(time / config.dt);
-  const int trail_every = std::max(1, static_cast<int>(std::lround(kTrailPeriod / config.dt)));
+  KeyFrameSource source(motion, config.dt);
+  ComTrail trail(config.dt);
+  RunObserver* const observers[] = {&trail};
+  RunStepper run(sim, source, observers);
+  run.begin();
+  const long steps = steps_in(time, config);
   ProgressBar bar("snapshot " + motion.name);
-  for (long i = 0; i < steps; ++i) {
-    sim.set_servo_targets(motion.sample(static_cast<double>(i) * config.dt));
-    sim.step();
-    if ((i + 1) % trail_every == 0) trail.push_back(sim.center_of_mass());
-    if ((i + 1) % 1000 == 0) bar.update(static_cast<double>(i + 1) / steps);
+  while (run.steps_done() < steps) {
+    run.step();
+    if (run.steps_done() % 1000 == 0) bar.update(static_cast<double>(run.steps_done()) / steps);
   }
+  run.finish();
   bar.finish();
 
-  const Scene scene = simulation_scene(sim, scene_options, std::move(trail));
+  const Scene scene = simulation_scene(sim, scene_options, trail.take());
   const OrbitCamera camera =
       camera_on_robot(preset, robot, scene.link_poses, sim.center_of_mass(), width, height);
   OsMesaContext context(width, height);

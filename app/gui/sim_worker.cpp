@@ -3,11 +3,12 @@
 #include <chrono>
 #include <cmath>
 
-#include "core/graph/graph_player.h"
-#include "core/graph/graph_pruning.h"
+#include "core/experiment/com_trail.h"
 #include "core/experiment/graph_runs.h"
 #include "core/experiment/metrics.h"
 #include "core/experiment/open_loop_run.h"
+#include "core/graph/graph_player.h"
+#include "core/graph/graph_pruning.h"
 #include "core/sim/simulation.h"
 
 namespace sg {
@@ -17,27 +18,31 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr double kPublishPeriod = 0.01;   // s of simulated time between publications
-constexpr double kTrailPeriod = 0.02;     // s between COM trail points
 constexpr double kGraphCopyPeriod = 0.1;  // s of wall time between graph copies
 constexpr std::size_t kMaxTrail = 20000;  // points: 400 s of trail
 
-const char* job_name(SimJobKind k) {
-  switch (k) {
-    case SimJobKind::Play:
-      return "open-loop";
-    case SimJobKind::Record:
-      return "recording";
-    case SimJobKind::Replay:
-      return "graph replay";
-    case SimJobKind::None:
-      break;
-  }
-  return "idle";
+const char* job_label(SimJobKind k) {
+  return sim_job_names(k).label;
 }
 
 }  // namespace
 
-// Per-job bookkeeping on the worker thread (never touched by the UI).
+SimJobNames sim_job_names(SimJobKind kind) {
+  switch (kind) {
+    case SimJobKind::Play:
+      return {"play", "open-loop"};
+    case SimJobKind::Record:
+      return {"record", "recording"};
+    case SimJobKind::Replay:
+      return {"replay", "graph replay"};
+    case SimJobKind::None:
+      break;
+  }
+  return {"none", "idle"};
+}
+
+// Per-job bookkeeping on the worker thread (never touched by the UI), handed to the publishing
+// observer explicitly.
 struct JobState {
   SimJobKind kind = SimJobKind::None;
   double speed = 1.0;
@@ -50,11 +55,39 @@ struct JobState {
   VelocityMeter velocity{kPublishPeriod};
   std::vector<Eigen::Vector3d> new_trail;
   std::vector<float> new_velocity;
+  double time = 0;  // motion time published, s; goes on across the runs of a recording
+  const MotionGraph* live_graph = nullptr;  // recording: the graph so far
+  const GraphPlayer* player = nullptr;      // replay: current node and trace
+  std::optional<NodeId> current_node;       // replay: published with the poses
 };
 
-namespace {
-thread_local JobState* current_job = nullptr;
-}
+// The app's observer of the run loop: publishes the job's state for the UI (poses, trail,
+// v(t), the growing graph or the replay's trace and current node) and honours pause and stop.
+class SimWorkerPublisher : public RunObserver {
+ public:
+  SimWorkerPublisher(SimWorker& worker, JobState& job, double dt)
+      : worker_(worker), job_(job), dt_(dt) {}
+
+  // A recording's runs follow each other on one clock.
+  void begin(const Simulation& /*sim*/) override { run_start_ = job_.time; }
+
+  bool after_step(const Simulation& sim, long steps_done) override {
+    job_.time = run_start_ + static_cast<double>(steps_done) * dt_;
+    if (job_.live_graph) worker_.offer_graph(job_, *job_.live_graph, false);
+    if (job_.player) {
+      if (const ReplayTrace* trace = job_.player->trace())
+        worker_.offer_graph(job_, trace->graph(), false);
+      job_.current_node = job_.player->command().nearest;
+    }
+    return worker_.publish_and_continue(job_, sim, job_.time);
+  }
+
+ private:
+  SimWorker& worker_;
+  JobState& job_;
+  double dt_;
+  double run_start_ = 0;
+};
 
 SimWorker::SimWorker(std::shared_ptr<const RobotModel> robot) : robot_(std::move(robot)) {
   thread_ = std::thread([this] { thread_main(); });
@@ -65,9 +98,9 @@ SimWorker::~SimWorker() {
     std::lock_guard lock(mutex_);
     quit_ = true;
     pending_.reset();
+    stop_ = true;
+    paused_ = false;
   }
-  stop_ = true;
-  paused_ = false;
   changed_.notify_all();
   thread_.join();
 }
@@ -76,16 +109,16 @@ void SimWorker::start(SimRequest request) {
   {
     std::lock_guard lock(mutex_);
     pending_ = std::move(request);
+    stop_ = true;  // the running job (if any) ends at its next step; the thread then takes this
+    paused_ = false;
   }
-  stop_ = true;  // the running job (if any) ends at its next hook; the thread then takes this
-  paused_ = false;
   changed_.notify_all();
 }
 
 void SimWorker::set_paused(bool paused) {
-  paused_ = paused;
   {
     std::lock_guard lock(mutex_);
+    paused_ = paused;
     shared_.paused = paused;
   }
   changed_.notify_all();
@@ -103,9 +136,9 @@ void SimWorker::stop() {
   {
     std::lock_guard lock(mutex_);
     pending_.reset();
+    stop_ = true;
+    paused_ = false;
   }
-  stop_ = true;
-  paused_ = false;
   changed_.notify_all();
 }
 
@@ -126,23 +159,22 @@ bool SimWorker::wait_idle(double timeout_s) const {
 
 void SimWorker::sync(SimView& view) const {
   std::lock_guard lock(mutex_);
-  // The trail and the velocity series only grow during a job: copy what is new.
-  const bool same_job = view.job == shared_.job &&
-                        view.com_trail.size() <= shared_.com_trail.size() &&
-                        view.duration == shared_.duration;
+  // The trail and the velocity series only grow during a job: copy what is new. A new job
+  // (another id) starts them afresh.
   std::vector<Eigen::Vector3d> trail = std::move(view.com_trail);
   std::vector<float> velocity = std::move(view.velocity_cm_s);
-  if (!same_job) {
+  if (view.job_id != shared_.job_id || trail.size() > shared_.com_trail.size() ||
+      velocity.size() > shared_.velocity_cm_s.size()) {
     trail.clear();
     velocity.clear();
   }
   trail.insert(trail.end(), shared_.com_trail.begin() + static_cast<long>(trail.size()),
                shared_.com_trail.end());
-  if (velocity.size() <= shared_.velocity_cm_s.size())
-    velocity.insert(velocity.end(),
-                    shared_.velocity_cm_s.begin() + static_cast<long>(velocity.size()),
-                    shared_.velocity_cm_s.end());
+  velocity.insert(velocity.end(),
+                  shared_.velocity_cm_s.begin() + static_cast<long>(velocity.size()),
+                  shared_.velocity_cm_s.end());
   view.job = shared_.job;
+  view.job_id = shared_.job_id;
   view.running = shared_.running;
   view.paused = shared_.paused;
   view.status = shared_.status;
@@ -172,21 +204,36 @@ void SimWorker::thread_main() {
       step_until_ = -1.0;
       shared_ = SimView{};
       shared_.job = request.kind;
+      shared_.job_id = ++jobs_started_;
       shared_.running = true;
       shared_.duration = request.kind == SimJobKind::Record
                              ? request.runs * (request.motion.loop ? request.motion.period
                                                                    : request.motion.duration())
                              : request.seconds;
       shared_.status =
-          std::string(job_name(request.kind)) + " [" + request.condition.to_string() + "]";
+          std::string(job_label(request.kind)) + " [" + request.condition.to_string() + "]";
     }
     speed_ = request.speed;
     run_job(request);
   }
 }
 
-bool SimWorker::publish_and_continue(const Simulation& sim, double time) {
-  JobState& job = *current_job;
+void SimWorker::offer_graph(JobState& job, const MotionGraph& g, bool force) {
+  // Copies the graph for the UI when it changed, at most every kGraphCopyPeriod.
+  if (!force && g.node_count() == job.copied_nodes && g.edge_count() == job.copied_edges) return;
+  const auto now = Clock::now();
+  if (!force && std::chrono::duration<double>(now - job.last_graph_copy).count() < kGraphCopyPeriod)
+    return;
+  job.last_graph_copy = now;
+  job.copied_nodes = g.node_count();
+  job.copied_edges = g.edge_count();
+  auto copy = std::make_shared<const MotionGraph>(g);
+  std::lock_guard lock(mutex_);
+  shared_.graph = std::move(copy);
+  ++shared_.graph_version;
+}
+
+bool SimWorker::publish_and_continue(JobState& job, const Simulation& sim, double time) {
   // Pacing: keep simulated time at speed x wall time (0: as fast as possible).
   const double speed = speed_.load();
   if (speed > 0) {
@@ -212,6 +259,7 @@ bool SimWorker::publish_and_continue(const Simulation& sim, double time) {
     shared_.time = time;
     shared_.link_poses = sim.link_poses();
     shared_.fsr_forces = sim.fsr_forces();
+    if (job.player) shared_.current_node = job.current_node;
     if (!shared_.terrain) shared_.terrain = std::make_shared<const Terrain>(sim.terrain());
     if (shared_.com_trail.size() + job.new_trail.size() <= kMaxTrail)
       shared_.com_trail.insert(shared_.com_trail.end(), job.new_trail.begin(), job.new_trail.end());
@@ -220,7 +268,8 @@ bool SimWorker::publish_and_continue(const Simulation& sim, double time) {
                                  job.new_velocity.end());
     job.new_velocity.clear();
   }
-  // Pause: wait here, on the simulating thread, until resumed, stepped or stopped.
+  // Pause: wait here, on the simulating thread, until resumed, stepped or stopped. The
+  // predicate reads what start(), stop(), set_paused() and step() write under this mutex.
   if (paused_ && !(time < step_until_)) {
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return !paused_ || stop_ || time < step_until_; });
@@ -230,60 +279,43 @@ bool SimWorker::publish_and_continue(const Simulation& sim, double time) {
   return !stop_;
 }
 
+void SimWorker::publish_final_graph(std::shared_ptr<const MotionGraph> graph) {
+  std::lock_guard lock(mutex_);
+  shared_.graph = std::move(graph);
+  ++shared_.graph_version;
+}
+
 void SimWorker::run_job(const SimRequest& request) {
   JobState job;
   job.kind = request.kind;
   job.speed = speed_.load();
   job.wall_start = Clock::now();
   job.last_graph_copy = Clock::now() - std::chrono::seconds(1);
-  current_job = &job;
   SimConfig config;
   config.seed = request.seed;
+  SimWorkerPublisher publisher(*this, job, config.dt);
   std::string outcome;
   std::optional<RunResult> result;
-  std::shared_ptr<const MotionGraph> final_graph;
-  // Copies the graph for the UI when it changed, at most every kGraphCopyPeriod.
-  auto offer_graph = [&](const MotionGraph& g, bool force) {
-    const auto now = Clock::now();
-    if (!force && (g.node_count() == job.copied_nodes && g.edge_count() == job.copied_edges))
-      return;
-    if (!force &&
-        std::chrono::duration<double>(now - job.last_graph_copy).count() < kGraphCopyPeriod)
-      return;
-    job.last_graph_copy = now;
-    job.copied_nodes = g.node_count();
-    job.copied_edges = g.edge_count();
-    auto copy = std::make_shared<const MotionGraph>(g);
-    std::lock_guard lock(mutex_);
-    shared_.graph = std::move(copy);
-    ++shared_.graph_version;
-  };
   try {
     switch (request.kind) {
       case SimJobKind::Play: {
         RunOptions o;
         o.duration = request.seconds;
-        o.on_step = [&](const Simulation& sim, double t) { return publish_and_continue(sim, t); };
+        o.observers = {&publisher};
         result = run_open_loop(*robot_, request.motion, request.condition, config, o);
         break;
       }
       case SimJobKind::Record: {
         RecordOptions o;
         o.executions = request.runs;
-        double t = 0;
-        o.on_sample = [&](const MotionGraph& g, const Simulation& sim) {
-          t += o.sample_period;
-          offer_graph(g, false);
-          return publish_and_continue(sim, t);
-        };
-        RecordResult r = record_graph(*robot_, request.motion, request.condition, config, o);
+        o.observers = {&publisher};
+        GraphRecording recording(*robot_, request.motion, request.condition, config, o);
+        job.live_graph = &recording.graph();
+        RecordResult r = recording.run();
+        job.live_graph = nullptr;
         if (!r.ok) outcome = "recording failed: " + r.error;
-        final_graph = std::shared_ptr<const MotionGraph>(std::move(r.graph));
-        {
-          std::lock_guard lock(mutex_);
-          shared_.graph = final_graph;
-          ++shared_.graph_version;
-        }
+        auto final_graph = std::shared_ptr<const MotionGraph>(std::move(r.graph));
+        publish_final_graph(final_graph);
         if (outcome.empty())
           outcome = "recorded " + std::to_string(final_graph->node_count()) + " nodes, " +
                     std::to_string(final_graph->edge_count()) + " edges" +
@@ -293,29 +325,18 @@ void SimWorker::run_job(const SimRequest& request) {
       case SimJobKind::Replay: {
         if (!request.graph || request.graph->node_count() == 0)
           throw std::invalid_argument("no graph to replay: record or load one first");
-        const MotionGraph pruned =
-            request.graph->metadata().pruned ? *request.graph : prune(*request.graph);
+        const MotionGraph pruned = prune_unless_pruned(*request.graph);
         RunOptions o;
         o.duration = request.seconds;
+        o.observers = {&publisher};
         ReplayOptions r;
         r.noise_seed = request.seed;
-        double t = 0;
-        r.on_sample = [&](const Simulation& sim, const GraphPlayer& player) {
-          t += pruned.metadata().sample_period;
-          if (const ReplayTrace* trace = player.trace()) offer_graph(trace->graph(), false);
-          {
-            std::lock_guard lock(mutex_);
-            shared_.current_node = player.command().nearest;
-          }
-          return publish_and_continue(sim, t);
-        };
-        ReplayResult rr = replay_graph(*robot_, pruned, request.condition, config, o, r);
+        GraphReplay replay(*robot_, pruned, request.condition, config, o, r);
+        job.player = &replay.player();
+        ReplayResult rr = replay.run();
+        job.player = nullptr;
         result = rr.run;
-        if (rr.trace) {
-          std::lock_guard lock(mutex_);
-          shared_.graph = std::shared_ptr<const MotionGraph>(std::move(rr.trace));
-          ++shared_.graph_version;
-        }
+        if (rr.trace) publish_final_graph(std::shared_ptr<const MotionGraph>(std::move(rr.trace)));
         break;
       }
       case SimJobKind::None:
@@ -323,15 +344,14 @@ void SimWorker::run_job(const SimRequest& request) {
     }
     if (result) outcome = result->summary();
   } catch (const std::exception& e) {
-    outcome = std::string(job_name(request.kind)) + " failed: " + e.what();
+    outcome = std::string(job_label(request.kind)) + " failed: " + e.what();
   }
-  current_job = nullptr;
   {
     std::lock_guard lock(mutex_);
     shared_.running = false;
     shared_.paused = false;
     shared_.status = outcome;
-    shared_.result = result;
+    if (result) shared_.result = std::make_shared<const RunResult>(std::move(*result));
   }
   changed_.notify_all();
 }

@@ -3,9 +3,13 @@
 // at one sync point (MuJoCo simulate's pattern: one mutex, pending requests applied in one
 // place, rendering after the lock is released).
 //
-// The worker runs the same core functions as the command line (run_open_loop, record_graph,
-// replay_graph) and publishes from their per-step hooks, so what the app shows is exactly
-// what `sensegraph play/record/replay` computes.
+// The worker runs the same core functions as the command line (run_open_loop, GraphRecording,
+// GraphReplay) with one more observer of the run loop that publishes, so what the app shows
+// is exactly what `sensegraph play/record/replay` computes.
+//
+// Threading: every flag the simulating thread waits on (stop, pause, step) is written under
+// mutex_, the mutex of that wait, so a notify cannot fall between its check and its wait.
+// Each job has an id, so the UI tells a new job from the previous one (STYLE.md, 9).
 #pragma once
 
 #include <atomic>
@@ -18,20 +22,32 @@
 #include <thread>
 #include <vector>
 
-#include "core/sim/condition.h"
+#include "core/experiment/run_result.h"
 #include "core/graph/motion_graph.h"
 #include "core/robot/robot_model.h"
-#include "core/experiment/run_result.h"
+#include "core/sim/condition.h"
 #include "core/sim/terrain.h"
 #include "keyframes/motion.h"
 
 namespace sg {
 
+class Simulation;
+struct JobState;
+
 enum class SimJobKind { None, Play, Record, Replay };
+
+// The one name table of job kinds: a short name (frame info, scripts) and what the status line
+// says ("open-loop [flat]").
+struct SimJobNames {
+  const char* name;
+  const char* label;
+};
+SimJobNames sim_job_names(SimJobKind kind);
 
 // What the UI draws, as of the last publication.
 struct SimView {
   SimJobKind job = SimJobKind::None;
+  std::uint64_t job_id = 0;  // 0 before the first job; each start() makes a new one
   bool running = false;
   bool paused = false;
   std::string status;  // one line: what runs, or how the last job ended
@@ -48,7 +64,9 @@ struct SimView {
   std::shared_ptr<const MotionGraph> graph;
   std::uint64_t graph_version = 0;
   std::optional<NodeId> current_node;  // replay: nearest node of the last decision
-  std::optional<RunResult> result;     // the finished job's metrics
+  // The finished job's metrics; shared, so that a frame's sync copies a pointer and not the
+  // result's v(t) series.
+  std::shared_ptr<const RunResult> result;
 };
 
 struct SimRequest {
@@ -88,19 +106,25 @@ class SimWorker {
  private:
   void thread_main();
   void run_job(const SimRequest& request);
-  // Called from the job's hooks: publish, honour pause, report whether to go on.
-  bool publish_and_continue(const class Simulation& sim, double time);
+  friend class SimWorkerPublisher;
+  void offer_graph(JobState& job, const MotionGraph& graph, bool force);
+  void publish_final_graph(std::shared_ptr<const MotionGraph> graph);
+  // Called from the job's observer: publish, honour pause, report whether to go on.
+  bool publish_and_continue(JobState& job, const Simulation& sim, double time);
 
   std::shared_ptr<const RobotModel> robot_;
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
   std::optional<SimRequest> pending_;  // the next job, taken by the thread
   SimView shared_;                     // published state, under mutex_
-  bool quit_ = false;
+  std::uint64_t jobs_started_ = 0;     // under mutex_: the id of the last job taken
+  bool quit_ = false;                  // under mutex_
+  // Written under mutex_ (the pause wait's); atomics so that the simulating thread can read
+  // them at every step without the lock.
   std::atomic<bool> stop_{false};
   std::atomic<bool> paused_{false};
-  std::atomic<double> speed_{1.0};
   std::atomic<double> step_until_{-1.0};  // paused jobs run while their time is below this
+  std::atomic<double> speed_{1.0};
   std::thread thread_;
 };
 

@@ -1,11 +1,18 @@
 # Experiments of Sec. III: runs (a simulation, a source of servo targets, observers), their
 # metrics and results, servo noise eta(v) (III-C), parallel runs and the paper's protocol.
 target_sources(sensegraph_core PRIVATE
+  com_trail.cpp
+  graph_player_source.cpp
+  graph_recorder_observer.cpp
   graph_runs.cpp
+  keyframe_source.cpp
   metrics.cpp
+  noisy_transition_source.cpp
   open_loop_run.cpp
   paper_protocol.cpp
+  paper_report.cpp
   parallel_runs.cpp
+  run_loop.cpp
   run_meter.cpp
   run_result.cpp
   servo_noise.cpp

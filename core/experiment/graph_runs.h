@@ -6,14 +6,19 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
+#include <vector>
 
-#include "core/sim/condition.h"
+#include "core/experiment/graph_player_source.h"
+#include "core/experiment/open_loop_run.h"
+#include "core/experiment/run_meter.h"
+#include "core/experiment/run_result.h"
+#include "core/experiment/servo_noise.h"
 #include "core/graph/graph_player.h"
 #include "core/graph/motion_graph.h"
-#include "core/experiment/open_loop_run.h"
 #include "core/robot/robot_model.h"
-#include "core/experiment/run_result.h"
+#include "core/sim/condition.h"
 #include "core/sim/simulation.h"
 #include "keyframes/motion.h"
 
@@ -25,12 +30,12 @@ struct RecordOptions {
   int executions = 100;  // the paper recorded 100 executions
   double Delta = 2.0;    // the paper's threshold
   double sample_period = kSensorSamplePeriod;
-  double settle_time = 1.0;
+  double settle_time = kSettleTime;
   IndexKind index = IndexKind::KdTree;
   std::function<void(double)> progress;
-  // Called after every sample with the graph so far and the simulation (the app's live
-  // view); returning false ends the recording there. May be empty.
-  std::function<bool(const MotionGraph&, const Simulation&)> on_sample;
+  // More observers of every run, after the recorder (the app's live view, which reads
+  // GraphRecording::graph()); one returning false ends the recording there.
+  std::vector<RunObserver*> observers;
 };
 
 struct RecordResult {
@@ -44,7 +49,26 @@ struct RecordResult {
 
 // A periodic motion is recorded as one open-loop run from rest of `executions` periods (one
 // execution = one period, interpretation (8)); a motion that does not loop as `executions`
-// separate runs from rest with seeds config.seed, config.seed + 1, ...
+// separate runs from rest with seeds config.seed, config.seed + 1, ...: the run loop with
+// key-frames as the source and the GraphRecorder as an observer.
+class GraphRecording {
+ public:
+  GraphRecording(const RobotModel& robot, const Motion& motion, const Condition& condition,
+                 const SimConfig& config, const RecordOptions& options);
+  // The graph so far (observers may read it during the recording).
+  const MotionGraph& graph() const { return *graph_; }
+  // Records; once.
+  RecordResult run();
+
+ private:
+  const RobotModel& robot_;
+  const Motion& motion_;
+  Condition condition_;
+  SimConfig config_;
+  const RecordOptions& options_;
+  std::unique_ptr<MotionGraph> graph_;
+};
+
 RecordResult record_graph(const RobotModel& robot, const Motion& motion, const Condition& condition,
                           const SimConfig& config, const RecordOptions& options);
 
@@ -56,9 +80,6 @@ struct ReplayOptions {
   IndexKind index = IndexKind::KdTree;
   std::uint64_t noise_seed = 0;  // servo noise stream (when the condition has `noise`)
   bool keep_trace = true;        // the Fig. 4 trace graph in the result
-  // Called after every sensor sample with the simulation and the player (current command,
-  // virtual time, trace); returning false ends the replay there. May be empty.
-  std::function<bool(const Simulation&, const GraphPlayer&)> on_sample;
 };
 
 struct ReplayResult {
@@ -66,8 +87,34 @@ struct ReplayResult {
   std::unique_ptr<MotionGraph> trace;  // offline graph + online-only nodes (Fig. 4); may be null
 };
 
-// Replays the (pruned or full) graph for options.duration seconds; the robot starts in the
-// posture of the graph's first node, oriented as the recording started.
+// Replays the (pruned or full) graph for run_options.duration seconds; the robot starts in the
+// posture of the graph's first node, oriented as the recording started: the run loop with the
+// GraphPlayer as the source (servo noise eta(v) on its commands under `noise`), the meter and
+// run_options.observers (the app's, which read GraphReplay::player()) as observers.
+class GraphReplay {
+ public:
+  // graph must not be empty and must outlive this.
+  GraphReplay(const RobotModel& robot, const MotionGraph& graph, const Condition& condition,
+              const SimConfig& config, const RunOptions& run_options,
+              const ReplayOptions& options = {});
+  GraphReplay(const GraphReplay&) = delete;  // the noise hook points at this
+  GraphReplay& operator=(const GraphReplay&) = delete;
+  const GraphPlayer& player() const { return source_->player(); }
+  // Replays; once.
+  ReplayResult run();
+
+ private:
+  const RobotModel& robot_;
+  const MotionGraph& graph_;
+  Condition condition_;
+  SimConfig config_;
+  const RunOptions& run_options_;
+  ReplayResult out_;
+  std::unique_ptr<RunMeter> meter_;
+  std::unique_ptr<GraphPlayerSource> source_;
+  GaussianNoise noise_;
+};
+
 ReplayResult replay_graph(const RobotModel& robot, const MotionGraph& graph,
                           const Condition& condition, const SimConfig& config,
                           const RunOptions& run_options, const ReplayOptions& options = {});

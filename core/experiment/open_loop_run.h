@@ -6,20 +6,22 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
-#include "core/sim/condition.h"
-#include "core/robot/robot_model.h"
+#include "core/experiment/run_loop.h"
 #include "core/experiment/run_result.h"
+#include "core/robot/robot_model.h"
+#include "core/sim/condition.h"
 #include "core/sim/simulation.h"
 #include "keyframes/motion.h"
 
 namespace sg {
 
 struct RunOptions {
-  double duration = 240;         // s of motion after settling (the paper measures 4 minutes)
-  double settle_time = 1.0;      // s holding q(0) before the motion's clock starts
-  double metric_period = 0.01;   // s between COM/roll samples for the metrics
-  bool keep_trajectory = false;  // store the COM trajectory in the result
+  double duration = 240;             // s of motion after settling (the paper measures 4 minutes)
+  double settle_time = kSettleTime;  // s holding q(0) before the motion's clock starts
+  double metric_period = 0.01;       // s between COM/roll samples for the metrics
+  bool keep_trajectory = false;      // store the COM trajectory in the result
   // Store v(t) per metric sample in the result (the plots). Off for hours-long runs that
   // need only the metrics: then a run's memory does not grow with its duration.
   bool keep_velocity_series = true;
@@ -30,10 +32,10 @@ struct RunOptions {
   std::uint64_t noise_seed = 0;
   // Called now and then with the fraction done (0..1); may be empty.
   std::function<void(double)> progress;
-  // Called after every simulation step with the motion time; returning false ends the run
-  // there (the app's stop button). May be empty. It runs on the simulating thread: the app
-  // copies what it draws here, under its own lock.
-  std::function<bool(const Simulation&, double)> on_step;
+  // More observers of the run, called after the run's own (its meter) at every step; one
+  // returning false ends the run there (the app's stop button). They run on the simulating
+  // thread: the app copies what it draws there, under its own lock.
+  std::vector<RunObserver*> observers;
 };
 
 // Never throws for a run that blows up: the result then has ok = false and the error.
@@ -41,6 +43,9 @@ struct RunOptions {
 // added (interpretation: noise before 2T).
 RunResult run_open_loop(const RobotModel& robot, const Motion& motion, const Condition& condition,
                         const SimConfig& config, const RunOptions& options);
+
+// The steps between two metric samples (options.metric_period, at least one step).
+int metric_sample_every(const RunOptions& options, const SimConfig& config);
 
 // The start posture and orientation of a motion, as the Simulation constructor takes them.
 Eigen::VectorXd start_posture(const Motion& motion);

@@ -2,10 +2,9 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 
-#include "core/graph/graph_pruning.h"
 #include "core/experiment/parallel_runs.h"
+#include "core/graph/graph_pruning.h"
 
 namespace sg {
 
@@ -20,85 +19,18 @@ const std::vector<PaperReference>& paper_references() {
 
 namespace {
 
-constexpr double kPaperNoiseOpenLoop = 1.2, kPaperNoiseGraph = 1.9, kPaperNoiseSd = 0.94;
-constexpr double kPaperRollOpenLoop = 0.0084, kPaperRollGraph = 0.0047;
-constexpr double kPaperTransitionTime = 0.045;
-constexpr int kPaperNodes = 66, kPaperEdges = 158;
+using Progress = std::function<void(const std::string&, int, int)>;
 
-struct Stats {
-  double mean = 0, sd = 0;
-  int n = 0, failed = 0;
-};
-
-Stats stats_of(const std::vector<RunResult>& runs, double RunResult::*field) {
-  Stats s;
-  for (const RunResult& r : runs) {
-    if (!r.ok) {
-      ++s.failed;
-      continue;
-    }
-    s.mean += r.*field;
-    ++s.n;
-  }
-  if (s.n == 0) return s;
-  s.mean /= s.n;
-  for (const RunResult& r : runs)
-    if (r.ok) s.sd += (r.*field - s.mean) * (r.*field - s.mean);
-  s.sd = s.n > 1 ? std::sqrt(s.sd / (s.n - 1)) : 0.0;
-  return s;
-}
-
-std::string fmt(const Stats& s, int digits = 2) {
-  char buf[96];
-  if (s.n == 0) return "failed";
-  if (s.n > 1)
-    std::snprintf(buf, sizeof buf, "%.*f ± %.*f", digits, s.mean, digits, s.sd);
-  else
-    std::snprintf(buf, sizeof buf, "%.*f", digits, s.mean);
-  std::string out = buf;
-  if (s.failed) out += " (" + std::to_string(s.failed) + " failed)";
-  return out;
-}
-
-std::string ratio(double a, double b) {
-  if (!(a > 0)) return "–";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f %%", 100.0 * b / a);
-  return buf;
-}
-
-nlohmann::json runs_json(const std::vector<RunResult>& runs) {
-  nlohmann::json a = nlohmann::json::array();
-  // v(t) of every run is kept (not the COM trajectory: 2,400 points per run is enough for the
-  // velocity plots, and results.json stays a few megabytes).
-  for (const RunResult& r : runs) {
-    nlohmann::json j = r.to_json(false);
-    j["sample_period_s"] = r.sample_period_s;
-    j["velocity_cm_s"] = r.velocity_cm_s;
-    a.push_back(std::move(j));
-  }
-  return a;
-}
-
-}  // namespace
-
-PaperResults run_paper_protocol(const RobotModel& robot, const Motion& motion,
-                                const PaperProtocol& protocol, int threads,
-                                const std::function<void(const std::string&, int, int)>& progress) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  PaperResults out;
-  out.protocol = protocol;
-  out.threads = threads;
-  const SimConfig base;
-
-  // 1. The graph: open-loop executions on flat ground (Sec. III).
+// 1. The graph: open-loop executions on flat ground (Sec. III).
+void record_stage(const RobotModel& robot, const Motion& motion, const PaperProtocol& protocol,
+                  const Progress& progress, PaperResults& out) {
   RecordOptions record;
   record.executions = protocol.record_executions;
   record.Delta = protocol.Delta;
   record.progress = [&](double f) {
     if (progress) progress("record", static_cast<int>(100 * f), 100);
   };
-  RecordResult rec = record_graph(robot, motion, Condition{}, base, record);
+  RecordResult rec = record_graph(robot, motion, Condition{}, SimConfig{}, record);
   out.record_ok = rec.ok;
   out.record_error = rec.error;
   out.record_wall_s = rec.wall_time_s;
@@ -106,10 +38,13 @@ PaperResults run_paper_protocol(const RobotModel& robot, const Motion& motion,
   out.graph_nodes = out.graph->node_count();
   out.graph_edges = out.graph->edge_count();
   out.pruned = std::make_unique<MotionGraph>(prune(*out.graph));
-  if (!out.record_ok) return out;
-  const MotionGraph& pruned = *out.pruned;
+}
 
-  // 2. Open-loop vs graph replay in each condition, seeds 1..S (Sec. III-A, III-B).
+// 2. Open-loop vs graph replay in each condition, seeds 1..S (Sec. III-A, III-B); the trace
+// of seed 1's replay is kept for Fig. 4.
+void conditions_stage(const RobotModel& robot, const Motion& motion, const PaperProtocol& protocol,
+                      int threads, const Progress& progress, PaperResults& out) {
+  const MotionGraph& pruned = *out.pruned;
   RunOptions run;
   run.duration = protocol.duration;
   struct Replay {
@@ -120,7 +55,7 @@ PaperResults run_paper_protocol(const RobotModel& robot, const Motion& motion,
   for (const PaperReference& ref : paper_references()) {
     const Condition c = Condition::parse(ref.condition);
     for (int s = 1; s <= protocol.seeds; ++s) {
-      SimConfig config = base;
+      SimConfig config;
       config.seed = static_cast<std::uint64_t>(s);
       jobs.push_back([&, c, config] {
         return Replay{run_open_loop(robot, motion, c, config, run), nullptr};
@@ -147,158 +82,70 @@ PaperResults run_paper_protocol(const RobotModel& robot, const Motion& motion,
     }
     out.conditions.push_back(std::move(cr));
   }
+}
 
-  // 3. t_T: the mean state-transition time of the graph replays in identical conditions.
+// 3. t_T: the mean state-transition time of the graph replays in identical conditions. When
+// none completed a transition (every replay blew up), the paper's 45 ms stands in, and the
+// results say so.
+void transition_time_stage(PaperResults& out) {
   double sum = 0;
   int n = 0;
   for (const RunResult& r : out.conditions[0].graph)
     if (r.ok && r.graph.mean_transition_time_s > 0) sum += r.graph.mean_transition_time_s, ++n;
+  out.transition_time_measured = n > 0;
   out.transition_time_s = n ? sum / n : kPaperTransitionTime;
+}
 
-  // 4. Servo noise on rough terrain, noise_runs each way (Sec. III-C); each run its own tiles.
+// 4. Servo noise on rough terrain, noise_runs each way (Sec. III-C); each run its own tiles.
+void noise_stage(const RobotModel& robot, const Motion& motion, const PaperProtocol& protocol,
+                 int threads, const Progress& progress, PaperResults& out) {
+  const MotionGraph& pruned = *out.pruned;
   const Condition noisy = Condition::parse("rough,noise");
-  std::vector<Job<RunResult>> noise_jobs;
+  RunOptions run;
+  run.duration = protocol.duration;
+  std::vector<Job<RunResult>> jobs;
   RunOptions noisy_run = run;
   noisy_run.transition_time = out.transition_time_s;
   for (int s = 1; s <= protocol.noise_runs; ++s) {
-    SimConfig config = base;
+    SimConfig config;
     config.seed = 1000 + static_cast<std::uint64_t>(s);
     RunOptions o = noisy_run;
     o.noise_seed = config.seed;
-    noise_jobs.push_back([&, config, o] { return run_open_loop(robot, motion, noisy, config, o); });
-    noise_jobs.push_back([&, config] {
+    jobs.push_back([&, config, o] { return run_open_loop(robot, motion, noisy, config, o); });
+    jobs.push_back([&, config] {
       ReplayOptions r;
       r.keep_trace = false;
       r.noise_seed = config.seed;
       return replay_graph(robot, pruned, noisy, config, run, r).run;
     });
   }
-  const std::vector<RunResult> noise_done =
-      run_in_parallel<RunResult>(noise_jobs, threads, [&](int d, int m) {
-        if (progress) progress("noise", d, m);
-      });
+  const std::vector<RunResult> done = run_in_parallel<RunResult>(jobs, threads, [&](int d, int m) {
+    if (progress) progress("noise", d, m);
+  });
   out.noise = {noisy.to_string(), "rough terrain + servo noise", {}, {}};
-  for (size_t i = 0; i < noise_done.size(); i += 2) {
-    out.noise.open_loop.push_back(noise_done[i]);
-    out.noise.graph.push_back(noise_done[i + 1]);
+  for (size_t i = 0; i < done.size(); i += 2) {
+    out.noise.open_loop.push_back(done[i]);
+    out.noise.graph.push_back(done[i + 1]);
   }
+}
+
+}  // namespace
+
+PaperResults run_paper_protocol(const RobotModel& robot, const Motion& motion,
+                                const PaperProtocol& protocol, int threads,
+                                const Progress& progress) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  PaperResults out;
+  out.protocol = protocol;
+  out.threads = threads;
+  record_stage(robot, motion, protocol, progress, out);
+  if (!out.record_ok) return out;
+  conditions_stage(robot, motion, protocol, threads, progress, out);
+  transition_time_stage(out);
+  noise_stage(robot, motion, protocol, threads, progress, out);
   out.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;
-}
-
-std::string paper_results_markdown(const PaperResults& r) {
-  std::string md;
-  char buf[512];
-  const PaperProtocol& p = r.protocol;
-  md += "# sensegraph: the paper's experiments (Sec. III)\n\n";
-  std::snprintf(buf, sizeof buf,
-                "Protocol%s: graph from %d open-loop executions (periods) on flat ground, Delta = "
-                "%g; runs of "
-                "%.0f s; %d seed(s) per condition and mode; %d noise runs each way. Mean velocity "
-                "v (paper Sec. "
-                "III, T = 4 s), cm/s, mean ± sd over seeds. Wall time %.0f s on %d thread(s).\n\n",
-                p.quick ? " (--quick)" : "", p.record_executions, p.Delta, p.duration, p.seeds,
-                p.noise_runs, r.wall_time_s, r.threads);
-  md += buf;
-  if (!r.record_ok) return md + "Recording failed: " + r.record_error + "\n";
-  std::snprintf(buf, sizeof buf, "Graph: **%zu nodes, %zu edges** (paper: %d nodes, %d edges).\n\n",
-                r.graph_nodes, r.graph_edges, kPaperNodes, kPaperEdges);
-  md += buf;
-  md += "| condition | open-loop | graph | ratio | paper open-loop | paper graph | paper ratio |\n";
-  md += "|---|---|---|---|---|---|---|\n";
-  for (size_t i = 0; i < r.conditions.size(); ++i) {
-    const ConditionRuns& c = r.conditions[i];
-    const PaperReference& ref = paper_references()[i];
-    const Stats o = stats_of(c.open_loop, &RunResult::mean_velocity_cm_s);
-    const Stats g = stats_of(c.graph, &RunResult::mean_velocity_cm_s);
-    std::snprintf(buf, sizeof buf, "| %s (`%s`) | %s | %s | %s | %.2f | %.2f | %s |\n",
-                  c.label.c_str(), c.condition.c_str(), fmt(o).c_str(), fmt(g).c_str(),
-                  ratio(o.mean, g.mean).c_str(), ref.open_loop, ref.graph,
-                  ratio(ref.open_loop, ref.graph).c_str());
-    md += buf;
-  }
-  {
-    const Stats o = stats_of(r.noise.open_loop, &RunResult::mean_velocity_cm_s);
-    const Stats g = stats_of(r.noise.graph, &RunResult::mean_velocity_cm_s);
-    std::snprintf(
-        buf, sizeof buf, "| %s (`%s`, %d runs) | %s | %s | %s | %.2f ± %.2f | %.2f ± %.2f | %s |\n",
-        r.noise.label.c_str(), r.noise.condition.c_str(), p.noise_runs, fmt(o).c_str(),
-        fmt(g).c_str(), ratio(o.mean, g.mean).c_str(), kPaperNoiseOpenLoop, kPaperNoiseSd,
-        kPaperNoiseGraph, kPaperNoiseSd, ratio(kPaperNoiseOpenLoop, kPaperNoiseGraph).c_str());
-    md += buf;
-  }
-  const Stats ro = stats_of(r.conditions[0].open_loop, &RunResult::roll_variance_rad2);
-  const Stats rg = stats_of(r.conditions[0].graph, &RunResult::roll_variance_rad2);
-  std::snprintf(buf, sizeof buf,
-                "\nTorso roll variance in identical conditions: open-loop %s, graph %s rad² "
-                "(paper: %.4f, %.4f).\n",
-                fmt(ro, 4).c_str(), fmt(rg, 4).c_str(), kPaperRollOpenLoop, kPaperRollGraph);
-  md += buf;
-  std::snprintf(buf, sizeof buf,
-                "Mean state-transition time t_T in graph replay (identical conditions): %.1f ms "
-                "(paper: 45 ms); the noise experiment's open-loop baseline uses it.\n",
-                1000 * r.transition_time_s);
-  md += buf;
-  md +=
-      "\nForward progress (COM displacement along the crawl direction, m) — v is a norm, so "
-      "sliding back "
-      "counts as speed:\n\n| condition | open-loop | graph |\n|---|---|---|\n";
-  auto progress_row = [&](const ConditionRuns& c) {
-    std::snprintf(buf, sizeof buf, "| %s | %s | %s |\n", c.label.c_str(),
-                  fmt(stats_of(c.open_loop, &RunResult::forward_progress_m)).c_str(),
-                  fmt(stats_of(c.graph, &RunResult::forward_progress_m)).c_str());
-    md += buf;
-  };
-  for (const ConditionRuns& c : r.conditions) progress_row(c);
-  progress_row(r.noise);
-  return md;
-}
-
-nlohmann::json paper_results_json(const PaperResults& r) {
-  nlohmann::json j;
-  const PaperProtocol& p = r.protocol;
-  j["protocol"] = {{"record_executions", p.record_executions},
-                   {"delta", p.Delta},
-                   {"duration_s", p.duration},
-                   {"seeds", p.seeds},
-                   {"noise_runs", p.noise_runs},
-                   {"quick", p.quick},
-                   {"sample_period_s", kSensorSamplePeriod},
-                   {"time_step_s", SimConfig{}.dt}};
-  j["threads"] = r.threads;
-  j["wall_time_s"] = r.wall_time_s;
-  j["record"] = {{"ok", r.record_ok},
-                 {"error", r.record_error},
-                 {"wall_time_s", r.record_wall_s},
-                 {"nodes", r.graph_nodes},
-                 {"edges", r.graph_edges},
-                 {"pruned_edges", r.pruned ? r.pruned->edge_count() : 0}};
-  j["transition_time_s"] = r.transition_time_s;
-  nlohmann::json conditions = nlohmann::json::array();
-  for (size_t i = 0; i < r.conditions.size(); ++i) {
-    const ConditionRuns& c = r.conditions[i];
-    const PaperReference& ref = paper_references()[i];
-    conditions.push_back({{"condition", c.condition},
-                          {"label", c.label},
-                          {"paper", {{"open_loop_cm_s", ref.open_loop}, {"graph_cm_s", ref.graph}}},
-                          {"open_loop", runs_json(c.open_loop)},
-                          {"graph", runs_json(c.graph)}});
-  }
-  j["conditions"] = conditions;
-  j["noise"] = {{"condition", r.noise.condition},
-                {"paper",
-                 {{"open_loop_cm_s", kPaperNoiseOpenLoop},
-                  {"graph_cm_s", kPaperNoiseGraph},
-                  {"sd_cm_s", kPaperNoiseSd}}},
-                {"open_loop", runs_json(r.noise.open_loop)},
-                {"graph", runs_json(r.noise.graph)}};
-  j["paper"] = {{"nodes", kPaperNodes},
-                {"edges", kPaperEdges},
-                {"roll_variance_open_loop", kPaperRollOpenLoop},
-                {"roll_variance_graph", kPaperRollGraph},
-                {"transition_time_s", kPaperTransitionTime}};
-  return j;
 }
 
 }  // namespace sg

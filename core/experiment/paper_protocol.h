@@ -1,12 +1,12 @@
 // The paper's experiments (Sec. III) as one protocol: record the crawl's graph from open-loop
 // runs on flat ground, then compare open-loop and graph replay in the reference conditions
 // and under each change (friction 10 %, half mass, 20 degree slope, rough terrain), and with
-// servo noise on rough terrain. The paper's own numbers come along for the table.
+// servo noise on rough terrain. The paper's own numbers come along for the table; the report
+// (Markdown table, JSON) is written by paper_report.h.
 #pragma once
 
 #include <functional>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -27,6 +27,12 @@ struct PaperProtocol {
   // A smaller version for CI and a first look (under 2 minutes on 2 cores).
   static PaperProtocol quick_version() { return {20, 2.0, 60, 1, 3, true}; }
 };
+
+// The paper's numbers that are not rows of the condition list.
+constexpr double kPaperNoiseOpenLoop = 1.2, kPaperNoiseGraph = 1.9, kPaperNoiseSd = 0.94;  // cm/s
+constexpr double kPaperRollOpenLoop = 0.0084, kPaperRollGraph = 0.0047;                    // rad^2
+constexpr double kPaperTransitionTime = 0.045;                                             // s, t_T
+constexpr int kPaperNodes = 66, kPaperEdges = 158;
 
 // One row of the paper's Sec. III-B list (cm/s).
 struct PaperReference {
@@ -51,7 +57,8 @@ struct PaperResults {
   std::vector<ConditionRuns> conditions;
   ConditionRuns noise;                               // rough terrain with servo noise
   std::vector<std::unique_ptr<MotionGraph>> traces;  // seed-1 graph replay per condition (Fig. 4)
-  double transition_time_s = 0;                      // t_T measured in the flat graph replays
+  double transition_time_s = 0;           // t_T measured in the flat graph replays (or the paper's)
+  bool transition_time_measured = false;  // false: no flat replay completed a transition
   double record_wall_s = 0, wall_time_s = 0;
   int threads = 1;
   bool record_ok = true;
@@ -62,8 +69,5 @@ struct PaperResults {
 PaperResults run_paper_protocol(
     const RobotModel& robot, const Motion& motion, const PaperProtocol& protocol, int threads,
     const std::function<void(const std::string&, int, int)>& progress = {});
-
-std::string paper_results_markdown(const PaperResults& results);
-nlohmann::json paper_results_json(const PaperResults& results);
 
 }  // namespace sg

@@ -8,14 +8,21 @@ namespace {
 constexpr double kRolledOver = 60.0 * M_PI / 180.0;  // torso roll beyond this: tipped over
 }
 
-RunMeter::RunMeter(double period, RunResult& result, bool keep_trajectory,
+RunMeter::RunMeter(int sample_every, double dt, RunResult& result, bool keep_trajectory,
                    bool keep_velocity_series)
-    : velocity_(period, kVelocityWindow, keep_velocity_series),
+    : sample_every_(sample_every),
+      dt_(dt),
+      velocity_(sample_every * dt, kVelocityWindow, keep_velocity_series),
       result_(result),
       keep_trajectory_(keep_trajectory) {}
 
-void RunMeter::start(const Simulation& sim) {
+void RunMeter::begin(const Simulation& sim) {
   result_.com_start = sim.center_of_mass();
+}
+
+bool RunMeter::after_step(const Simulation& sim, long steps_done) {
+  if (steps_done % sample_every_ == 0) sample(sim, static_cast<double>(steps_done) * dt_);
+  return true;
 }
 
 void RunMeter::sample(const Simulation& sim, double t) {

@@ -15,6 +15,7 @@ target_sources(sensegraph_core PRIVATE
   motion_graph.cpp
   motor_command.cpp
   nearest_node_index.cpp
+  node_centre_index.cpp
   normaliser.cpp
   replay_trace.cpp
   state_metric.cpp

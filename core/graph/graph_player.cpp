@@ -1,5 +1,6 @@
 #include "core/graph/graph_player.h"
 
+#include "core/graph/node_centre_index.h"
 #include "core/graph/virtual_time_rule.h"
 
 #include <algorithm>
@@ -23,16 +24,11 @@ GraphPlayer::GraphPlayer(const MotionGraph& graph, PlayerParams params)
       time_rule_(graph.metadata(), params.Theta),
       sample_period_(params.sample_period > 0.0 ? params.sample_period
                                                 : graph.metadata().sample_period),
-      index_(make_nearest_node_index(params.index, graph.normaliser().metric())) {
+      index_(index_node_centres(graph, params.index)) {
   if (graph_.node_count() == 0) throw std::invalid_argument("GraphPlayer: the graph is empty");
   if (!(params_.T_C > 0.0) || !std::isfinite(params_.T_C)) {
     throw std::invalid_argument("GraphPlayer: T_C must be finite and > 0");
   }
-  std::vector<double> centres;
-  centres.reserve(graph_.node_count() * graph_.normaliser().dimension());
-  for (const Node& n : graph_.nodes())
-    centres.insert(centres.end(), n.centre.begin(), n.centre.end());
-  index_->add_many(centres);
   if (params_.record_trace) trace_ = std::make_unique<ReplayTrace>(graph_, params_.index);
 }
 

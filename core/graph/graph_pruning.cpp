@@ -26,4 +26,8 @@ MotionGraph prune(const MotionGraph& graph) {
   return out;
 }
 
+MotionGraph prune_unless_pruned(const MotionGraph& graph) {
+  return graph.metadata().pruned ? graph : prune(graph);
+}
+
 }  // namespace sg

@@ -16,4 +16,8 @@ namespace sg {
 // ids; edges are renumbered in their original order. The result is marked pruned.
 MotionGraph prune(const MotionGraph& graph);
 
+// What a replay plays (the paper prunes first): graph itself when it is already pruned, else
+// prune(graph).
+MotionGraph prune_unless_pruned(const MotionGraph& graph);
+
 }  // namespace sg

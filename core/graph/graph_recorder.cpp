@@ -1,20 +1,14 @@
 #include "core/graph/graph_recorder.h"
 
+#include "core/graph/node_centre_index.h"
+
 #include <stdexcept>
 #include <vector>
 
 namespace sg {
 
 GraphRecorder::GraphRecorder(MotionGraph& graph, RecorderOptions options)
-    : graph_(graph),
-      options_(options),
-      index_(make_nearest_node_index(options.index, graph.normaliser().metric())) {
-  std::vector<double> centres;
-  centres.reserve(graph_.node_count() * graph_.normaliser().dimension());
-  for (const Node& n : graph_.nodes())
-    centres.insert(centres.end(), n.centre.begin(), n.centre.end());
-  index_->add_many(centres);
-}
+    : graph_(graph), options_(options), index_(index_node_centres(graph, options.index)) {}
 
 NodeId GraphRecorder::make_node(const SensoryState& state, double now) {
   const NodeId id = graph_.add_node(state, now, execution_, options_.origin);

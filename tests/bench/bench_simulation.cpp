@@ -6,8 +6,10 @@
 // the metrics. Run in one process and compare the ratio (machines are shared and noisy).
 #include <benchmark/benchmark.h>
 
-#include "core/experiment/metrics.h"
+#include "core/experiment/keyframe_source.h"
 #include "core/experiment/open_loop_run.h"
+#include "core/experiment/run_loop.h"
+#include "core/experiment/run_meter.h"
 #include "core/robot/robot_loader.h"
 #include "core/sim/simulation.h"
 #include "keyframes/motion_file.h"
@@ -30,7 +32,7 @@ const Scene& scene() {
 void BM_BareOdeStep(benchmark::State& state) {
   sg::Simulation sim(scene().robot, sg::Condition{}, sg::SimConfig{},
                      sg::start_posture(scene().motion), sg::start_rpy(scene().motion));
-  for (int i = 0; i < 1000; ++i) sim.step();  // settle, as the whole loop does
+  sim.settle(sg::kSettleTime);  // as the whole loop does
   // The crawl's targets, precomputed: sampling q(t) belongs to the whole loop's cost.
   const double dt = sim.config().dt;
   std::vector<Eigen::VectorXd> targets;
@@ -45,25 +47,23 @@ void BM_BareOdeStep(benchmark::State& state) {
 }
 BENCHMARK(BM_BareOdeStep)->MinTime(2.0);
 
-// The whole loop of an open-loop run: q(t) from the key-frames, servos, sensors (encoders,
-// FSRs), blow-up checks and the metrics sampled every 10 ms.
+// The whole loop of an open-loop run, as run_open_loop runs it (the run loop, one step per
+// iteration): q(t) from the key-frames, servos, sensors (encoders, FSRs), blow-up checks and
+// the metrics sampled every 10 ms.
 void BM_WholeLoopStep(benchmark::State& state) {
   const sg::SimConfig config;
   sg::Simulation sim(scene().robot, sg::Condition{}, config, sg::start_posture(scene().motion),
                      sg::start_rpy(scene().motion));
-  for (int i = 0; i < 1000; ++i) sim.step();
-  sg::VelocityMeter velocity(0.01);
-  sg::RunningVariance roll;
-  long i = 0;
-  for (auto _ : state) {
-    sim.set_servo_targets(scene().motion.sample(static_cast<double>(i % 20000) * config.dt));
-    sim.step();
-    if (++i % 10 == 0) {
-      velocity.add(sim.center_of_mass());
-      roll.add(sim.torso_roll());
-    }
-  }
-  benchmark::DoNotOptimize(velocity.current());
+  sim.settle(sg::kSettleTime);
+  sg::RunResult result;
+  sg::RunMeter meter(sg::metric_sample_every(sg::RunOptions{}, config), config.dt, result, false,
+                     false);
+  sg::KeyFrameSource source(scene().motion, config.dt);
+  sg::RunObserver* const observers[] = {&meter};
+  sg::RunStepper run(sim, source, observers);
+  run.begin();
+  for (auto _ : state) run.step();
+  benchmark::DoNotOptimize(meter.velocity_cm_s());
   state.counters["steps/s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["real_time_factor"] = benchmark::Counter(

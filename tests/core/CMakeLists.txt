@@ -9,3 +9,6 @@ sg_add_test(test_core_more_motions test_more_motions.cpp LIBS sensegraph_core)
 sg_add_test(test_core_blow_up test_blow_up.cpp LIBS sensegraph_core
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/ode_failed_step.supp")
 sg_add_test(test_core_servo_noise test_servo_noise.cpp LIBS sensegraph_core)
+sg_add_test(test_core_golden_state_hash test_golden_state_hash.cpp LIBS sensegraph_core)
+sg_add_test(test_core_paper_report test_paper_report.cpp LIBS sensegraph_core)
+sg_add_test(test_core_run_loop test_run_loop.cpp LIBS sensegraph_core)

@@ -10,6 +10,7 @@
 
 #include "core/experiment/open_loop_run.h"
 #include "core/experiment/paper_protocol.h"
+#include "core/experiment/paper_report.h"
 #include "core/experiment/parallel_runs.h"
 #include "core/sim/simulation.h"
 #include "robot_fixture.h"

@@ -2,10 +2,11 @@
 // paper's protocol giving the same numbers whatever the number of threads.
 #include <gtest/gtest.h>
 
-#include "core/graph/graph_pruning.h"
 #include "core/experiment/graph_runs.h"
 #include "core/experiment/paper_protocol.h"
+#include "core/experiment/paper_report.h"
 #include "core/experiment/parallel_runs.h"
+#include "core/graph/graph_pruning.h"
 #include "keyframes/motion_file.h"
 #include "robot_fixture.h"
 

@@ -23,10 +23,10 @@
 #include <string>
 #include <vector>
 
-#include "core/graph/graph_file.h"
-#include "core/graph/graph_pruning.h"
 #include "core/experiment/graph_runs.h"
 #include "core/experiment/paper_protocol.h"
+#include "core/graph/graph_file.h"
+#include "core/graph/graph_pruning.h"
 #include "core/robot/robot_loader.h"
 #include "keyframes/io/atomic_file.h"
 #include "keyframes/motion_file.h"
@@ -127,7 +127,7 @@ int run(const Options& o) {
   const MotionGraph graph = o.graph.empty() ? quick_graph(robot) : [&] {
     const MotionGraph g = load_graph(o.graph);
     check_compatible(g, robot.joint_names(), robot.fsr_names(), o.graph);
-    return g.metadata().pruned ? g : prune(g);
+    return prune_unless_pruned(g);
   }();
   std::printf("graph: %zu nodes, %zu edges; replaying %.0f s under rough + noise%s%s\n",
               graph.node_count(), graph.edge_count(), o.duration, o.trace ? ", with trace" : "",
@@ -146,23 +146,32 @@ int run(const Options& o) {
   replay.keep_trace = o.trace;
 
   std::vector<Sample> samples;
-  double next = o.every, cpu_mark = thread_cpu_seconds();
-  long steps_mark = 0;
-  replay.on_sample = [&](const Simulation& sim, const GraphPlayer&) {
-    const double t = sim.time() - run.settle_time;
-    if (t + 1e-9 < next) return true;
-    const double cpu = thread_cpu_seconds();
-    const long steps = sim.step_count();
-    samples.push_back({t, static_cast<double>(steps - steps_mark) / (cpu - cpu_mark),
-                       proc_status_kib("VmRSS"), heap_in_use_kib()});
-    const Sample& s = samples.back();
-    std::printf("%10.0f %14.0f %10ld %10ld\n", s.sim_s, s.steps_per_cpu_s, s.rss_kib, s.heap_kib);
-    std::fflush(stdout);
-    cpu_mark = cpu;
-    steps_mark = steps;
-    next += o.every;
-    return true;
-  };
+  // An observer of the run loop: heap, RSS and speed every o.every simulated seconds.
+  struct SoakObserver : RunObserver {
+    const Options& o;
+    const RunOptions& run;
+    std::vector<Sample>& samples;
+    double next, cpu_mark;
+    long steps_mark = 0;
+    SoakObserver(const Options& o, const RunOptions& run, std::vector<Sample>& samples)
+        : o(o), run(run), samples(samples), next(o.every), cpu_mark(thread_cpu_seconds()) {}
+    bool after_step(const Simulation& sim, long) override {
+      const double t = sim.time() - run.settle_time;
+      if (t + 1e-9 < next) return true;
+      const double cpu = thread_cpu_seconds();
+      const long steps = sim.step_count();
+      samples.push_back({t, static_cast<double>(steps - steps_mark) / (cpu - cpu_mark),
+                         proc_status_kib("VmRSS"), heap_in_use_kib()});
+      const Sample& s = samples.back();
+      std::printf("%10.0f %14.0f %10ld %10ld\n", s.sim_s, s.steps_per_cpu_s, s.rss_kib, s.heap_kib);
+      std::fflush(stdout);
+      cpu_mark = cpu;
+      steps_mark = steps;
+      next += o.every;
+      return true;
+    }
+  } soak(o, run, samples);
+  run.observers.push_back(&soak);
   const ReplayResult r = replay_graph(robot, graph, condition, config, run, replay);
   if (samples.size() < 2) {
     std::fprintf(stderr, "too few samples (the run ended at %.1f s: %s)\n", r.run.duration_s,

@@ -1,0 +1,189 @@
+#include "core/experiment/paper_report.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace sg {
+
+namespace {
+
+struct Stats {
+  double mean = 0, sd = 0;
+  int n = 0, failed = 0;
+};
+
+Stats stats_of(const std::vector<RunResult>& runs, double RunResult::*field) {
+  Stats s;
+  for (const RunResult& r : runs) {
+    if (!r.ok) {
+      ++s.failed;
+      continue;
+    }
+    s.mean += r.*field;
+    ++s.n;
+  }
+  if (s.n == 0) return s;
+  s.mean /= s.n;
+  for (const RunResult& r : runs)
+    if (r.ok) s.sd += (r.*field - s.mean) * (r.*field - s.mean);
+  s.sd = s.n > 1 ? std::sqrt(s.sd / (s.n - 1)) : 0.0;
+  return s;
+}
+
+std::string fmt(const Stats& s, int digits = 2) {
+  char buf[96];
+  if (s.n == 0) return "failed";
+  if (s.n > 1)
+    std::snprintf(buf, sizeof buf, "%.*f ± %.*f", digits, s.mean, digits, s.sd);
+  else
+    std::snprintf(buf, sizeof buf, "%.*f", digits, s.mean);
+  std::string out = buf;
+  if (s.failed) out += " (" + std::to_string(s.failed) + " failed)";
+  return out;
+}
+
+std::string ratio(double a, double b) {
+  if (!(a > 0)) return "–";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f %%", 100.0 * b / a);
+  return buf;
+}
+
+nlohmann::json runs_json(const std::vector<RunResult>& runs) {
+  nlohmann::json a = nlohmann::json::array();
+  // v(t) of every run is kept (not the COM trajectory: 2,400 points per run is enough for the
+  // velocity plots, and results.json stays a few megabytes).
+  for (const RunResult& r : runs) {
+    nlohmann::json j = r.to_json(false);
+    j["sample_period_s"] = r.sample_period_s;
+    j["velocity_cm_s"] = r.velocity_cm_s;
+    a.push_back(std::move(j));
+  }
+  return a;
+}
+
+}  // namespace
+
+std::string paper_results_markdown(const PaperResults& r) {
+  std::string md;
+  char buf[512];
+  const PaperProtocol& p = r.protocol;
+  md += "# sensegraph: the paper's experiments (Sec. III)\n\n";
+  std::snprintf(buf, sizeof buf,
+                "Protocol%s: graph from %d open-loop executions (periods) on flat ground, Delta = "
+                "%g; runs of "
+                "%.0f s; %d seed(s) per condition and mode; %d noise runs each way. Mean velocity "
+                "v (paper Sec. "
+                "III, T = 4 s), cm/s, mean ± sd over seeds. Wall time %.0f s on %d thread(s).\n\n",
+                p.quick ? " (--quick)" : "", p.record_executions, p.Delta, p.duration, p.seeds,
+                p.noise_runs, r.wall_time_s, r.threads);
+  md += buf;
+  if (!r.record_ok) return md + "Recording failed: " + r.record_error + "\n";
+  std::snprintf(buf, sizeof buf, "Graph: **%zu nodes, %zu edges** (paper: %d nodes, %d edges).\n\n",
+                r.graph_nodes, r.graph_edges, kPaperNodes, kPaperEdges);
+  md += buf;
+  md += "| condition | open-loop | graph | ratio | paper open-loop | paper graph | paper ratio |\n";
+  md += "|---|---|---|---|---|---|---|\n";
+  for (size_t i = 0; i < r.conditions.size(); ++i) {
+    const ConditionRuns& c = r.conditions[i];
+    const PaperReference& ref = paper_references()[i];
+    const Stats o = stats_of(c.open_loop, &RunResult::mean_velocity_cm_s);
+    const Stats g = stats_of(c.graph, &RunResult::mean_velocity_cm_s);
+    std::snprintf(buf, sizeof buf, "| %s (`%s`) | %s | %s | %s | %.2f | %.2f | %s |\n",
+                  c.label.c_str(), c.condition.c_str(), fmt(o).c_str(), fmt(g).c_str(),
+                  ratio(o.mean, g.mean).c_str(), ref.open_loop, ref.graph,
+                  ratio(ref.open_loop, ref.graph).c_str());
+    md += buf;
+  }
+  {
+    const Stats o = stats_of(r.noise.open_loop, &RunResult::mean_velocity_cm_s);
+    const Stats g = stats_of(r.noise.graph, &RunResult::mean_velocity_cm_s);
+    std::snprintf(
+        buf, sizeof buf, "| %s (`%s`, %d runs) | %s | %s | %s | %.2f ± %.2f | %.2f ± %.2f | %s |\n",
+        r.noise.label.c_str(), r.noise.condition.c_str(), p.noise_runs, fmt(o).c_str(),
+        fmt(g).c_str(), ratio(o.mean, g.mean).c_str(), kPaperNoiseOpenLoop, kPaperNoiseSd,
+        kPaperNoiseGraph, kPaperNoiseSd, ratio(kPaperNoiseOpenLoop, kPaperNoiseGraph).c_str());
+    md += buf;
+  }
+  const Stats ro = stats_of(r.conditions[0].open_loop, &RunResult::roll_variance_rad2);
+  const Stats rg = stats_of(r.conditions[0].graph, &RunResult::roll_variance_rad2);
+  std::snprintf(buf, sizeof buf,
+                "\nTorso roll variance in identical conditions: open-loop %s, graph %s rad² "
+                "(paper: %.4f, %.4f).\n",
+                fmt(ro, 4).c_str(), fmt(rg, 4).c_str(), kPaperRollOpenLoop, kPaperRollGraph);
+  md += buf;
+  if (r.transition_time_measured)
+    std::snprintf(buf, sizeof buf,
+                  "Mean state-transition time t_T in graph replay (identical conditions): %.1f ms "
+                  "(paper: %.0f ms); the noise experiment's open-loop baseline uses it.\n",
+                  1000 * r.transition_time_s, 1000 * kPaperTransitionTime);
+  else
+    std::snprintf(buf, sizeof buf,
+                  "Mean state-transition time t_T: **not measured** (no graph replay in identical "
+                  "conditions completed a transition); the noise experiment's open-loop baseline "
+                  "uses the paper's %.0f ms instead.\n",
+                  1000 * kPaperTransitionTime);
+  md += buf;
+  md +=
+      "\nForward progress (COM displacement along the crawl direction, m) — v is a norm, so "
+      "sliding back "
+      "counts as speed:\n\n| condition | open-loop | graph |\n|---|---|---|\n";
+  auto progress_row = [&](const ConditionRuns& c) {
+    std::snprintf(buf, sizeof buf, "| %s | %s | %s |\n", c.label.c_str(),
+                  fmt(stats_of(c.open_loop, &RunResult::forward_progress_m)).c_str(),
+                  fmt(stats_of(c.graph, &RunResult::forward_progress_m)).c_str());
+    md += buf;
+  };
+  for (const ConditionRuns& c : r.conditions) progress_row(c);
+  progress_row(r.noise);
+  return md;
+}
+
+nlohmann::json paper_results_json(const PaperResults& r) {
+  nlohmann::json j;
+  const PaperProtocol& p = r.protocol;
+  j["protocol"] = {{"record_executions", p.record_executions},
+                   {"delta", p.Delta},
+                   {"duration_s", p.duration},
+                   {"seeds", p.seeds},
+                   {"noise_runs", p.noise_runs},
+                   {"quick", p.quick},
+                   {"sample_period_s", kSensorSamplePeriod},
+                   {"time_step_s", SimConfig{}.dt}};
+  j["threads"] = r.threads;
+  j["wall_time_s"] = r.wall_time_s;
+  j["record"] = {{"ok", r.record_ok},
+                 {"error", r.record_error},
+                 {"wall_time_s", r.record_wall_s},
+                 {"nodes", r.graph_nodes},
+                 {"edges", r.graph_edges},
+                 {"pruned_edges", r.pruned ? r.pruned->edge_count() : 0}};
+  j["transition_time_s"] = r.transition_time_s;
+  j["transition_time_measured"] = r.transition_time_measured;
+  nlohmann::json conditions = nlohmann::json::array();
+  for (size_t i = 0; i < r.conditions.size(); ++i) {
+    const ConditionRuns& c = r.conditions[i];
+    const PaperReference& ref = paper_references()[i];
+    conditions.push_back({{"condition", c.condition},
+                          {"label", c.label},
+                          {"paper", {{"open_loop_cm_s", ref.open_loop}, {"graph_cm_s", ref.graph}}},
+                          {"open_loop", runs_json(c.open_loop)},
+                          {"graph", runs_json(c.graph)}});
+  }
+  j["conditions"] = conditions;
+  j["noise"] = {{"condition", r.noise.condition},
+                {"paper",
+                 {{"open_loop_cm_s", kPaperNoiseOpenLoop},
+                  {"graph_cm_s", kPaperNoiseGraph},
+                  {"sd_cm_s", kPaperNoiseSd}}},
+                {"open_loop", runs_json(r.noise.open_loop)},
+                {"graph", runs_json(r.noise.graph)}};
+  j["paper"] = {{"nodes", kPaperNodes},
+                {"edges", kPaperEdges},
+                {"roll_variance_open_loop", kPaperRollOpenLoop},
+                {"roll_variance_graph", kPaperRollGraph},
+                {"transition_time_s", kPaperTransitionTime}};
+  return j;
+}
+
+}  // namespace sg

@@ -1,0 +1,15 @@
+// The paper protocol's report: the Markdown table with our numbers beside the paper's
+// (results.md) and the JSON with every run and seed (results.json).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/experiment/paper_protocol.h"
+
+namespace sg {
+
+std::string paper_results_markdown(const PaperResults& results);
+nlohmann::json paper_results_json(const PaperResults& results);
+
+}  // namespace sg
