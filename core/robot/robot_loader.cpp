@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -81,14 +82,18 @@ struct Converter {
   const UrdfOutline& outline;
   const std::string& file;
   RobotModel model;
-  std::map<std::string, MassProps> mass;  // per output link, accumulated over merged links
+  std::vector<MassProps> mass;  // per output link, accumulated over merged links
 
-  // Adds the shapes and mass of urdf link `src` to output link `dst`, src's frame being
-  // `t` in dst's frame; follows fixed joints recursively, and starts new output links at
-  // revolute and continuous joints.
-  void absorb(int dst, const urdf::Link& src, const Eigen::Isometry3d& t) {
-    const std::string dst_name = model.links[dst].name;
-    mass[dst_name] = combine(mass[dst_name], mass_of(src), t);
+  struct Pending {
+    int parent_link;
+    const urdf::Joint* joint;
+    Eigen::Isometry3d origin;
+  };
+  std::vector<Pending> pending;
+
+  // Adds the shapes of urdf link `src` to output link `dst`, src's frame being `t` in dst's
+  // frame.
+  void add_shapes(int dst, const urdf::Link& src, const Eigen::Isometry3d& t) {
     int index = 0;
     for (const urdf::CollisionSharedPtr& c : src.collision_array) {
       if (!c || !c->geometry) continue;
@@ -123,30 +128,55 @@ struct Converter {
                          "link '" + src.name + "': collision shape with a non-positive size");
       model.links[dst].shapes.push_back(s);
     }
-    for (const urdf::JointSharedPtr& j : src.child_joints) {
-      const urdf::LinkConstSharedPtr child = urdf.getLink(j->child_link_name);
-      const Eigen::Isometry3d child_t = t * to_isometry(j->parent_to_joint_origin_transform);
-      if (j->type == urdf::Joint::FIXED) {
-        absorb(dst, *child, child_t);
-      } else {
-        pending.push_back({dst, j.get(), child_t});
+  }
+
+  // Adds the shapes and mass of urdf link `root` to output link `dst` and follows its fixed
+  // joints, merging the links below them too; revolute and continuous joints start new output
+  // links (queued in `pending`). Depth first in the order of each link's child joints, with an
+  // explicit stack: a long chain of fixed joints would overflow the call stack. An entry is
+  // either a link to merge or an actuated joint to queue, so the queue keeps the order of a
+  // recursive walk.
+  void absorb(int dst, const urdf::Link& root, const Eigen::Isometry3d& root_t) {
+    struct Visit {
+      const urdf::Link* link;    // to merge, or null for
+      const urdf::Joint* joint;  // an actuated joint to queue
+      Eigen::Isometry3d t;       // the link's (or the joint's) frame in dst's frame
+    };
+    std::vector<Visit> stack{{&root, nullptr, root_t}};
+    while (!stack.empty()) {
+      const Visit v = stack.back();
+      stack.pop_back();
+      if (!v.link) {
+        pending.push_back({dst, v.joint, v.t});
+        continue;
       }
+      const urdf::Link& src = *v.link;
+      mass[dst] = combine(mass[dst], mass_of(src), v.t);
+      add_shapes(dst, src, v.t);
+      const std::size_t first_child = stack.size();
+      for (const urdf::JointSharedPtr& j : src.child_joints) {
+        const Eigen::Isometry3d child_t = v.t * to_isometry(j->parent_to_joint_origin_transform);
+        if (j->type == urdf::Joint::FIXED) {
+          stack.push_back({urdf.getLink(j->child_link_name).get(), nullptr, child_t});
+        } else {
+          stack.push_back({nullptr, j.get(), child_t});
+        }
+      }
+      std::reverse(stack.begin() + static_cast<std::ptrdiff_t>(first_child), stack.end());
     }
   }
 
-  struct Pending {
-    int parent_link;
-    const urdf::Joint* joint;
-    Eigen::Isometry3d origin;
-  };
-  std::vector<Pending> pending;
+  int add_link(const std::string& name) {
+    model.links.push_back(RobotLink{name, 0, {}, {}, {}, -1});
+    mass.emplace_back();
+    return static_cast<int>(model.links.size()) - 1;
+  }
 
   void convert() {
     model.name = urdf.getName();
     model.source_file = file;
     const urdf::LinkConstSharedPtr root = urdf.getRoot();
-    model.links.push_back(RobotLink{root->name, 0, {}, {}, {}, -1});
-    absorb(0, *root, Eigen::Isometry3d::Identity());
+    absorb(add_link(root->name), *root, Eigen::Isometry3d::Identity());
     std::map<std::string, RobotJoint> by_name;
     // Breadth-first over actuated joints; the output joint order is the document order.
     for (size_t k = 0; k < pending.size(); ++k) {
@@ -172,20 +202,21 @@ struct Converter {
         throw InputError(file, line,
                          "joint '" + j.name + "': lower limit must be below the upper limit");
       const urdf::LinkConstSharedPtr child = urdf.getLink(j.child_link_name);
-      model.links.push_back(RobotLink{child->name, 0, {}, {}, {}, -1});
-      rj.child_link = static_cast<int>(model.links.size()) - 1;
+      rj.child_link = add_link(child->name);
       absorb(rj.child_link, *child, Eigen::Isometry3d::Identity());
-      by_name[rj.name] = rj;
+      by_name.emplace(rj.name, std::move(rj));
     }
     // Joints in document order; links keep their breadth-first order (parents first).
     for (const std::string& name : outline.joint_order) {
-      if (!by_name.count(name)) continue;  // a joint below a link urdfdom did not reach
-      model.joints.push_back(by_name[name]);
+      const auto it = by_name.find(name);
+      if (it == by_name.end()) continue;  // a joint below a link urdfdom did not reach
+      model.joints.push_back(std::move(it->second));
     }
     for (size_t i = 0; i < model.joints.size(); ++i)
       model.links[model.joints[i].child_link].parent_joint = static_cast<int>(i);
-    for (RobotLink& l : model.links) {
-      const MassProps& m = mass[l.name];
+    for (size_t i = 0; i < model.links.size(); ++i) {
+      RobotLink& l = model.links[i];
+      const MassProps& m = mass[i];
       l.mass = m.mass;
       l.com = m.com;
       l.inertia = m.inertia;
@@ -279,8 +310,9 @@ void check_same_robot(const UrdfOutline& outline, const urdf::ModelInterface& ur
 
 }  // namespace
 
-RobotModel parse_robot_urdf(const std::string& text, const std::string& file) {
-  const UrdfOutline outline = check_urdf_structure(text, file);
+RobotModel parse_robot_urdf(const std::string& text, const std::string& file,
+                            const RobotSizeLimits& limits) {
+  const UrdfOutline outline = check_urdf_structure(text, file, limits);
   urdf::ModelInterfaceSharedPtr parsed;
   std::string urdf_error;
   {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/robot/robot_model.h"
+#include "core/robot/urdf_structure_check.h"
 
 namespace sg {
 
@@ -14,8 +15,11 @@ namespace sg {
 // exist, default servo and sensor parameters are used and a warning is recorded.
 RobotModel load_robot(const std::string& urdf_path, const std::string& side_file_path = "");
 
-// Parses URDF text; file_label names it in error messages.
-RobotModel parse_robot_urdf(const std::string& urdf_text, const std::string& file_label);
+// Parses URDF text; file_label names it in error messages. A robot beyond `limits` is refused
+// (InputError at the first link, joint or collision shape too many) before any other check.
+// Linear in the file's size, up to the log of the number of links for name lookups.
+RobotModel parse_robot_urdf(const std::string& urdf_text, const std::string& file_label,
+                            const RobotSizeLimits& limits = {});
 
 // Path of the built-in robot (assets/robot/humanoid22.urdf), found relative to the
 // executable's install tree or the source tree.

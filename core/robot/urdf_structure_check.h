@@ -1,6 +1,8 @@
 // A first pass over the URDF XML (tinyxml2, which keeps line numbers) that checks what urdfdom
 // would report without a usable location: joint types we cannot simulate, unknown or
-// duplicate names, links with two parents, cycles, disconnected trees, mesh collisions.
+// duplicate names, links with two parents, cycles, disconnected trees, mesh collisions, and
+// robots beyond the size sensegraph simulates. Linear in the size of the file (times the log of
+// the number of links, for the name lookups).
 #pragma once
 
 #include <map>
@@ -8,6 +10,14 @@
 #include <vector>
 
 namespace sg {
+
+// The largest robot sensegraph loads (docs/errors.md, "Limits", for why these numbers). A
+// robot beyond them is refused before its elements are checked one by one.
+struct RobotSizeLimits {
+  int max_links = 1000;
+  int max_joints = 1000;  // all of them, fixed ones included
+  int max_collision_shapes = 4000;
+};
 
 struct UrdfOutline {
   struct JointOutline {
@@ -22,6 +32,7 @@ struct UrdfOutline {
 };
 
 // Throws InputError(file_label, line, reason) on the first structural problem.
-UrdfOutline check_urdf_structure(const std::string& urdf_text, const std::string& file_label);
+UrdfOutline check_urdf_structure(const std::string& urdf_text, const std::string& file_label,
+                                 const RobotSizeLimits& limits = {});
 
 }  // namespace sg

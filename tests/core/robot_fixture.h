@@ -1,6 +1,7 @@
-// Shared by the core tests and benchmarks: the built-in robot and a kneeling (hands and knees)
-// posture, the start posture of a crawl, built from joint names so it reads like the paper's
-// description rather than a list of numbers.
+// Shared by the core tests and benchmarks: the built-in robot, the small general test robot
+// (tests/core/data/two_links.urdf, also a seed of the URDF fuzz corpus), and a kneeling (hands
+// and knees) posture, the start posture of a crawl, built from joint names so it reads like the
+// paper's description rather than a list of numbers.
 #pragma once
 
 #include <Eigen/Core>
@@ -9,6 +10,7 @@
 
 #include "core/robot/robot_loader.h"
 #include "core/robot/robot_model.h"
+#include "keyframes/io/input_file.h"
 #include "keyframes/motion_file.h"
 
 namespace sg::test {
@@ -20,6 +22,13 @@ inline std::string asset(const std::string& relative) {
 inline const RobotModel& humanoid() {
   static const RobotModel robot = load_robot(asset("assets/robot/humanoid22.urdf"));
   return robot;
+}
+
+// A two-link arm with a fixed marker link: fixed joints, a cylinder, a massless link. Its lines
+// are referred to by number in the loader's tests.
+inline const std::string& two_links_urdf() {
+  static const std::string text = read_input_file(asset("tests/core/data/two_links.urdf"));
+  return text;
 }
 
 // A motion of assets/motions (e.g. "crawl"), loaded against the built-in robot.

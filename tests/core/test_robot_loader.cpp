@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "chain_urdf.h"
 #include "core/robot/kinematics.h"
 #include "core/robot/robot_loader.h"
 #include "core/robot/robot_side_file.h"
@@ -61,31 +62,13 @@ TEST(RobotLoader, StandingHeightIsThatOfASmallHumanoid) {
   EXPECT_LT(hi - lo, 0.45);
 }
 
-constexpr const char* kTwoLinks = R"(<?xml version="1.0"?>
-<robot name="arm">
-  <link name="base">
-    <inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
-    <collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision>
-  </link>
-  <link name="tip">
-    <inertial><mass value="0.5"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
-    <collision><geometry><cylinder radius="0.02" length="0.2"/></geometry></collision>
-  </link>
-  <link name="marker"/>
-  <joint name="j1" type="revolute">
-    <parent link="base"/><child link="tip"/>
-    <origin xyz="0 0 0.1"/><axis xyz="0 1 0"/>
-    <limit lower="-1" upper="1" effort="3" velocity="4"/>
-  </joint>
-  <joint name="fix" type="fixed">
-    <parent link="tip"/><child link="marker"/>
-    <origin xyz="0 0 0.2"/>
-  </joint>
-</robot>
-)";
+// tests/core/data/two_links.urdf: the line numbers below are its lines.
+const std::string& two_links() {
+  return test::two_links_urdf();
+}
 
 TEST(RobotLoader, GeneralUrdfWithFixedJointsAndCylinders) {
-  const RobotModel r = parse_robot_urdf(kTwoLinks, "arm.urdf");
+  const RobotModel r = parse_robot_urdf(two_links(), "arm.urdf");
   ASSERT_EQ(r.joints.size(), 1u);
   EXPECT_EQ(r.links.size(), 2u);  // the fixed marker is merged into its parent
   EXPECT_DOUBLE_EQ(r.joints[0].servo.max_torque, 3.0);
@@ -95,7 +78,7 @@ TEST(RobotLoader, GeneralUrdfWithFixedJointsAndCylinders) {
 }
 
 std::string with(const std::string& from, const std::string& to) {
-  std::string s = kTwoLinks;
+  std::string s = two_links();
   const size_t at = s.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   s.replace(at, from.size(), to);
@@ -108,6 +91,17 @@ void expect_rejected(const std::string& text, int line, const std::string& reaso
     FAIL() << "accepted; expected line " << line << ": " << reason;
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "bad.urdf");
+    EXPECT_EQ(e.line(), line) << e.what();
+    EXPECT_NE(e.reason().find(reason), std::string::npos) << e.what();
+  }
+}
+
+void expect_rejected_with(const std::string& text, const RobotSizeLimits& limits, int line,
+                          const std::string& reason) {
+  try {
+    parse_robot_urdf(text, "bad.urdf", limits);
+    FAIL() << "accepted; expected line " << line << ": " << reason;
+  } catch (const InputError& e) {
     EXPECT_EQ(e.line(), line) << e.what();
     EXPECT_NE(e.reason().find(reason), std::string::npos) << e.what();
   }
@@ -204,7 +198,7 @@ TEST(RobotLoader, RejectsNamesTheXmlReadersReadDifferently) {
 
 // A URDF cut short (an interrupted copy) is reported at its end, wherever the cut is.
 TEST(RobotLoader, RejectsATruncatedFileAtItsEnd) {
-  const std::string whole = kTwoLinks;
+  const std::string whole = two_links();
   for (const std::string& before : {std::string("<joint name=\"fix\""), std::string("velocity="),
                                     std::string("</robot>"), std::string("ixx=\"0.01\"")}) {
     const std::string cut = whole.substr(0, whole.find(before));
@@ -262,7 +256,7 @@ TEST(RobotLoader, RejectsMissingNumbersUrdfdomRequiresAtTheirLine) {
 
 TEST(RobotLoader, AnOversizedOrFolderPathIsAnInputError) {
   const std::string huge = testing::TempDir() + "sg_huge_robot.urdf";
-  { std::ofstream(huge) << kTwoLinks; }
+  { std::ofstream(huge) << two_links(); }
   std::filesystem::resize_file(huge, (std::uintmax_t{64} << 20) + 1);  // sparse: no disk used
   try {
     load_robot(huge);
@@ -289,8 +283,122 @@ TEST(RobotLoader, UnreadableFileNamesIt) {
   }
 }
 
+// Fixed joints are merged depth first in the order of each link's child joints (urdfdom's: by
+// joint name), and the links the actuated joints start follow in that order too: base's shapes
+// are its own, then those of the fixed link before the hinge j2, then those of the one after it;
+// the hinge below the first fixed link comes before j2.
+TEST(RobotLoader, FixedJointsMergeInTheOrderOfTheChildJoints) {
+  auto link = [](const std::string& name) {
+    return "  <link name=\"" + name +
+           "\"><inertial><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" "
+           "iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial><collision><geometry><box "
+           "size=\"0.1 0.1 0.1\"/></geometry></collision></link>\n";
+  };
+  auto joint = [](const std::string& name, const std::string& type, const std::string& parent,
+                  const std::string& child) {
+    return "  <joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent +
+           "\"/><child link=\"" + child + "\"/><origin xyz=\"0 0 0.1\"/><axis xyz=\"0 1 0\"/>" +
+           (type == "revolute" ? "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"6\"/>"
+                               : "") +
+           "</joint>\n";
+  };
+  std::string text = "<robot name=\"tree\">\n";
+  for (const char* name : {"base", "a", "a_tip", "b", "c", "c_tip"}) text += link(name);
+  text += joint("j1_fix", "fixed", "base", "a");
+  text += joint("ja", "revolute", "a", "a_tip");
+  text += joint("j2", "revolute", "base", "b");
+  text += joint("j3_fix", "fixed", "base", "c");
+  text += joint("jc", "revolute", "c", "c_tip");
+  text += "</robot>\n";
+  const RobotModel r = parse_robot_urdf(text, "tree.urdf");
+  std::vector<std::string> links;
+  for (const RobotLink& l : r.links) links.push_back(l.name);
+  EXPECT_EQ(links, (std::vector<std::string>{"base", "a_tip", "b", "c_tip"}));
+  EXPECT_EQ(r.fsr_names(),
+            (std::vector<std::string>{"base_0", "a_0", "c_0", "a_tip_0", "b_0", "c_tip_0"}));
+  EXPECT_EQ(r.joint_names(), (std::vector<std::string>{"ja", "j2", "jc"}));
+  EXPECT_DOUBLE_EQ(r.links[0].mass, 3.0);
+}
+
+// A chain of fixed joints as long as the size limit allows is merged without recursion.
+TEST(RobotLoader, ALongChainOfFixedJointsMergesIntoOneLink) {
+  std::string text = test::chain_urdf(1000);
+  const std::string revolute = "type=\"revolute\"";
+  // Every joint but the first is fixed.
+  size_t at = text.find(revolute);
+  at = text.find(revolute, at + 1);
+  for (; at != std::string::npos; at = text.find(revolute, at + 1))
+    text.replace(at, revolute.size(), "type=\"fixed\"   ");
+  const RobotModel r = parse_robot_urdf(text, "chain.urdf");
+  ASSERT_EQ(r.links.size(), 2u);
+  EXPECT_EQ(r.links[1].shapes.size(), 999u);
+  EXPECT_NEAR(r.links[1].mass, 99.9, 1e-9);
+}
+
+// The size limits (docs/errors.md, "Limits"): a robot just within them loads, one link, joint
+// or collision shape more is refused at that element's line, before anything else is checked.
+TEST(RobotLoader, AChainAtTheSizeLimitLoads) {
+  const RobotSizeLimits limits;
+  // Elements in comments and CDATA, and a '>' in a quoted value, are not counted or confused.
+  std::string text = test::chain_urdf(limits.max_links);
+  text.replace(text.find("<link name=\"l1\">"), 0,
+               "<!-- <link name=\"old\"/>\n <joint name=\"old\"/> -->\n"
+               "<gazebo reference=\"a>b\"><![CDATA[<link name=\"x\"/>]]></gazebo>\n  ");
+  const RobotModel r = parse_robot_urdf(text, "chain.urdf");
+  EXPECT_EQ(r.links.size(), static_cast<size_t>(limits.max_links));
+  EXPECT_EQ(r.joints.size(), static_cast<size_t>(limits.max_links - 1));
+  EXPECT_EQ(r.fsr_count(), limits.max_links);
+  // Parents first, in a chain: each link hangs from the one before it.
+  for (size_t i = 1; i < r.links.size(); ++i)
+    EXPECT_EQ(r.joints[r.links[i].parent_joint].parent_link, static_cast<int>(i) - 1);
+}
+
+TEST(RobotLoader, AChainBeyondTheSizeLimitIsRefusedAtTheFirstLinkTooMany) {
+  const int n = RobotSizeLimits{}.max_links;
+  // Link n (the n + 1st) is at line n + 3; a bad number further down is never reached.
+  std::string text = test::chain_urdf(n + 1);
+  const std::string good = "lower=\"-1\"";
+  text.replace(text.rfind(good), good.size(), "lower=\"x\"");
+  expect_rejected(text, n + 3,
+                  "the robot has more than 1000 links (sensegraph simulates robots of up to "
+                  "1000 links, 1000 joints and 4000 collision shapes");
+  try {
+    parse_robot_urdf(text, "big.urdf");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("big.urdf:1003: the robot has more than 1000 links", 0),
+              0u)
+        << e.what();
+  }
+}
+
+TEST(RobotLoader, TooManyJointsOrCollisionShapesAreRefusedAtTheFirstOneTooMany) {
+  RobotSizeLimits small;
+  small.max_links = 10;
+  small.max_joints = 4;
+  small.max_collision_shapes = 6;
+  // 5 links, 4 joints, 5 shapes: within.
+  EXPECT_NO_THROW(parse_robot_urdf(test::chain_urdf(5), "chain.urdf", small));
+  small.max_joints = 3;  // joint j4 at line 5 + 4 + 2
+  expect_rejected_with(test::chain_urdf(5), small, 11, "the robot has more than 3 joints");
+  small.max_joints = 4;
+  small.max_collision_shapes = 4;  // the shape of link l4, on its line 4 + 3
+  expect_rejected_with(test::chain_urdf(5), small, 7, "the robot has more than 4 collision shapes");
+}
+
+// The cycle check walks each link once: a chain of the largest size closed into a ring is
+// found (every link then has a parent, so the walk from the first link goes all the way round).
+TEST(RobotLoader, ACycleThroughALongChainIsFound) {
+  const int n = RobotSizeLimits{}.max_links - 1;
+  std::string text = test::chain_urdf(n);
+  text.replace(text.rfind("</robot>"), 8,
+               "<joint name=\"ring\" type=\"fixed\"><parent link=\"l" + std::to_string(n - 1) +
+                   "\"/><child link=\"l0\"/></joint>\n</robot>");
+  expect_rejected(text, 3, "the joints form a cycle through link 'l0'");
+}
+
 TEST(RobotSideFile, RejectsUnknownJointsAndBadNumbers) {
-  RobotModel r = parse_robot_urdf(kTwoLinks, "arm.urdf");
+  RobotModel r = parse_robot_urdf(two_links(), "arm.urdf");
   auto expect_bad = [&](const std::string& text, int line, const std::string& reason) {
     try {
       apply_side_file_text(r, text, "arm.json");
@@ -325,7 +433,7 @@ TEST(RobotSideFile, RejectsUnknownJointsAndBadNumbers) {
 // not change the FSR response docs/robot.md describes (found reading the reader while writing
 // its fuzz target).
 TEST(RobotSideFile, AppliesTheFsrTimeConstant) {
-  RobotModel r = parse_robot_urdf(kTwoLinks, "arm.urdf");
+  RobotModel r = parse_robot_urdf(two_links(), "arm.urdf");
   apply_side_file_text(r, R"({"format": "sensegraph-robot-side", "version": 1,
       "sensors": {"fsr_time_constant_s": 0.025}})",
                        "arm.json");
@@ -349,7 +457,7 @@ TEST(RobotSideFile, AppliesTheFsrTimeConstant) {
 // that is not a string escaped as nlohmann's type_error instead of an InputError, and a
 // version beyond 32 bits wrapped to 1 and was accepted.
 TEST(RobotSideFile, RejectsAFormatOrVersionOfTheWrongType) {
-  RobotModel r = parse_robot_urdf(kTwoLinks, "arm.urdf");
+  RobotModel r = parse_robot_urdf(two_links(), "arm.urdf");
   auto expect_bad = [&](const std::string& text, const std::string& reason) {
     try {
       apply_side_file_text(r, text, "arm.json");
@@ -371,7 +479,7 @@ TEST(RobotSideFile, RejectsAFormatOrVersionOfTheWrongType) {
 // Every kind of value in a side file with the wrong type, a joint given twice, numbers that
 // are not finite, and a file cut short: each at its line.
 TEST(RobotSideFile, RejectsWrongTypesDuplicateJointsAndNonFiniteNumbers) {
-  RobotModel r = parse_robot_urdf(kTwoLinks, "arm.urdf");
+  RobotModel r = parse_robot_urdf(two_links(), "arm.urdf");
   auto expect_bad = [&](const std::string& body, int line, const std::string& reason) {
     const std::string text = "{\"format\": \"sensegraph-robot-side\", \"version\": 1,\n" + body;
     try {
