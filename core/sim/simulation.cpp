@@ -13,14 +13,21 @@
 
 namespace sg {
 
-SimulationError::SimulationError(double time, const std::string& reason)
-    : std::runtime_error("simulation blew up at t=" + std::to_string(time) + " s: " + reason),
-      time_(time) {}
+SimulationError::SimulationError(double time, const std::string& reason, Cause cause)
+    : std::runtime_error(std::string(cause == Cause::BlowUp ? "simulation blew up at t="
+                                                            : "simulation stopped at t=") +
+                         std::to_string(time) + " s: " + reason),
+      time_(time),
+      cause_(cause) {}
 
 namespace {
 
 constexpr int kMaxContactsPerPair = 4;
-constexpr size_t kMaxContacts = 1024;
+// Contact joints per step: at least this many, and room for every collision shape to touch a
+// few tiles of rough terrain at once with kMaxContactsPerPair points each, so that a robot with
+// many shapes does not silently lose contacts (and fall through the floor).
+constexpr size_t kMinContacts = 1024;
+constexpr size_t kContactsPerShape = 4 * kMaxContactsPerPair;
 
 // A contact joint this step, with the feedback ODE fills during the step.
 struct ActiveContact {
@@ -58,6 +65,7 @@ struct Simulation::Impl {
   Eigen::VectorXd targets, angles, true_angles, forces, raw_forces, filtered_forces;
   std::vector<ActiveContact> active;
   std::vector<dJointFeedback> feedback;
+  size_t max_contacts = kMinContacts;
   std::vector<ContactPoint> contact_points;
   Eigen::Vector3d start_com = Eigen::Vector3d::Zero();
 
@@ -66,10 +74,7 @@ struct Simulation::Impl {
         condition(c),
         config(cfg),
         terrain(make_terrain(c, cfg.seed)),
-        sensor_rng(cfg.seed ^ 0x5eed5eedULL) {
-    feedback.resize(kMaxContacts);
-    active.reserve(kMaxContacts);
-  }
+        sensor_rng(cfg.seed ^ 0x5eed5eedULL) {}
 
   ~Impl() {
     if (contact_group) dJointGroupDestroy(contact_group);
@@ -111,6 +116,10 @@ struct Simulation::Impl {
       dGeomSetRotation(g, r);
     }
     body.build(world, robot_space, robot, condition.mass_scale);
+    // Fixed for the world's life: contact joints point into this vector during a step.
+    max_contacts = std::max(kMinContacts, kContactsPerShape * body.geoms.size());
+    feedback.resize(max_contacts);
+    active.reserve(max_contacts);
   }
 
   // Is any robot geom touching the environment?
@@ -165,7 +174,7 @@ struct Simulation::Impl {
     }
     dContactGeom cg[kMaxContactsPerPair];
     const int n = dCollide(a, b, kMaxContactsPerPair, cg, sizeof(dContactGeom));
-    for (int i = 0; i < n && active.size() < kMaxContacts; ++i) {
+    for (int i = 0; i < n && active.size() < max_contacts; ++i) {
       dContact c;
       std::memset(&c, 0, sizeof(c));
       c.geom = cg[i];
@@ -234,6 +243,10 @@ struct Simulation::Impl {
     }
   }
 
+  // The blow-up detectors (docs/reliability.md, "Blow-ups"). The ground is an unbounded plane
+  // (rough terrain's tiles lie on it), so how far a robot travels along it is not one of them:
+  // a robot sliding down a slope is physics. A body far above or below the plane, a NaN, an
+  // impossible speed or a torn joint is not.
   void check_sanity() {
     for (size_t i = 0; i < body.bodies.size(); ++i) {
       const Eigen::Vector3d p = to_eigen(dBodyGetPosition(body.bodies[i]));
@@ -242,11 +255,15 @@ struct Simulation::Impl {
       const std::string& name = robot.links[i].name;
       if (!p.allFinite() || !v.allFinite() || !w.allFinite())
         throw SimulationError(time, "non-finite state of link '" + name + "'");
-      if ((p - start_com).norm() > config.max_distance)
+      const double height = terrain.plane_normal.dot(p);  // the plane passes through the origin
+      if (height > config.max_height)
         throw SimulationError(
-            time, "link '" + name + "' flew " + std::to_string((p - start_com).norm()) + " m away");
-      if (v.norm() > 50 || w.norm() > 500)
-        throw SimulationError(time, "link '" + name + "' moves at an impossible speed");
+            time, "link '" + name + "' flew " + std::to_string(height) + " m away from the ground");
+      if (height < -config.max_height)
+        throw SimulationError(
+            time, "link '" + name + "' fell " + std::to_string(-height) + " m through the ground");
+      if (v.norm() > config.max_speed || w.norm() > config.max_angular_speed)
+        throw too_fast(name, v.norm(), w.norm());
     }
     for (size_t j = 0; j < body.hinges.size(); ++j) {
       dVector3 a1, a2;
@@ -271,7 +288,56 @@ struct Simulation::Impl {
     }
   };
 
-  void step() {
+  // The robot's kinetic energy, translation and rotation of every body (J).
+  double kinetic_energy() const {
+    double e = 0;
+    for (dBodyID b : body.bodies) {
+      dMass mass;
+      dBodyGetMass(b, &mass);
+      const Eigen::Vector3d v = to_eigen(dBodyGetLinearVel(b));
+      const Eigen::Vector3d w = to_eigen(dBodyGetAngularVel(b));
+      const Eigen::Matrix3d r = rotation_to_eigen(dBodyGetRotation(b));
+      const Eigen::Matrix3d inertia = r * rotation_to_eigen(mass.I) * r.transpose();
+      e += 0.5 * mass.mass * v.squaredNorm() + 0.5 * w.dot(inertia * w);
+    }
+    return e;
+  }
+
+  // A body beyond the speed limits (50 m/s, 500 rad/s: 5 cm or 0.5 rad per 1 ms step, past
+  // which collisions and the rotation update are no longer resolved). When the robot's kinetic
+  // energy is no more than its fall since the start gives it (plus that of moving at
+  // kMotorSpeed, more than its servos can add), it got there by physics: rolling or sliding
+  // down a slope, which an unbounded slope lets go on until no time step follows it. Otherwise
+  // energy came from nowhere: a blow-up.
+  SimulationError too_fast(const std::string& link, double speed, double angular_speed) const {
+    constexpr double kGravity = 9.81, kMotorSpeed = 5.0;  // m/s^2, m/s
+    const double mass = body.total_mass;
+    const double fall = std::max(0.0, start_com.z() - com().z());
+    const double energy = kinetic_energy();
+    const double explained = mass * kGravity * fall + 0.5 * mass * kMotorSpeed * kMotorSpeed;
+    const std::string state = std::to_string(speed) + " m/s, " + std::to_string(angular_speed) +
+                              " rad/s; the robot's centre of mass at " +
+                              std::to_string(weighted_mean(dBodyGetLinearVel).norm()) + " m/s";
+    if (energy <= explained) {
+      return SimulationError(
+          time,
+          "the robot is rolling or sliding down the terrain faster than the time step can "
+          "follow: link '" +
+              link + "' at " + state + ", " + std::to_string(fall) +
+              " m below its start (its kinetic energy, " + std::to_string(energy) +
+              " J, is what that fall gives: not a blow-up)",
+          SimulationError::Cause::BeyondTheTimeStep);
+    }
+    return SimulationError(time, "link '" + link + "' moves at an impossible speed (" + state +
+                                     "; kinetic energy " + std::to_string(energy) +
+                                     " J, more than falling " + std::to_string(fall) + " m gives)");
+  }
+
+  // Servo torques, collision and the ODE step: what `step` and `step_physics_only` share,
+  // with its error handling. Contact joints are left for the caller to read and empty.
+  void step_physics() {
+    if (ode_failed)
+      throw SimulationError(time, "ODE failed in an earlier step: this world cannot go on");
     apply_servos();
     active.clear();
     try {
@@ -289,6 +355,10 @@ struct Simulation::Impl {
                                         "or singular state): ") +
                                 e.what());
     }
+  }
+
+  void step() {
+    step_physics();
     read_sensors();
     dJointGroupEmpty(contact_group);
     time += config.dt;
@@ -296,17 +366,28 @@ struct Simulation::Impl {
     check_sanity();
   }
 
-  Eigen::Vector3d com() const {
+  void step_physics_only() {
+    step_physics();
+    dJointGroupEmpty(contact_group);
+    time += config.dt;
+    ++steps;
+  }
+
+  // The bodies' mass-weighted mean of a per-body vector (position: the centre of mass;
+  // velocity: its velocity).
+  Eigen::Vector3d weighted_mean(const dReal* (*of)(dBodyID)) const {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     double m = 0;
     for (dBodyID b : body.bodies) {
       dMass mass;
       dBodyGetMass(b, &mass);
-      sum += mass.mass * to_eigen(dBodyGetPosition(b));
+      sum += mass.mass * to_eigen(of(b));
       m += mass.mass;
     }
     return sum / m;
   }
+
+  Eigen::Vector3d com() const { return weighted_mean(dBodyGetPosition); }
 };
 
 Simulation::Simulation(const RobotModel& robot, const Condition& condition, const SimConfig& config,
@@ -332,6 +413,11 @@ Simulation::~Simulation() = default;
 
 void Simulation::set_servo_targets(const Eigen::VectorXd& q) {
   Impl& s = *impl_;
+  // A vector of another robot (or of another motion's joints) would be read past its end.
+  if (static_cast<size_t>(q.size()) != s.robot.joints.size())
+    throw std::invalid_argument("servo targets: " + std::to_string(q.size()) +
+                                " angles given, the robot has " +
+                                std::to_string(s.robot.joints.size()) + " joints");
   for (size_t j = 0; j < s.robot.joints.size(); ++j) {
     const RobotJoint& joint = s.robot.joints[j];
     const double v = q[j];
@@ -355,18 +441,7 @@ void Simulation::settle(double seconds) {
 }
 
 void Simulation::step_physics_only() {
-  Impl& s = *impl_;
-  s.apply_servos();
-  s.active.clear();
-  {
-    const Impl::OwnRandomState random(s.ode_random);
-    dSpaceCollide2(reinterpret_cast<dGeomID>(s.robot_space), reinterpret_cast<dGeomID>(s.env_space),
-                   &s, &Impl::near_callback);
-    dWorldQuickStep(s.world, s.config.dt);
-  }
-  dJointGroupEmpty(s.contact_group);
-  s.time += s.config.dt;
-  ++s.steps;
+  impl_->step_physics_only();
 }
 const Eigen::Vector3d& Simulation::start_center_of_mass() const {
   return impl_->start_com;
@@ -391,15 +466,7 @@ Eigen::Vector3d Simulation::center_of_mass() const {
 }
 
 Eigen::Vector3d Simulation::center_of_mass_velocity() const {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  double m = 0;
-  for (dBodyID b : impl_->body.bodies) {
-    dMass mass;
-    dBodyGetMass(b, &mass);
-    sum += mass.mass * to_eigen(dBodyGetLinearVel(b));
-    m += mass.mass;
-  }
-  return sum / m;
+  return impl_->weighted_mean(dBodyGetLinearVel);
 }
 
 double Simulation::torso_roll() const {
@@ -430,6 +497,7 @@ double Simulation::total_mass() const {
 
 std::vector<Eigen::Isometry3d> Simulation::link_poses() const {
   std::vector<Eigen::Isometry3d> out;
+  out.reserve(impl_->body.bodies.size());
   for (size_t i = 0; i < impl_->body.bodies.size(); ++i)
     out.push_back(impl_->body.link_pose(static_cast<int>(i)));
   return out;

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/sim/condition.h"
 #include "core/robot/robot_model.h"
+#include "core/sim/condition.h"
 #include "core/sim/terrain.h"
 
 namespace sg {
@@ -24,19 +24,30 @@ struct SimConfig {
   double contact_stiffness = 5e4;  // N/m, soft contact (servo horn rubber, FSR pads)
   double contact_damping = 300;    // N s/m
   bool self_collision = false;     // non-adjacent links against each other
-  double max_distance = 100;       // m from the start: beyond it the run has blown up
+  // Beyond these the run has blown up (docs/reliability.md, "Blow-ups"). The height is along
+  // the ground plane's normal, above or below it: how far a robot travels along the plane (an
+  // unbounded one) is not limited.
+  double max_height = 100;         // m
+  double max_speed = 50;           // m/s, any body
+  double max_angular_speed = 500;  // rad/s, any body
   double max_joint_gap = 0.02;     // m between a hinge's two anchors: beyond it, torn apart
   std::uint64_t seed = 1;          // ODE constraint order, sensor noise, rough terrain
 };
 
-// The run cannot continue (NaN state, a body flying off, a joint torn apart).
+// The run cannot continue. Either it blew up (NaN state, a body flying off the ground or
+// through it, an impossible speed, a joint torn apart: "simulation blew up at t=..."), or the
+// robot, moving as physics says, went faster than the time step can follow (rolling down a
+// steep slope: "simulation stopped at t=..."; docs/reliability.md, "Blow-ups").
 class SimulationError : public std::runtime_error {
  public:
-  SimulationError(double time, const std::string& reason);
+  enum class Cause { BlowUp, BeyondTheTimeStep };
+  SimulationError(double time, const std::string& reason, Cause cause = Cause::BlowUp);
   double time() const { return time_; }
+  Cause cause() const { return cause_; }
 
  private:
   double time_;
+  Cause cause_;
 };
 
 struct ContactPoint {
@@ -56,16 +67,19 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  // Servo targets, one per joint (radians); clamped to the joint limits. A non-finite target
-  // throws SimulationError: the run cannot go on sensibly.
+  // Servo targets, one per joint (radians); clamped to the joint limits. A vector of another
+  // size throws std::invalid_argument (a caller's mistake); a non-finite target throws
+  // SimulationError: the run cannot go on sensibly.
   void set_servo_targets(const Eigen::VectorXd& q);
   const Eigen::VectorXd& servo_targets() const;
 
-  // Advances by config().dt; throws SimulationError when the run has blown up.
+  // Advances by config().dt; throws SimulationError when the run has blown up (and on every
+  // later step when ODE itself failed inside one).
   void step();
   // Steps for `seconds` holding the current servo targets (the settling before a run).
   void settle(double seconds);
-  // Servo torques, collision and the ODE step only — no sensor readings or blow-up checks.
+  // Servo torques, collision and the ODE step only — no sensor readings or blow-up checks;
+  // an ODE internal error is a SimulationError, as in step().
   // For the benchmark that measures what the whole loop costs over bare ODE stepping (the
   // servos stay: without them the robot would collapse onto another contact load).
   void step_physics_only();
@@ -78,7 +92,7 @@ class Simulation {
   // Ground truth for metrics and tests.
   const Eigen::VectorXd& true_joint_angles() const;
   Eigen::Vector3d center_of_mass() const;
-  // The COM where the robot was placed; SimConfig::max_distance is measured from it.
+  // The COM where the robot was placed.
   const Eigen::Vector3d& start_center_of_mass() const;
   Eigen::Vector3d center_of_mass_velocity() const;
   // Lateral tilt of the root link (torso): asin of its y axis' vertical component. Defined

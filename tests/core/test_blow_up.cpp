@@ -1,6 +1,7 @@
 // A simulation that blows up is caught in the step it happens (NaN state, a body moving at an
-// impossible speed or flying off, a joint torn apart); the run ends with a clear error, is
-// recorded as failed in the results, and the runs beside it go on.
+// impossible speed or flying off the ground, a joint torn apart); the run ends with a clear
+// error, is recorded as failed in the results, and the runs beside it go on. A robot that only
+// travels far along the ground (sliding down a slope) has not blown up.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -67,15 +68,17 @@ TEST(BlowUp, AnImpossibleSpeedIsCaughtInTheStepItAppears) {
   ASSERT_TRUE(error.has_value());
   EXPECT_NE(std::string(error->what()).find("impossible speed"), std::string::npos)
       << error->what();
+  EXPECT_EQ(error->cause(), SimulationError::Cause::BlowUp);
+  EXPECT_EQ(std::string(error->what()).rfind("simulation blew up at t=", 0), 0u) << error->what();
   EXPECT_NEAR(error->time(), time_after_steps(sim, before + 1), 1e-9);
 }
 
-TEST(BlowUp, ABodyBeyondTheSaneDistanceIsCaughtInTheFirstStepPastIt) {
+TEST(BlowUp, ABodyBeyondTheSaneHeightIsCaughtInTheFirstStepPastIt) {
   // Lifted by 20 N more than its weight, the robot rises slowly enough to stay below the speed
   // limit (a few m/s, a few mm per step). The error names how far the link flew: past the
   // limit by less than one step's travel, so it was caught in the first step beyond it.
   SimConfig config;
-  config.max_distance = 1.0;
+  config.max_height = 1.0;
   const auto owned = settled_kneeling(config);
   Simulation& sim = *owned;
   const Eigen::Vector3d lift(0, 0, sim.total_mass() * 9.81 + 20);
@@ -88,7 +91,56 @@ TEST(BlowUp, ABodyBeyondTheSaneDistanceIsCaughtInTheFirstStepPastIt) {
   const double step_travel = sim.center_of_mass_velocity().norm() * sim.config().dt;
   EXPECT_GT(flew, 1.0);
   EXPECT_LT(flew - 1.0, 2 * step_travel) << what;
+  EXPECT_NE(what.find(" m away from the ground"), std::string::npos) << what;
   EXPECT_LT(sim.center_of_mass_velocity().norm(), 50.0);
+}
+
+TEST(BlowUp, ABodyFallingThroughTheGroundIsCaught) {
+  // A ground as soft as a sponge (1 N/m per contact point) holds nothing: the robot sinks into
+  // it almost as in free fall, slowly enough for the speed limit, until its bodies are more
+  // than max_height below the plane.
+  SimConfig config;
+  config.contact_stiffness = 1;
+  config.contact_damping = 1;
+  config.max_height = 0.3;
+  Simulation sim(humanoid(), Condition{}, config, test::kneeling_pose(humanoid()),
+                 test::kneeling_rpy());
+  const auto error = push_until_error(sim, Eigen::Vector3d::Zero(), 3000);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_NE(std::string(error->what()).find(" m through the ground"), std::string::npos)
+      << error->what();
+}
+
+// The -45 degree slope of `play --condition slope=-45`: the crawling robot slides down it. The
+// run once ended "simulation blew up ... link 'l_ankle_link' flew 100.017136 m away" after 10 s,
+// from a distance check measured from the start; the ground is an unbounded plane, so sliding
+// along it is physics. 12 s take the robot past those 100 m, and nothing trips.
+TEST(BlowUp, ARobotSlidingDownASteepSlopeHasNotBlownUp) {
+  RunOptions options;
+  options.duration = 12;
+  const RunResult r = run_open_loop(humanoid(), test::crawl_motion(), Condition::parse("slope=-45"),
+                                    SimConfig{}, options);
+  EXPECT_TRUE(r.ok) << r.error;
+  EXPECT_DOUBLE_EQ(r.duration_s, 12.0);
+  EXPECT_GT((r.com_end - r.com_start).norm(), 100.0);
+}
+
+// Left to roll on, it goes on gaining speed (no air drag in the simulation) until a body turns
+// by more than half a radian per step. The run then ends, saying that the robot rolled down
+// faster than the time step can follow, not that it blew up: its energy is what its fall gave.
+TEST(BlowUp, ARobotRollingDownASlopeFasterThanTheStepCanFollowIsNotCalledABlowUp) {
+  RunOptions options;
+  options.duration = 40;
+  const RunResult r = run_open_loop(humanoid(), test::crawl_motion(), Condition::parse("slope=-45"),
+                                    SimConfig{}, options);
+  ASSERT_FALSE(r.ok);
+  EXPECT_EQ(r.error.find("blew up"), std::string::npos) << r.error;
+  EXPECT_EQ(r.error.rfind("simulation stopped at t=", 0), 0u) << r.error;
+  EXPECT_NE(r.error.find("rolling or sliding down the terrain faster than the time step can "
+                         "follow"),
+            std::string::npos)
+      << r.error;
+  EXPECT_NE(r.error.find("not a blow-up"), std::string::npos) << r.error;
 }
 
 TEST(BlowUp, AJointPulledApartIsCaughtAsTornApart) {
@@ -119,6 +171,30 @@ TEST(BlowUp, ANonFiniteServoTargetEndsTheRunBeforeItReachesODE) {
         << e.what();
   }
   EXPECT_TRUE(sim.servo_targets().allFinite());
+}
+
+// step_physics_only shares step's handling of an ODE internal error: a SimulationError, not
+// an escaping OdeInternalError; and a world ODE failed in refuses to be stepped again.
+TEST(BlowUp, AnOdeFailureInAPhysicsOnlyStepIsASimulationErrorAndTheWorldStops) {
+  const auto owned = settled_kneeling();
+  Simulation& sim = *owned;
+  sim.apply_root_force(Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(), 0, 0));
+  try {
+    sim.step_physics_only();
+    FAIL() << "a NaN force went through";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("ODE failed inside the step"), std::string::npos)
+        << e.what();
+  }
+  for (int i = 0; i < 2; ++i) {
+    try {
+      i == 0 ? sim.step() : sim.step_physics_only();
+      FAIL() << "a failed world was stepped again";
+    } catch (const SimulationError& e) {
+      EXPECT_NE(std::string(e.what()).find("ODE failed in an earlier step"), std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(BlowUp, TheSameRobotSurvivesTheLoadsOfAnOrdinaryRun) {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "core/robot/kinematics.h"
 #include "core/experiment/open_loop_run.h"
+#include "core/robot/kinematics.h"
 #include "core/sim/simulation.h"
 #include "robot_fixture.h"
 
@@ -170,6 +170,24 @@ TEST(Physics, TargetsAreClampedToTheJointLimits) {
   sim.set_servo_targets(q);
   EXPECT_DOUBLE_EQ(sim.servo_targets()[humanoid().joint_index("l_knee_pitch")],
                    humanoid().joints[humanoid().joint_index("l_knee_pitch")].upper);
+}
+
+// A target vector of another size (another robot's, a motion of other joints) was read past
+// its end in Release; it is refused, naming both sizes, and the targets stay as they were.
+TEST(Physics, ServoTargetsOfTheWrongSizeAreRefused) {
+  Simulation sim = kneeling("flat");
+  const Eigen::VectorXd before = sim.servo_targets();
+  for (const Eigen::Index n :
+       {Eigen::Index{0}, Eigen::Index{3}, Eigen::Index{21}, Eigen::Index{23}}) {
+    try {
+      sim.set_servo_targets(Eigen::VectorXd::Zero(n));
+      FAIL() << n << " targets were accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "servo targets: " + std::to_string(n) + " angles given, the robot has 22 joints");
+    }
+  }
+  EXPECT_EQ(sim.servo_targets(), before);
 }
 
 TEST(Physics, ABlowUpEndsTheRunWithAnErrorNotACrash) {
