@@ -21,6 +21,7 @@ import shutil
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 CORPUS = ROOT / "tests" / "fuzz" / "corpus"
+TWO_LINKS = ROOT / "tests" / "core" / "data" / "two_links.urdf"
 
 
 def clean(target, keep_prefix=None):
@@ -92,30 +93,11 @@ def motions():
 def urdfs():
     d = clean("robot_urdf")
     shutil.copy(ROOT / "assets" / "robot" / "humanoid22.urdf", d / "seed-humanoid22.urdf")
-    # tests/core/test_robot_loader.cpp's general URDF: fixed joints, cylinders, a marker link.
-    two = """<?xml version="1.0"?>
-<robot name="arm">
-  <link name="base">
-    <inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
-    <collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision>
-  </link>
-  <link name="tip">
-    <inertial><mass value="0.5"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
-    <collision><geometry><cylinder radius="0.02" length="0.2"/></geometry></collision>
-  </link>
-  <link name="marker"/>
-  <joint name="j1" type="revolute">
-    <parent link="base"/><child link="tip"/>
-    <origin xyz="0 0 0.1"/><axis xyz="0 1 0"/>
-    <limit lower="-1" upper="1" effort="3" velocity="4"/>
-  </joint>
-  <joint name="fix" type="fixed">
-    <parent link="tip"/><child link="marker"/>
-    <origin xyz="0 0 0.2"/>
-  </joint>
-</robot>
-"""
-    write(d, "two-links.urdf", two)
+    # The general test URDF of tests/core/test_robot_loader.cpp (fixed joints, cylinders, a
+    # marker link) is one data file, tests/core/data/two_links.urdf: the fuzz runs take it as
+    # a seed where it is (-seed_inputs in tests/fuzz/CMakeLists.txt and run_corpus.sh), and
+    # the variants below are made from it.
+    two = TWO_LINKS.read_text()
     write(d, "continuous.urdf", replaced(replaced(two, 'type="revolute"', 'type="continuous"'),
                                          '<limit lower="-1" upper="1" effort="3" velocity="4"/>', ""))
     write(d, "sphere-rotated.urdf", replaced(replaced(two, '<cylinder radius="0.02" length="0.2"/>',
@@ -184,7 +166,8 @@ def cut_graph(recorded, nodes):
 
 def graphs(recorded_path):
     # Without a recorded graph the seeds cut from an earlier one stay.
-    d = clean("graph", None if recorded_path else "seed-crawl-")
+    # (both seed-crawl.graph.json and seed-crawl-10-nodes.graph.json: "seed-crawl-" lost the first)
+    d = clean("graph", None if recorded_path else "seed-crawl")
     # tests/graph/test_graph_file.cpp's small graph: one joint, one FSR, three nodes.
     small = """{
   "format": "sensegraph-graph",

@@ -11,13 +11,16 @@ set -euo pipefail
 build="${1:?usage: $0 BUILD_DIR [SECONDS_PER_TARGET]}"
 seconds="${2:-20}"
 here="$(cd "$(dirname "$0")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
 artifacts="${FUZZ_ARTIFACTS:-$(mktemp -d -t sensegraph-fuzz.XXXXXX)}"
 mkdir -p "$artifacts"
 
-# target max_len: JSON and XML files up to 64 KiB, one-line specs and scripts up to 16 KiB.
+# target max_len [seed files]: JSON and XML files up to 64 KiB, one-line specs and scripts up
+# to 16 KiB. Seed files are test data kept outside the corpus (one copy, used by the tests too;
+# the same as the SEEDS of tests/fuzz/CMakeLists.txt), relative to the repository.
 targets=(
   "motion 65536"
-  "robot_urdf 65536"
+  "robot_urdf 65536 tests/core/data/two_links.urdf"
   "robot_side_file 65536"
   "graph 65536"
   "condition 16384"
@@ -30,13 +33,18 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 
 failed=()
 for entry in "${targets[@]}"; do
-  read -r name max_len <<<"$entry"
+  read -r name max_len seed_files <<<"$entry"
   exe="$build/tests/fuzz/fuzz_$name"
   corpus="$here/corpus/$name"
   dict="$here/fuzz_$name.dict"
   [ -x "$exe" ] || { echo "missing $exe (configure with the 'fuzz' preset)" >&2; exit 2; }
   common=(-max_len="$max_len" -timeout=10 -rss_limit_mb=2048 -artifact_prefix="$artifacts/$name-"
           -print_final_stats=1)
+  if [ -n "${seed_files:-}" ]; then
+    seeds=""
+    for f in $seed_files; do seeds="${seeds:+$seeds,}$root/$f"; done
+    common+=(-seed_inputs="$seeds")
+  fi
   echo "== fuzz_$name: corpus"
   if ! "$exe" "${common[@]}" -runs=0 "$corpus" >"$artifacts/$name-corpus.log" 2>&1; then
     tail -n 40 "$artifacts/$name-corpus.log"
