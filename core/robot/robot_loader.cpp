@@ -32,6 +32,19 @@ class CapturingOutput : public console_bridge::OutputHandler {
 
 std::mutex console_bridge_mutex;  // console_bridge's handler is process-wide
 
+// Installs a handler for its scope and puts the previous one back however the scope ends: an
+// exception that is not a std::exception would otherwise leave console_bridge pointing at a
+// handler that no longer exists.
+class ScopedOutputHandler {
+ public:
+  explicit ScopedOutputHandler(console_bridge::OutputHandler* handler) {
+    console_bridge::useOutputHandler(handler);
+  }
+  ~ScopedOutputHandler() { console_bridge::restorePreviousOutputHandler(); }
+  ScopedOutputHandler(const ScopedOutputHandler&) = delete;
+  ScopedOutputHandler& operator=(const ScopedOutputHandler&) = delete;
+};
+
 Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
@@ -318,13 +331,14 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& file,
   {
     std::lock_guard<std::mutex> lock(console_bridge_mutex);
     CapturingOutput capture;
-    console_bridge::useOutputHandler(&capture);
-    try {
-      parsed = urdf::parseURDF(text);
-    } catch (const std::exception& e) {
-      capture.first_error = e.what();
+    {
+      const ScopedOutputHandler installed(&capture);
+      try {
+        parsed = urdf::parseURDF(text);
+      } catch (const std::exception& e) {
+        capture.first_error = e.what();
+      }
     }
-    console_bridge::restorePreviousOutputHandler();
     urdf_error = capture.first_error;
   }
   if (!parsed) {

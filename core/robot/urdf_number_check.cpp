@@ -79,10 +79,11 @@ void check_attributes(const XMLElement& e, const std::string& owner, const std::
       continue;
     }
     const std::string problem = number_problem(value, n.count, numbers);
-    const std::string where = prefixed(owner, tag + " " + n.attribute + "=\"" + value + "\"");
-    if (!problem.empty()) throw InputError(file, e.GetLineNum(), where + ": " + problem);
+    // Only for a message: made per attribute, it would copy the owner's name each time.
+    auto where = [&] { return prefixed(owner, tag + " " + n.attribute + "=\"" + value + "\""); };
+    if (!problem.empty()) throw InputError(file, e.GetLineNum(), where() + ": " + problem);
     if (std::strcmp(n.element, "mass") == 0 && numbers[0] < 0)
-      throw InputError(file, e.GetLineNum(), where + ": a mass cannot be negative");
+      throw InputError(file, e.GetLineNum(), where() + ": a mass cannot be negative");
   }
   if (std::strcmp(e.Name(), "inertial") == 0) {
     for (const char* child : {"mass", "inertia"}) {
@@ -98,22 +99,22 @@ void check_attributes(const XMLElement& e, const std::string& owner, const std::
 void check_urdf_numbers(const XMLElement& robot, const std::string& file) {
   // Only links and joints: urdfdom ignores <gazebo> and <transmission>, whose contents follow
   // other rules. Depth first in document order, with an explicit stack (a fuzzed file can
-  // nest deeply).
-  struct Visit {
-    const XMLElement* element;
-    std::string owner;  // "link 'tip'", "joint 'j1'": the enclosing link or joint
-  };
+  // nest deeply). The owner's name is made once per link or joint, not copied per element (a
+  // long name times many elements would grow as their product).
+  std::vector<const XMLElement*> stack;
   for (const XMLElement* top = robot.FirstChildElement(); top; top = top->NextSiblingElement()) {
     if (std::strcmp(top->Name(), "link") != 0 && std::strcmp(top->Name(), "joint") != 0) continue;
     const char* name = top->Attribute("name");
-    std::vector<Visit> stack{{top, std::string(top->Name()) + " '" + (name ? name : "") + "'"}};
+    // "link 'tip'", "joint 'j1'": the enclosing link or joint
+    const std::string owner = std::string(top->Name()) + " '" + (name ? name : "") + "'";
+    stack.assign(1, top);
     while (!stack.empty()) {
-      const Visit v = std::move(stack.back());
+      const XMLElement* e = stack.back();
       stack.pop_back();
-      check_attributes(*v.element, v.owner, file);
+      check_attributes(*e, owner, file);
       const std::size_t first_child = stack.size();
-      for (const XMLElement* c = v.element->FirstChildElement(); c; c = c->NextSiblingElement())
-        stack.push_back({c, v.owner});
+      for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
+        stack.push_back(c);
       std::reverse(stack.begin() + static_cast<std::ptrdiff_t>(first_child), stack.end());
     }
   }
