@@ -8,6 +8,7 @@ add_library(sensegraph_io STATIC
   input_error.cpp
   input_file.cpp
   json_document.cpp
+  json_fields.cpp
   name_suggestion.cpp
   number_text.cpp
 )

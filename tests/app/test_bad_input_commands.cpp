@@ -203,7 +203,7 @@ TEST(BadInputCommands, BadSideFilesNameTheirLine) {
         "{\"format\": \"sensegraph-robot-side\", \"version\": 1,\n \"servo_defaults\": "
         "{\"kp\": \"30\"}}\n");
   expect_bad_input(run(dir, "inspect --robot " + urdf + " --side " + side),
-                   side + ":2: ", "'kp' must be a number");
+                   side + ":2: ", "\"kp\" must be a number, not a string (\"30\")");
 }
 
 // --- graph files (replay, figures) -----------------------------------------------------------

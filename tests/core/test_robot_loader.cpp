@@ -301,15 +301,15 @@ TEST(RobotSideFile, RejectsUnknownJointsAndBadNumbers) {
     }
   };
   expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 1,\n \"servos\": {\"j9\": {}}}",
-             2, "unknown joint 'j9'");
+             2, "unknown joint \"j9\"");
   expect_bad(
       "{\"format\": \"sensegraph-robot-side\", \"version\": 1,\n \"servo_defaults\": {\n\"kp\": "
       "-3}}",
-      3, "positive");
+      3, "\"kp\" must be > 0, is -3");
   expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 2}", 1,
              "format version 2 is newer than this sensegraph reads (version 1)");
   expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 1, \"sensor\": {}}", 1,
-             "unknown field 'sensor'");
+             "unknown field \"sensor\" (did you mean \"sensors\"?)");
   expect_bad("{\"format\": \"sensegraph-robot-side\", \"version\": 1,", 1, "malformed JSON");
   apply_side_file_text(r, R"({"format": "sensegraph-robot-side", "version": 1,
       "servo_defaults": {"kp": 12}, "servos": {"j1": {"max_torque": 0.7}},
@@ -341,7 +341,8 @@ TEST(RobotSideFile, AppliesTheFsrTimeConstant) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.line(), 2) << e.what();
-    EXPECT_NE(e.reason().find("non-negative"), std::string::npos) << e.what();
+    EXPECT_NE(e.reason().find("\"fsr_time_constant_s\" must be >= 0, is -0.01"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -359,12 +360,15 @@ TEST(RobotSideFile, RejectsAFormatOrVersionOfTheWrongType) {
       EXPECT_NE(e.reason().find(reason), std::string::npos) << e.what();
     }
   };
-  expect_bad(R"({"format": 7, "version": 1})", "'format' must be");
-  expect_bad(R"({"format": null, "version": 1})", "'format' must be");
-  expect_bad(R"({"version": 1})", "'format' must be");
+  expect_bad(R"({"format": 7, "version": 1})",
+             "not a sensegraph robot side file: \"format\" is a number (7), expected "
+             "\"sensegraph-robot-side\"");
+  expect_bad(R"({"format": null, "version": 1})", "\"format\" is null, expected");
+  expect_bad(R"({"version": 1})", "\"format\" is missing");
   expect_bad(R"({"format": "sensegraph-robot-side", "version": 4294967297})",
              "format version 4294967297 is newer");
-  expect_bad(R"({"format": "sensegraph-robot-side", "version": -1})", "unsupported version -1");
+  expect_bad(R"({"format": "sensegraph-robot-side", "version": -1})",
+             "unsupported format version -1 (this sensegraph reads version 1)");
   expect_bad(R"({"format": "sensegraph-robot-side", "version": 1.0})", "must be an integer");
 }
 
@@ -383,12 +387,15 @@ TEST(RobotSideFile, RejectsWrongTypesDuplicateJointsAndNonFiniteNumbers) {
       EXPECT_NE(e.reason().find(reason), std::string::npos) << e.what();
     }
   };
-  expect_bad("\"description\": 5}", 2, "'description' must be a string");
-  expect_bad("\"servo_defaults\": [1]}", 2, "'/servo_defaults' must be an object");
-  expect_bad("\"servos\": {\"j1\": 3}}", 2, "'/servos/j1' must be an object");
-  expect_bad("\"servos\": {\"j1\": {\"kp\": \"30\"}}}", 2, "'kp' must be a number");
-  expect_bad("\"sensors\": {\"noise\": 1}}", 2, "'noise' must be true or false");
-  expect_bad("\"sensors\": {\"fsr_sigma_n\": null}}", 2, "'fsr_sigma_n' must be a number");
+  expect_bad("\"description\": 5}", 2, "\"description\" must be a string, not a number (5)");
+  expect_bad("\"servo_defaults\": [1]}", 2, "\"servo_defaults\" must be an object, not an array");
+  expect_bad("\"servos\": {\"j1\": 3}}", 2, "servo \"j1\" must be an object, not a number (3)");
+  expect_bad("\"servos\": {\"j1\": {\"kp\": \"30\"}}}", 2,
+             "\"kp\" must be a number, not a string (\"30\")");
+  expect_bad("\"sensors\": {\"noise\": 1}}", 2,
+             "\"noise\" must be true or false, not a number (1)");
+  expect_bad("\"sensors\": {\"fsr_sigma_n\": null}}", 2,
+             "\"fsr_sigma_n\" must be a number, not null");
   expect_bad("\"servos\": {\"j1\": {\"kp\": 3},\n  \"j1\": {\"kd\": 0}}}", 3,
              "duplicate key \"j1\" (first at line 2)");
   expect_bad("\"servo_defaults\": {\"max_speed\": 1e400}}", 2, "out of range for a double");

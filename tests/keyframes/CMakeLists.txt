@@ -4,6 +4,7 @@ sg_add_test(keyframes_tests
   test_edit_history.cpp
   test_input_file.cpp
   test_json_document.cpp
+  test_json_fields.cpp
   test_mirror.cpp
   test_motion_bad_input.cpp
   test_motion_edit.cpp
