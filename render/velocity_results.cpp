@@ -2,98 +2,63 @@
 
 #include <cmath>
 
-#include "keyframes/io/input_error.h"
+#include "keyframes/io/json_fields.h"
 
 namespace sg {
 
 namespace {
 
-using json = nlohmann::json;
-using Pointer = json::json_pointer;
+// Reads the fields the plots need (results.json holds more: the others are not checked) and
+// names the failing value on error.
+VelocityRun read_run(const JsonField& field) {
+  const JsonObject p =
+      field.object("a run object").with_prefix(field.prefix() + field.name() + ": ");
+  VelocityRun r;
+  r.mode = p.get("mode").string();
+  r.seed = p.get("seed").unsigned_integer();
+  r.ok = p.boolean_or("ok", true);
+  r.duration_s = p.get("duration_s").number();
+  r.mean_velocity_cm_s = p.get("mean_velocity_cm_s").number();
+  r.sample_period_s = p.get("sample_period_s").number(NumberRange::positive());
+  r.velocity_cm_s = p.get("velocity_cm_s").array("an array of numbers").numbers();
+  return r;
+}
 
-// Reads the fields the plots need and names the failing value on error.
-class Reader {
- public:
-  Reader(const json& root, std::string file, const JsonDocument* document)
-      : root_(root), file_(std::move(file)), document_(document) {}
+std::vector<VelocityRun> read_runs(const JsonField& field) {
+  const JsonArray a = field.array("an array of runs");
+  std::vector<VelocityRun> out;
+  for (std::size_t i = 0; i < a.size(); ++i) out.push_back(read_run(a[i]));
+  return out;
+}
 
-  [[noreturn]] void fail(const Pointer& at, const std::string& reason) const {
-    if (document_) document_->fail(at, reason);
-    throw InputError(file_, 0, at.to_string() + ": " + reason);
-  }
+// what: "condition 2" or "\"noise\"", for messages.
+ConditionVelocities read_condition(const JsonField& field, const std::string& what,
+                                   const std::string& fallback_label) {
+  const JsonObject p = field.named(what).object().with_prefix(what + ": ");
+  ConditionVelocities c;
+  c.condition = p.get("condition").string();
+  c.label = p.string_or("label", fallback_label);
+  const JsonObject paper = p.get("paper").object().in(" in \"paper\"");
+  c.paper_open_loop_cm_s = paper.get("open_loop_cm_s").number();
+  c.paper_graph_cm_s = paper.get("graph_cm_s").number();
+  if (const auto sd = paper.find("sd_cm_s")) c.paper_sd_cm_s = sd->number();
+  c.open_loop = read_runs(p.get("open_loop"));
+  c.graph = read_runs(p.get("graph"));
+  return c;
+}
 
-  const json& at(const Pointer& p, json::value_t type, const char* what) const {
-    if (!root_.contains(p))
-      fail(p, "missing \"" + (p.empty() ? std::string() : p.back()) + "\" (" + what + ")");
-    const json& v = root_.at(p);
-    const bool number = type == json::value_t::number_float;
-    if (number ? !v.is_number() : v.type() != type) fail(p, std::string("expected ") + what);
-    return v;
+VelocityResults read_results(const JsonInput& input) {
+  const JsonObject root = json_root_object(input, "results");
+  VelocityResults out;
+  const JsonArray list = root.get("conditions").array("an array of conditions");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    out.conditions.push_back(read_condition(list[i], "condition " + std::to_string(i), ""));
   }
-  double number(const Pointer& p) const {
-    const double x = at(p, json::value_t::number_float, "a number").get<double>();
-    if (!std::isfinite(x)) fail(p, "not a finite number");
-    return x;
+  if (const auto noise = root.find("noise")) {
+    out.conditions.push_back(read_condition(*noise, "\"noise\"", "rough terrain + servo noise"));
   }
-  std::string text(const Pointer& p) const {
-    return at(p, json::value_t::string, "a string").get<std::string>();
-  }
-
-  VelocityRun run(const Pointer& p) const {
-    VelocityRun r;
-    r.mode = text(p / "mode");
-    const json& seed = at(p / "seed", json::value_t::number_float, "a seed number");
-    if (!seed.is_number_integer() || seed.get<std::int64_t>() < 0)
-      fail(p / "seed", "expected a non-negative integer");
-    r.seed = seed.get<std::uint64_t>();
-    r.ok = !root_.at(p).contains("ok") || at(p / "ok", json::value_t::boolean, "true or false");
-    r.duration_s = number(p / "duration_s");
-    r.mean_velocity_cm_s = number(p / "mean_velocity_cm_s");
-    r.sample_period_s = number(p / "sample_period_s");
-    if (!(r.sample_period_s > 0)) fail(p / "sample_period_s", "must be positive");
-    const json& series = at(p / "velocity_cm_s", json::value_t::array, "an array of numbers");
-    r.velocity_cm_s.reserve(series.size());
-    for (std::size_t i = 0; i < series.size(); ++i)
-      r.velocity_cm_s.push_back(number(p / "velocity_cm_s" / i));
-    return r;
-  }
-
-  std::vector<VelocityRun> runs(const Pointer& p) const {
-    const json& a = at(p, json::value_t::array, "an array of runs");
-    std::vector<VelocityRun> out;
-    for (std::size_t i = 0; i < a.size(); ++i) out.push_back(run(p / i));
-    return out;
-  }
-
-  ConditionVelocities condition(const Pointer& p, const std::string& fallback_label) const {
-    ConditionVelocities c;
-    c.condition = text(p / "condition");
-    c.label = root_.at(p).contains("label") ? text(p / "label") : fallback_label;
-    c.paper_open_loop_cm_s = number(p / "paper" / "open_loop_cm_s");
-    c.paper_graph_cm_s = number(p / "paper" / "graph_cm_s");
-    if (root_.at(p / "paper").contains("sd_cm_s"))
-      c.paper_sd_cm_s = number(p / "paper" / "sd_cm_s");
-    c.open_loop = runs(p / "open_loop");
-    c.graph = runs(p / "graph");
-    return c;
-  }
-
-  VelocityResults results() const {
-    if (!root_.is_object()) fail(Pointer(), "expected the object sensegraph paper writes");
-    VelocityResults out;
-    const Pointer list("/conditions");
-    const json& a = at(list, json::value_t::array, "an array of conditions");
-    for (std::size_t i = 0; i < a.size(); ++i) out.conditions.push_back(condition(list / i, ""));
-    if (root_.contains("noise"))
-      out.conditions.push_back(condition(Pointer("/noise"), "rough terrain + servo noise"));
-    return out;
-  }
-
- private:
-  const json& root_;
-  std::string file_;
-  const JsonDocument* document_;
-};
+  return out;
+}
 
 }  // namespace
 
@@ -103,7 +68,7 @@ double VelocityRun::time_of(std::size_t i) const {
 }
 
 VelocityResults velocity_results_from_json(const JsonDocument& document) {
-  return Reader(document.root(), document.file(), &document).results();
+  return read_results(JsonInput(document));
 }
 
 VelocityResults load_velocity_results(const std::string& path) {
@@ -112,7 +77,7 @@ VelocityResults load_velocity_results(const std::string& path) {
 
 VelocityResults velocity_results_from_json(const nlohmann::json& results,
                                            const std::string& file_label) {
-  return Reader(results, file_label, nullptr).results();
+  return read_results(JsonInput(results, file_label));
 }
 
 MeanSd mean_velocity_of(const std::vector<VelocityRun>& runs) {

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "keyframes/io/atomic_file.h"
 #include "keyframes/io/input_error.h"
 #include "keyframes/io/input_file.h"
+#include "keyframes/io/json_document.h"
+#include "keyframes/io/json_fields.h"
 
 namespace sg {
 
@@ -14,26 +17,35 @@ namespace {
 
 constexpr std::size_t kMaxRecent = 8;
 
-// Reads key into value when it is there with the right type and passes check; otherwise the
-// value keeps its default and the key is named in `bad`.
-template <typename T, typename Check>
-void read(const nlohmann::json& j, const char* key, T& value, Check check, std::string& bad) {
-  if (!j.contains(key)) return;
-  try {
-    T v = j.at(key).get<T>();
-    if (check(v)) {
-      value = v;
-      return;
-    }
-  } catch (const nlohmann::json::exception&) {
-  }
-  bad += (bad.empty() ? "" : ", ") + std::string(key);
-}
+// Reads the settings leniently: a value of the wrong type or out of range keeps its default and
+// is named in `bad` (with the line of the first one), the others are read.
+class LenientReader {
+ public:
+  explicit LenientReader(const JsonObject& root) : root_(root) {}
 
-template <typename T>
-void read(const nlohmann::json& j, const char* key, T& value, std::string& bad) {
-  read(
-      j, key, value, [](const T&) { return true; }, bad);
+  template <typename T, typename Read>
+  void read(const char* key, T& value, Read read_field) {
+    const auto field = root_.find(key);
+    if (!field) return;
+    try {
+      value = read_field(*field);
+    } catch (const InputError& e) {
+      if (bad_.empty()) first_line_ = e.line();
+      bad_ += (bad_.empty() ? "" : ", ") + std::string(key);
+    }
+  }
+
+  const std::string& bad() const { return bad_; }
+  int first_line() const { return first_line_; }
+
+ private:
+  const JsonObject& root_;
+  std::string bad_;
+  int first_line_ = 0;
+};
+
+int window_size(const JsonField& f) {
+  return static_cast<int>(f.integer(200, 16384));
 }
 
 }  // namespace
@@ -79,32 +91,45 @@ AppSettings AppSettings::load(const std::filesystem::path& file, std::string* pr
     if (problem) *problem = std::string(e.what()) + "; using the defaults";
     return s;
   }
-  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) {
-    if (problem) *problem = file.string() + ": not JSON settings; using the defaults";
+  std::optional<JsonDocument> doc;
+  try {
+    doc = JsonDocument::parse(text, file.string());
+  } catch (const InputError& e) {
+    if (problem) {
+      *problem = file.string() + ":" + std::to_string(e.line()) + ": not JSON settings (" +
+                 e.reason() + "); using the defaults";
+    }
     return s;
   }
-  std::string bad;
-  auto positive = [](double v) { return v > 0 && v < 1e6; };
-  auto window = [](int v) { return v >= 200 && v <= 16384; };
-  read(j, "window_width", s.window_width, window, bad);
-  read(j, "window_height", s.window_height, window, bad);
-  read(
-      j, "speed", s.speed, [](double v) { return v >= 0 && v <= 100; }, bad);
-  read(j, "condition", s.condition, bad);
-  read(j, "seed", s.seed, bad);
-  read(
-      j, "runs", s.runs, [](int v) { return v >= 1 && v <= 1000; }, bad);
-  read(j, "play_seconds", s.play_seconds, positive, bad);
-  read(j, "replay_seconds", s.replay_seconds, positive, bad);
-  read(j, "autosave_seconds", s.autosave_seconds, positive, bad);
-  read(j, "camera", s.camera, bad);
-  read(j, "follow_robot", s.follow_robot, bad);
-  read(j, "show_help", s.show_help, bad);
-  read(j, "recent_files", s.recent_files, bad);
+  if (!doc->root().is_object()) {
+    if (problem) *problem = file.string() + ":1: not JSON settings; using the defaults";
+    return s;
+  }
+  const JsonInput input(*doc);
+  const JsonObject root = json_root_object(input, "settings");
+  LenientReader r(root);
+  const NumberRange seconds = NumberRange::open(0, 1e6);
+  r.read("window_width", s.window_width, window_size);
+  r.read("window_height", s.window_height, window_size);
+  r.read("speed", s.speed,
+         [](const JsonField& f) { return f.number(NumberRange::closed(0, 100)); });
+  r.read("condition", s.condition, [](const JsonField& f) { return f.string(); });
+  r.read("seed", s.seed, [](const JsonField& f) { return f.unsigned_integer(); });
+  r.read("runs", s.runs, [](const JsonField& f) { return static_cast<int>(f.integer(1, 1000)); });
+  const auto positive_seconds = [&](const JsonField& f) { return f.number(seconds); };
+  r.read("play_seconds", s.play_seconds, positive_seconds);
+  r.read("replay_seconds", s.replay_seconds, positive_seconds);
+  r.read("autosave_seconds", s.autosave_seconds, positive_seconds);
+  r.read("camera", s.camera, [](const JsonField& f) { return f.string(); });
+  r.read("follow_robot", s.follow_robot, [](const JsonField& f) { return f.boolean(); });
+  r.read("show_help", s.show_help, [](const JsonField& f) { return f.boolean(); });
+  r.read("recent_files", s.recent_files,
+         [](const JsonField& f) { return f.array("an array of paths").strings(); });
   if (s.recent_files.size() > kMaxRecent) s.recent_files.resize(kMaxRecent);
-  if (!bad.empty() && problem)
-    *problem = file.string() + ": ignored bad values of " + bad + " (defaults used)";
+  if (!r.bad().empty() && problem) {
+    *problem = file.string() + ":" + std::to_string(r.first_line()) + ": ignored bad values of " +
+               r.bad() + " (defaults used)";
+  }
   return s;
 }
 

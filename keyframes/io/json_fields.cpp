@@ -139,10 +139,12 @@ std::int64_t JsonField::integer(std::int64_t min, std::int64_t max) const {
 
 std::uint64_t JsonField::unsigned_integer() const {
   if (!value_->is_number_integer()) fail_type("a non-negative integer");
-  if (!value_->is_number_unsigned()) {
+  // Parsed non-negative integers are unsigned; JSON built in memory may hold signed ones.
+  if (!value_->is_number_unsigned() && value_->get<std::int64_t>() < 0) {
     input_->fail(ptr_, subject(*this) + "must be >= 0, is " + value_->dump());
   }
-  return value_->get<std::uint64_t>();
+  return value_->is_number_unsigned() ? value_->get<std::uint64_t>()
+                                      : static_cast<std::uint64_t>(value_->get<std::int64_t>());
 }
 
 bool JsonField::boolean() const {
@@ -278,7 +280,13 @@ void JsonArray::expect_size(std::size_t count, const std::string& expected) cons
 std::vector<double> JsonArray::numbers(const NumberRange& range) const {
   std::vector<double> out;
   out.reserve(size());
-  for (std::size_t i = 0; i < size(); ++i) out.push_back((*this)[i].number(range));
+  // Fields are made only for a value that fails: graph files hold a few hundred thousand.
+  for (std::size_t i = 0; i < size(); ++i) {
+    const Json& v = self_.json()[i];
+    const double x = v.is_number() ? v.get<double>() : 0.0;
+    if (!v.is_number() || !range.contains(x)) (*this)[i].number(range);
+    out.push_back(x);
+  }
   return out;
 }
 
@@ -333,8 +341,9 @@ std::int64_t check_json_format(const JsonObject& root, std::string_view kind,
   if (!version) root.fail("\"version\" is missing (this sensegraph reads version " + newest + ")");
   const Json& v = version->json();
   if (!v.is_number_integer()) version->fail_type("an integer");
-  // nlohmann stores every non-negative integer as unsigned, so "not unsigned" is "negative".
-  if (!v.is_number_unsigned() || v.get<std::uint64_t>() < 1) {
+  // A parsed non-negative integer is unsigned in nlohmann, one built in memory may be signed.
+  const bool negative = !v.is_number_unsigned() && v.get<std::int64_t>() < 0;
+  if (negative || v.get<std::uint64_t>() < 1) {
     version->fail("unsupported format version " + v.dump() + " (this sensegraph reads version " +
                   newest + ")");
   }

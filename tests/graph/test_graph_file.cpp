@@ -182,20 +182,24 @@ TEST(GraphFile, RejectsMalformedJson) {
 
 TEST(GraphFile, RejectsOtherFormatsAndNewerVersions) {
   const std::string good = graph_to_json(small_graph());
-  expect_rejected("[1, 2]", 1, "must hold a JSON object");
-  expect_rejected("{\"motion\": \"crawl\"}", 1, "no \"format\"");
+  expect_rejected("[1, 2]", 1, "a graph file must be a JSON object, not an array");
+  expect_rejected("{\"motion\": \"crawl\"}", 1,
+                  "not a sensegraph graph file: \"format\" is missing");
   expect_rejected(replaced(good, "sensegraph-graph", "sensegraph-motion"), 2,
-                  "format is \"sensegraph-motion\"");
+                  "not a sensegraph graph file: \"format\" is \"sensegraph-motion\", expected "
+                  "\"sensegraph-graph\"");
   expect_rejected(replaced(good, "\"version\": 1", "\"version\": 2"), 3,
-                  "graph file version 2 is newer than this sensegraph reads (version 1); update "
+                  "format version 2 is newer than this sensegraph reads (version 1); update "
                   "sensegraph to read this file");
   expect_rejected(replaced(good, "\"version\": 1", "\"version\": \"1\""), 3, "must be an integer");
-  expect_rejected(replaced(good, "\"version\": 1", "\"version\": 0"), 3, "must be >= 1");
+  expect_rejected(replaced(good, "\"version\": 1", "\"version\": 0"), 3,
+                  "unsupported format version 0 (this sensegraph reads version 1)");
 }
 
 TEST(GraphFile, RejectsMissingWrongAndUnknownFields) {
   const std::string good = graph_to_json(small_graph());
-  expect_rejected(replaced(good, "    \"delta\": 2.0,\n", ""), 4, "has no \"delta\"");
+  expect_rejected(replaced(good, "    \"delta\": 2.0,\n", ""), 4,
+                  "\"delta\" is missing in \"metadata\"");
   expect_rejected(replaced(good, "\"delta\": 2.0", "\"delta\": \"2\""), 12, "must be a number");
   expect_rejected(replaced(good, "\"delta\": 2.0", "\"delta\": -1.0"), 12, "must be > 0");
   expect_rejected(replaced(good, "\"period\": 1.0", "\"period\": -1.0"), 13, "must be >= 0");
@@ -215,7 +219,7 @@ TEST(GraphFile, RejectsSizesThatDisagreeWithTheMetadata) {
                   9, "has 2 values but the graph has 1 joints");
   expect_rejected(replaced(good, "\"fsr_sigma\": [0.1]", "\"fsr_sigma\": [0.0]"), 10, "> 0");
   expect_rejected(replaced(good, "\"angles\":[0.2]", "\"angles\":[0.2,0.3]"), 22,
-                  "node 1 \"angles\" has 2 values but the graph has 1 joints");
+                  "node 1: \"angles\" has 2 values but the graph has 1 joints");
   expect_rejected(replaced(good, "\"forces\":[1.5]", "\"forces\":[]"), 22, "FSRs");
   expect_rejected(replaced(good, "\"time\":0.5", "\"time\":1.0"), 23, "[0, period)");
 }
@@ -231,7 +235,8 @@ TEST(GraphFile, RejectsBadEdges) {
   expect_rejected(replaced(good, "[[3,1],[5,1]]", "[[3,1],[5,2]]"), 26,
                   "dwell counts add up to 3 but the weight is 2");
   expect_rejected(replaced(good, "[[3,1],[5,1]]", "[[5,1],[3,1]]"), 26, "strictly increasing");
-  expect_rejected(replaced(good, "[[3,1],[5,1]]", "[[3,1,0],[5,1]]"), 26, "[bin, count] pairs");
+  expect_rejected(replaced(good, "[[3,1],[5,1]]", "[[3,1,0],[5,1]]"), 26,
+                  "\"dwell\"[0] must be a [bin, count] pair, has 3 values");
   // A graph marked pruned keeps one out-edge per node and one dwell bin per edge.
   const std::string pruned = replaced(good, "\"pruned\": false", "\"pruned\": true");
   expect_rejected(pruned, 26, "dwell bins in a graph marked pruned");
@@ -268,13 +273,13 @@ TEST(GraphFile, RejectsAWrongTypeInEachKindOfField) {
   expect_rejected(replaced(good, "\"joint_names\": [\"knee\"]", "\"joint_names\": \"knee\""), 7,
                   "\"joint_names\" must be an array");
   expect_rejected(replaced(good, "\"joint_names\": [\"knee\"]", "\"joint_names\": [7]"), 7,
-                  "\"joint_names\" entries must be a string");
+                  "\"joint_names\"[0] must be a string, not a number (7)");
   expect_rejected(replaced(good, "\"executions\": 0", "\"executions\": 0.5"), 16,
                   "must be an integer");
   expect_rejected(replaced(good, "\"angles\":[0.2]", "\"angles\":{\"knee\":0.2}"), 22,
-                  "node 1 \"angles\" must be an array");
+                  "node 1: \"angles\" must be an array, not an object");
   expect_rejected(replaced(good, "\"angles\":[0.2]", "\"angles\":[\"0.2\"]"), 22,
-                  "node 1 \"angles\" values must be a number");
+                  "node 1: \"angles\"[0] must be a number, not a string (\"0.2\")");
   expect_rejected(replaced(good,
                            "{\"id\":2,\"time\":0.5,\"angles\":[0.3],\"forces\":[0.0],"
                            "\"created_at\":0.004,\"execution\":0,\"origin\":\"offline\","

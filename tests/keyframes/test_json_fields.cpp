@@ -196,5 +196,18 @@ TEST(JsonFields, JsonInMemoryNamesThePointer) {
   }
 }
 
+// nlohmann keeps parsed non-negative integers unsigned, but JSON built in memory holds signed
+// ones: both read alike.
+TEST(JsonFields, SignedAndUnsignedIntegersReadAlike) {
+  const nlohmann::json j = {{"format", "sg-test"}, {"version", 1}, {"seed", 2}, {"neg", -2}};
+  const JsonInput input(j, "mem");
+  const JsonObject root = json_root_object(input, "test");
+  EXPECT_EQ(check_json_format(root, "test", "sg-test", 1), 1);
+  EXPECT_EQ(root.get("seed").unsigned_integer(), 2u);
+  EXPECT_EQ(root.get("seed").integer(0, 5), 2);
+  EXPECT_THROW(root.get("neg").unsigned_integer(), InputError);
+  EXPECT_EQ(root.get("neg").integer(), -2);
+}
+
 }  // namespace
 }  // namespace sg
