@@ -12,6 +12,7 @@ add_executable(sensegraph
   cmd_snapshot.cpp
   main.cpp
   progress_bar.cpp
+  sim_options.cpp
 )
 target_include_directories(sensegraph PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sensegraph PRIVATE sensegraph_gui sensegraph_render sensegraph_core sensegraph_keyframes)

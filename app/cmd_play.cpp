@@ -4,26 +4,28 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/progress_bar.h"
+#include "app/sim_options.h"
 #include "core/experiment/open_loop_run.h"
-#include "core/robot/robot_loader.h"
 #include "keyframes/io/atomic_file.h"
-#include "keyframes/io/input_error.h"
-#include "keyframes/motion_file.h"
 
 namespace sg {
 
 namespace {
 const std::vector<OptionSpec> kOptions = {
-    {"motion", true, "M", "key-frame motion file (JSON), e.g. assets/motions/crawl.json"},
-    {"condition", true, "C",
-     "environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], combined with commas"},
-    {"duration", true, "S", "seconds of motion to simulate (default 240, the paper's 4 minutes)"},
-    {"seed", true, "N",
-     "random seed: ODE constraint order, rough terrain without its own seed (default 1)"},
+    sim_option::motion(),
+    sim_option::condition(),
+    sim_option::duration("seconds of motion to simulate (default 240, the paper's 4 minutes)"),
+    sim_option::seed(
+        "random seed: ODE constraint order, rough terrain without its own seed (default 1)"),
     {"json", true, "OUT", "write the result as JSON (written atomically)"},
     {"series", false, "", "include the v(t) and COM series in the JSON"},
-    {"robot", true, "URDF", "robot file (default: the built-in humanoid22)"},
+    sim_option::robot(),
 };
+
+const SimOptionRules kRules = {
+    "play", /*graph=*/false, /*duration=*/true,
+    "'noise' applies to graph replay and its open-loop baseline (sensegraph paper); play has no "
+    "servo noise"};
 }  // namespace
 
 int cmd_play(const Arguments& argv) {
@@ -39,24 +41,14 @@ int cmd_play(const Arguments& argv) {
             .c_str());
     return 0;
   }
-  const RobotModel robot = load_robot(args.get("robot", builtin_robot_path()));
-  const Motion motion = load_motion(args.require("motion"), robot.joint_limits());
-  const Condition condition = Condition::parse(args.get("condition", "flat"));
-  if (condition.servo_noise)
-    throw InputError(
-        "--condition", 0,
-        "'noise' applies to graph replay and its open-loop baseline (sensegraph paper); "
-        "play has no servo noise");
-  SimConfig config;
-  config.seed = args.get_uint("seed", 1);
+  const SimInputs in = parse_sim_options(args, kRules);
+  const Motion& motion = *in.motion;
   RunOptions options;
-  options.duration = args.get_double("duration", 240);
-  if (!(options.duration > 0))
-    throw InputError("sensegraph play", 0, "--duration must be positive");
+  options.duration = in.duration;
   options.keep_trajectory = args.has("series");
   ProgressBar bar("play " + motion.name);
   options.progress = [&bar](double f) { bar.update(f); };
-  const RunResult result = run_open_loop(robot, motion, condition, config, options);
+  const RunResult result = run_open_loop(in.robot, motion, in.condition, in.config, options);
   bar.finish();
   std::printf("%s\n", result.summary().c_str());
   if (args.has("json"))

@@ -4,25 +4,27 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/progress_bar.h"
-#include "core/graph/graph_file.h"
+#include "app/sim_options.h"
 #include "core/experiment/graph_runs.h"
-#include "core/robot/robot_loader.h"
+#include "core/graph/graph_file.h"
 #include "keyframes/io/input_error.h"
-#include "keyframes/motion_file.h"
 
 namespace sg {
 
 namespace {
 const std::vector<OptionSpec> kOptions = {
-    {"motion", true, "M", "key-frame motion file (JSON)"},
+    sim_option::motion("key-frame motion file (JSON)"),
     {"runs", true, "N",
      "executions to record (the paper: 100); a periodic motion's execution is one period"},
     {"out", true, "GRAPH", "graph file to write (JSON, written atomically)"},
-    {"condition", true, "C", "environment while recording (default flat)"},
-    {"seed", true, "N", "random seed (default 1)"},
+    sim_option::condition("environment while recording (default flat)"),
+    sim_option::seed(),
     {"delta", true, "D", "node threshold Delta in normalised units (default 2, the paper's)"},
-    {"robot", true, "URDF", "robot file (default: the built-in humanoid22)"},
+    sim_option::robot(),
 };
+
+const SimOptionRules kRules = {"record", /*graph=*/false, /*duration=*/false,
+                               "recording is open-loop without servo noise"};
 }  // namespace
 
 int cmd_record(const Arguments& argv) {
@@ -38,21 +40,18 @@ int cmd_record(const Arguments& argv) {
     return 0;
   }
   const std::string out = args.require("out");
-  const RobotModel robot = load_robot(args.get("robot", builtin_robot_path()));
-  const Motion motion = load_motion(args.require("motion"), robot.joint_limits());
-  const Condition condition = Condition::parse(args.get("condition", "flat"));
-  if (condition.servo_noise)
-    throw InputError("--condition", 0, "recording is open-loop without servo noise");
+  const SimInputs in = parse_sim_options(args, kRules);
+  const Motion& motion = *in.motion;
+  const Condition& condition = in.condition;
+  const SimConfig& config = in.config;
   RecordOptions options;
   options.executions = static_cast<int>(args.get_uint("runs", 100));
   if (options.executions < 1) throw InputError("sensegraph record", 0, "--runs must be at least 1");
   options.Delta = args.get_double("delta", 2.0);
   if (!(options.Delta > 0)) throw InputError("sensegraph record", 0, "--delta must be positive");
-  SimConfig config;
-  config.seed = args.get_uint("seed", 1);
   ProgressBar bar("record " + motion.name);
   options.progress = [&bar](double f) { bar.update(f); };
-  const RecordResult r = record_graph(robot, motion, condition, config, options);
+  const RecordResult r = record_graph(in.robot, motion, condition, config, options);
   bar.finish();
   if (!r.ok) {
     std::fprintf(stderr, "sensegraph record: %s (no graph written)\n", r.error.c_str());

@@ -4,30 +4,30 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/progress_bar.h"
+#include "app/sim_options.h"
+#include "core/experiment/graph_runs.h"
 #include "core/graph/graph_file.h"
 #include "core/graph/graph_pruning.h"
-#include "core/experiment/graph_runs.h"
-#include "core/robot/robot_loader.h"
 #include "keyframes/io/atomic_file.h"
-#include "keyframes/io/input_error.h"
 
 namespace sg {
 
 namespace {
 const std::vector<OptionSpec> kOptions = {
-    {"graph", true, "GRAPH", "graph file written by `sensegraph record`"},
-    {"condition", true, "C",
-     "environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], noise"},
-    {"duration", true, "S", "seconds to replay (default 240)"},
-    {"seed", true, "N", "random seed (default 1)"},
-    {"noise", false, "",
-     "servo noise eta(v) on every command (Sec. III-C); same as adding 'noise' to --condition"},
+    sim_option::graph(),
+    sim_option::condition("environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], noise"),
+    sim_option::duration("seconds to replay (default 240)"),
+    sim_option::seed(),
+    sim_option::noise(),
     {"json", true, "OUT", "write the result as JSON (written atomically)"},
     {"series", false, "", "include the v(t) and COM series in the JSON"},
     {"trace", true, "GRAPH",
      "write the replay's trace graph (offline nodes + online-only states, Fig. 4)"},
-    {"robot", true, "URDF", "robot file (default: the built-in humanoid22)"},
+    sim_option::robot(),
 };
+
+// Servo noise is allowed: --noise or 'noise' in --condition.
+const SimOptionRules kRules = {"replay", /*graph=*/true, /*duration=*/true, ""};
 }  // namespace
 
 int cmd_replay(const Arguments& argv) {
@@ -44,26 +44,18 @@ int cmd_replay(const Arguments& argv) {
                   .c_str());
     return 0;
   }
-  const std::string graph_path = args.require("graph");
-  const RobotModel robot = load_robot(args.get("robot", builtin_robot_path()));
-  const MotionGraph loaded =
-      load_graph_for_robot(graph_path, robot.joint_names(), robot.fsr_names());
-  Condition condition = Condition::parse(args.get("condition", "flat"));
-  if (args.has("noise")) condition.servo_noise = true;
-  SimConfig config;
-  config.seed = args.get_uint("seed", 1);
+  const SimInputs in = parse_sim_options(args, kRules);
+  const MotionGraph& loaded = *in.graph;
   RunOptions options;
-  options.duration = args.get_double("duration", 240);
-  if (!(options.duration > 0))
-    throw InputError("sensegraph replay", 0, "--duration must be positive");
+  options.duration = in.duration;
   options.keep_trajectory = args.has("series");
   ReplayOptions replay;
-  replay.noise_seed = config.seed;
+  replay.noise_seed = in.config.seed;
   ProgressBar bar("replay " + loaded.metadata().motion_name);
   options.progress = [&bar](double f) { bar.update(f); };
   // Pruning first, as the paper suggests: one out-edge per node, the mode of its histogram.
   const MotionGraph pruned = loaded.metadata().pruned ? loaded : prune(loaded);
-  const ReplayResult r = replay_graph(robot, pruned, condition, config, options, replay);
+  const ReplayResult r = replay_graph(in.robot, pruned, in.condition, in.config, options, replay);
   bar.finish();
   const GraphReplayStats& g = r.run.graph;
   std::printf("%s; visited %ld of %ld nodes, %ld new states, t_T %.1f ms\n",

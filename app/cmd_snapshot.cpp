@@ -6,10 +6,9 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/progress_bar.h"
+#include "app/sim_options.h"
 #include "core/experiment/open_loop_run.h"
-#include "core/robot/robot_loader.h"
 #include "keyframes/io/input_error.h"
-#include "keyframes/motion_file.h"
 #include "render/osmesa_context.h"
 #include "render/png_io.h"
 #include "render/robot_camera.h"
@@ -21,21 +20,24 @@ namespace sg {
 namespace {
 
 const std::vector<OptionSpec> kOptions = {
-    {"motion", true, "M", "key-frame motion file (JSON), e.g. assets/motions/crawl.json"},
-    {"condition", true, "C",
-     "environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], combined with commas"},
+    sim_option::motion(),
+    sim_option::condition(),
     {"time", true, "T",
      "seconds of motion before the picture (default 0: the start posture after settling)"},
-    {"seed", true, "N", "random seed: ODE constraint order, rough terrain (default 1)"},
+    sim_option::seed("random seed: ODE constraint order, rough terrain (default 1)"),
     {"camera", true, "PRESET", "three_quarter (default), side, front or top"},
     {"width", true, "W", "image width in pixels (default 1280)"},
     {"height", true, "H", "image height in pixels (default 720)"},
     {"color", true, "MODE",
      "links (a colour per limb, default) or fsr (grey to red by touch-sensor force)"},
     {"fsr-max", true, "N", "force in newtons drawn fully red with --color fsr (default 10)"},
-    {"robot", true, "URDF", "robot file (default: the built-in humanoid22)"},
+    sim_option::robot(),
     {"out", true, "PNG", "the image to write (written atomically)"},
 };
+
+const SimOptionRules kRules = {"snapshot", /*graph=*/false, /*duration=*/false,
+                               "'noise' applies to graph replay (sensegraph paper); a snapshot "
+                               "of an open-loop run has no servo noise"};
 
 constexpr double kSettleTime = 1.0;    // s, as run_open_loop settles before the motion starts
 constexpr double kTrailPeriod = 0.02;  // s between centre-of-mass trail points
@@ -83,17 +85,13 @@ int cmd_snapshot(const Arguments& argv) {
   }
   // Every option is checked before the (possibly long) simulation starts.
   const std::string out = args.require("out");
-  const RobotModel robot = load_robot(args.get("robot", builtin_robot_path()));
-  const Motion motion = load_motion(args.require("motion"), robot.joint_limits());
-  const Condition condition = Condition::parse(args.get("condition", "flat"));
-  if (condition.servo_noise)
-    throw InputError("--condition", 0,
-                     "'noise' applies to graph replay (sensegraph paper); a snapshot of an "
-                     "open-loop run has no servo noise");
+  const SimInputs in = parse_sim_options(args, kRules);
+  const RobotModel& robot = in.robot;
+  const Motion& motion = *in.motion;
+  const Condition& condition = in.condition;
+  const SimConfig& config = in.config;
   const double time = args.get_double("time", 0);
   if (time < 0) throw InputError("sensegraph snapshot", 0, "--time must not be negative");
-  SimConfig config;
-  config.seed = args.get_uint("seed", 1);
   const int width = image_size(args, "width", 1280), height = image_size(args, "height", 720);
   const CameraPreset preset = camera_preset(args);
   SimulationSceneOptions scene_options;

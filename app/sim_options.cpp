@@ -1,0 +1,61 @@
+#include "app/sim_options.h"
+
+#include "core/graph/graph_file.h"
+#include "core/robot/robot_loader.h"
+#include "keyframes/io/input_error.h"
+#include "keyframes/motion_file.h"
+
+namespace sg {
+
+namespace sim_option {
+
+OptionSpec robot() {
+  return {"robot", true, "URDF", "robot file (default: the built-in humanoid22)"};
+}
+OptionSpec motion(std::string help) {
+  return {"motion", true, "M", std::move(help)};
+}
+OptionSpec graph() {
+  return {"graph", true, "GRAPH", "graph file written by `sensegraph record`"};
+}
+OptionSpec condition(std::string help) {
+  return {"condition", true, "C", std::move(help)};
+}
+OptionSpec seed(std::string help) {
+  return {"seed", true, "N", std::move(help)};
+}
+OptionSpec duration(std::string help) {
+  return {"duration", true, "S", std::move(help)};
+}
+OptionSpec noise() {
+  return {"noise", false, "",
+          "servo noise eta(v) on every command (Sec. III-C); same as adding 'noise' to "
+          "--condition"};
+}
+
+}  // namespace sim_option
+
+SimInputs parse_sim_options(const CliArgs& args, const SimOptionRules& rules) {
+  const std::string graph_path = rules.graph ? args.require("graph") : "";
+  SimInputs in{load_robot(args.get("robot", builtin_robot_path())), {}, {}, {}, {}, {}};
+  if (rules.graph) {
+    in.graph = load_graph_for_robot(graph_path, in.robot.joint_names(), in.robot.fsr_names());
+  } else {
+    in.motion = load_motion(args.require("motion"), in.robot.joint_limits());
+  }
+  in.condition = Condition::parse(args.get("condition", "flat"));
+  if (!rules.noise_refusal.empty() && in.condition.servo_noise) {
+    throw InputError("--condition", 0, rules.noise_refusal);
+  }
+  if (rules.noise_refusal.empty() && args.has("noise")) in.condition.servo_noise = true;
+  in.config.seed = args.get_uint("seed", 1);
+  if (rules.duration) {
+    in.duration = args.get_double("duration", kDefaultDuration);
+    if (!(in.duration > 0)) {
+      throw InputError("sensegraph " + rules.command, 0, "--duration must be positive");
+    }
+  }
+  return in;
+}
+
+}  // namespace sg
