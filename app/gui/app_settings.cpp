@@ -17,33 +17,6 @@ namespace {
 
 constexpr std::size_t kMaxRecent = 8;
 
-// Reads the settings leniently: a value of the wrong type or out of range keeps its default and
-// is named in `bad` (with the line of the first one), the others are read.
-class LenientReader {
- public:
-  explicit LenientReader(const JsonObject& root) : root_(root) {}
-
-  template <typename T, typename Read>
-  void read(const char* key, T& value, Read read_field) {
-    const auto field = root_.find(key);
-    if (!field) return;
-    try {
-      value = read_field(*field);
-    } catch (const InputError& e) {
-      if (bad_.empty()) first_line_ = e.line();
-      bad_ += (bad_.empty() ? "" : ", ") + std::string(key);
-    }
-  }
-
-  const std::string& bad() const { return bad_; }
-  int first_line() const { return first_line_; }
-
- private:
-  const JsonObject& root_;
-  std::string bad_;
-  int first_line_ = 0;
-};
-
 int window_size(const JsonField& f) {
   return static_cast<int>(f.integer(200, 16384));
 }
@@ -107,28 +80,40 @@ AppSettings AppSettings::load(const std::filesystem::path& file, std::string* pr
   }
   const JsonInput input(*doc);
   const JsonObject root = json_root_object(input, "settings");
-  LenientReader r(root);
+  // Lenient on purpose: a value of the wrong type or out of range keeps its default and is
+  // named in `bad` (with the line of the first one); the others are read.
+  std::string bad;
+  int first_line = 0;
+  const auto read = [&](const char* key, auto& value, auto read_field) {
+    const auto field = root.find(key);
+    if (!field) return;
+    try {
+      value = read_field(*field);
+    } catch (const InputError& e) {
+      if (bad.empty()) first_line = e.line();
+      bad += (bad.empty() ? "" : ", ") + std::string(key);
+    }
+  };
   const NumberRange seconds = NumberRange::open(0, 1e6);
-  r.read("window_width", s.window_width, window_size);
-  r.read("window_height", s.window_height, window_size);
-  r.read("speed", s.speed,
-         [](const JsonField& f) { return f.number(NumberRange::closed(0, 100)); });
-  r.read("condition", s.condition, [](const JsonField& f) { return f.string(); });
-  r.read("seed", s.seed, [](const JsonField& f) { return f.unsigned_integer(); });
-  r.read("runs", s.runs, [](const JsonField& f) { return static_cast<int>(f.integer(1, 1000)); });
+  read("window_width", s.window_width, window_size);
+  read("window_height", s.window_height, window_size);
+  read("speed", s.speed, [](const JsonField& f) { return f.number(NumberRange::closed(0, 100)); });
+  read("condition", s.condition, [](const JsonField& f) { return f.string(); });
+  read("seed", s.seed, [](const JsonField& f) { return f.unsigned_integer(); });
+  read("runs", s.runs, [](const JsonField& f) { return static_cast<int>(f.integer(1, 1000)); });
   const auto positive_seconds = [&](const JsonField& f) { return f.number(seconds); };
-  r.read("play_seconds", s.play_seconds, positive_seconds);
-  r.read("replay_seconds", s.replay_seconds, positive_seconds);
-  r.read("autosave_seconds", s.autosave_seconds, positive_seconds);
-  r.read("camera", s.camera, [](const JsonField& f) { return f.string(); });
-  r.read("follow_robot", s.follow_robot, [](const JsonField& f) { return f.boolean(); });
-  r.read("show_help", s.show_help, [](const JsonField& f) { return f.boolean(); });
-  r.read("recent_files", s.recent_files,
-         [](const JsonField& f) { return f.array("an array of paths").strings(); });
+  read("play_seconds", s.play_seconds, positive_seconds);
+  read("replay_seconds", s.replay_seconds, positive_seconds);
+  read("autosave_seconds", s.autosave_seconds, positive_seconds);
+  read("camera", s.camera, [](const JsonField& f) { return f.string(); });
+  read("follow_robot", s.follow_robot, [](const JsonField& f) { return f.boolean(); });
+  read("show_help", s.show_help, [](const JsonField& f) { return f.boolean(); });
+  read("recent_files", s.recent_files,
+       [](const JsonField& f) { return f.array("an array of paths").strings(); });
   if (s.recent_files.size() > kMaxRecent) s.recent_files.resize(kMaxRecent);
-  if (!r.bad().empty() && problem) {
-    *problem = file.string() + ":" + std::to_string(r.first_line()) + ": ignored bad values of " +
-               r.bad() + " (defaults used)";
+  if (!bad.empty() && problem) {
+    *problem = file.string() + ":" + std::to_string(first_line) + ": ignored bad values of " + bad +
+               " (defaults used)";
   }
   return s;
 }
