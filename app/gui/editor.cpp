@@ -7,8 +7,8 @@
 
 #include "keyframes/angle_units.h"
 #include "keyframes/io/input_error.h"
-#include "keyframes/motion_edit.h"
 #include "keyframes/io/name_suggestion.h"
+#include "keyframes/motion_edit.h"
 
 namespace sg {
 
@@ -33,6 +33,7 @@ Editor::Editor(MotionDocument document, std::vector<JointLimit> limits)
 
 void Editor::replace_document(MotionDocument document) {
   document_ = std::move(document);
+  ++document_id_;
   clear_selection();
   joint_ = 0;
   playhead_ = 0;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <set>
 #include <string>
@@ -27,6 +28,9 @@ class Editor {
   const std::vector<JointLimit>& limits() const { return limits_; }
   // Replaces the document (open, recover); the selection starts over.
   void replace_document(MotionDocument document);
+  // Tells one open document from the next: a new value on every replace_document(). UI state
+  // that belongs to a document (a drag, a dialog's path) ends when this changes.
+  std::uint64_t document_id() const { return document_id_; }
 
   // Selection: one primary key (what the pose panel edits) plus, for box selection, a set.
   std::optional<std::size_t> selected_key() const { return key_; }
@@ -82,6 +86,7 @@ class Editor {
   std::size_t require_selected() const;
 
   MotionDocument document_;
+  std::uint64_t document_id_ = 1;
   std::vector<JointLimit> limits_;
   std::optional<std::size_t> key_;
   std::set<std::size_t> keys_;

@@ -30,6 +30,7 @@ std::string frame_info_json(const FrameInfo& info) {
   j["selected_key"] = info.selected_key ? nlohmann::json(*info.selected_key) : nullptr;
   j["keys"] = info.keys;
   j["playhead"] = info.playhead;
+  j["modal"] = info.modal.empty() ? nlohmann::json(nullptr) : nlohmann::json(info.modal);
   nlohmann::json nodes = nlohmann::json::array();
   for (const DrawnNode& n : info.nodes)
     nodes.push_back({{"id", n.id},

@@ -41,6 +41,8 @@ struct FrameInfo {
   std::optional<std::size_t> selected_key;  // the key the pose panel edits
   std::size_t keys = 0;                     // in the open motion
   double playhead = 0;                      // s
+  // The dialog on screen ("Unsaved changes", "Save motion as", ...), empty when none.
+  std::string modal;
 };
 
 std::string frame_info_json(const FrameInfo& info);

@@ -178,6 +178,41 @@ void GuiApp::save_graph(const std::string& path) {
   post("saved graph " + path);
 }
 
+void GuiApp::save_or_ask() {
+  if (editor.document().path().empty())
+    ask_save_as();
+  else
+    attempt("save", [&] { save(); });
+}
+
+void GuiApp::ask_open() {
+  show_open_dialog_ = true;
+}
+
+void GuiApp::ask_save_as() {
+  show_save_as_dialog_ = true;
+}
+
+void GuiApp::ask_save_graph() {
+  if (!experiment.graph()) throw std::invalid_argument("no graph to save");
+  show_save_graph_dialog_ = true;
+}
+
+bool GuiApp::modal_button(const char* label, float width) {
+  bool pressed = ImGui::Button(label, ImVec2(width, 0));
+  if (scripted_click_ && *scripted_click_ == label) {
+    scripted_click_.reset();
+    pressed = true;
+  }
+  return pressed;
+}
+
+bool GuiApp::take_unpressed_click() {
+  const bool unpressed = scripted_click_.has_value();
+  scripted_click_.reset();
+  return unpressed;
+}
+
 // --- simulation ----------------------------------------------------------------------------
 
 void GuiApp::start_play(double seconds) {
@@ -364,12 +399,9 @@ void GuiApp::handle_shortcuts(Platform& platform) {
   } else if (ctrl && named(ImGuiKey_Y)) {
     editor.redo();
   } else if (ctrl && pressed(platform.letter_key('S'))) {
-    if (editor.document().path().empty())
-      show_save_as_dialog = true;
-    else
-      attempt("save", [&] { save(); });
+    save_or_ask();
   } else if (ctrl && pressed(platform.letter_key('O'))) {
-    show_open_dialog = true;
+    ask_open();
   } else if (ctrl && named(ImGuiKey_C)) {
     attempt("copy pose", [&] { editor.copy_pose(); });
   } else if (ctrl && named(ImGuiKey_V)) {
@@ -417,7 +449,8 @@ void GuiApp::autosave_tick() {
 namespace {
 
 // A one-line path field with OK / Cancel; returns true when OK was pressed with a path.
-bool path_dialog(const char* title, const char* prompt, std::string& path, bool& open) {
+bool path_dialog(GuiApp& app, const char* title, const char* prompt, std::string& path,
+                 bool& open) {
   bool ok = false;
   if (open) {
     ImGui::OpenPopup(title);
@@ -425,6 +458,7 @@ bool path_dialog(const char* title, const char* prompt, std::string& path, bool&
   }
   ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
   if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    app.frame_info.modal = title;
     static char buffer[1024];
     if (ImGui::IsWindowAppearing()) {
       std::snprintf(buffer, sizeof buffer, "%s", path.c_str());
@@ -434,14 +468,13 @@ bool path_dialog(const char* title, const char* prompt, std::string& path, bool&
     ImGui::SetNextItemWidth(500);
     const bool enter =
         ImGui::InputText("##path", buffer, sizeof buffer, ImGuiInputTextFlags_EnterReturnsTrue);
-    if ((ImGui::Button("OK", ImVec2(120, 0)) || enter) && buffer[0]) {
+    if ((app.modal_button("OK", 120) || enter) && buffer[0]) {
       path = buffer;
       ok = true;
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(120, 0)) ||
-        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+    if (app.modal_button("Cancel", 120) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
       ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
@@ -452,13 +485,14 @@ bool path_dialog(const char* title, const char* prompt, std::string& path, bool&
 
 void GuiApp::draw_modals(Platform& platform) {
   static std::string open_path, save_path, graph_path = "graph.json";
-  if (path_dialog("Open file", "Motion or graph file (or drop a file on the window):", open_path,
-                  show_open_dialog))
+  if (path_dialog(*this, "Open file", "Motion or graph file (or drop a file on the window):",
+                  open_path, show_open_dialog_))
     open_reporting(open_path);
   if (save_path.empty()) save_path = editor.document().path();
-  if (path_dialog("Save motion as", "Save the motion to:", save_path, show_save_as_dialog))
+  if (path_dialog(*this, "Save motion as", "Save the motion to:", save_path, show_save_as_dialog_))
     attempt("save", [&] { save(save_path); });
-  if (path_dialog("Save graph as", "Save the graph to:", graph_path, show_save_graph_dialog))
+  if (path_dialog(*this, "Save graph as", "Save the graph to:", graph_path,
+                  show_save_graph_dialog_))
     attempt("save graph", [&] { save_graph(graph_path); });
 
   if (recovery_popup_) {
@@ -466,23 +500,24 @@ void GuiApp::draw_modals(Platform& platform) {
     recovery_popup_ = false;
   }
   if (ImGui::BeginPopupModal("Recover autosave?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    frame_info.modal = "Recover autosave?";
     if (!recovery_offer_) {
       ImGui::CloseCurrentPopup();
     } else {
       ImGui::Text("%s has an autosave newer than the file:", recovery_offer_->c_str());
       ImGui::TextDisabled("%s", autosave_path_for(*recovery_offer_).c_str());
       ImGui::TextUnformatted("It holds edits that were not saved (the app closed before).");
-      if (ImGui::Button("Recover the edits", ImVec2(160, 0))) {
+      if (modal_button("Recover the edits", 160)) {
         attempt("recover", [&] { accept_recovery(); });
         ImGui::CloseCurrentPopup();
       }
       ImGui::SameLine();
-      if (ImGui::Button("Discard the autosave", ImVec2(160, 0))) {
+      if (modal_button("Discard the autosave", 160)) {
         decline_recovery();
         ImGui::CloseCurrentPopup();
       }
       ImGui::SameLine();
-      if (ImGui::Button("Decide later", ImVec2(120, 0))) {
+      if (modal_button("Decide later", 120)) {
         recovery_offer_.reset();
         ImGui::CloseCurrentPopup();
       }
@@ -502,22 +537,23 @@ void GuiApp::draw_modals(Platform& platform) {
     }
   }
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    frame_info.modal = "Unsaved changes";
     ImGui::Text("%s has unsaved changes.", editor.document().title().c_str());
-    if (ImGui::Button("Save and quit", ImVec2(130, 0))) {
+    if (modal_button("Save and quit", 130)) {
       if (editor.document().path().empty())
-        show_save_as_dialog = true;
+        show_save_as_dialog_ = true;
       else if (attempt("save", [&] { save(); }))
         quit_ = true;
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Quit without saving", ImVec2(150, 0))) {
+    if (modal_button("Quit without saving", 150)) {
       editor.document().discard_autosave();  // said so: nothing to recover next time
       quit_ = true;
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(90, 0))) {
+    if (modal_button("Cancel", 90)) {
       confirm_quit_ = false;
       ImGui::CloseCurrentPopup();
     }

@@ -80,6 +80,12 @@ class GuiApp {
   // Saves the motion (over its file, or to path). Throws std::runtime_error on failure.
   void save(const std::string& path = "");
   void save_graph(const std::string& path);
+  // File > Save (and Ctrl+S): over the motion's file, or Save as for an untitled motion.
+  void save_or_ask();
+  // The path dialogs of File > Open, Save as, Save graph as: shown from the next frame.
+  void ask_open();
+  void ask_save_as();
+  void ask_save_graph();  // throws std::invalid_argument without a graph (the item is disabled)
   // The autosave of the open document is newer than its file: the app offers it.
   bool recovery_offered() const { return recovery_offer_.has_value(); }
   void accept_recovery();
@@ -129,7 +135,14 @@ class GuiApp {
   FrameInfo frame_info;  // where things were drawn this frame (for --frame-info and tests)
   bool headless;
   bool show_help = false;
-  bool show_open_dialog = false, show_save_as_dialog = false, show_save_graph_dialog = false;
+
+  // The buttons of the dialogs (path dialogs, "Unsaved changes", "Recover autosave?"): a
+  // dialog draws each with modal_button(), which is also pressed when the script's `click`
+  // named it. click_button() presses the button so labelled in the next frame;
+  // take_unpressed_click() then says (and forgets) whether no such button was drawn.
+  bool modal_button(const char* label, float width);
+  void click_button(std::string label) { scripted_click_ = std::move(label); }
+  bool take_unpressed_click();
 
  private:
   void sync_and_layout();
@@ -150,6 +163,8 @@ class GuiApp {
   bool quit_asked_ = false;
   bool confirm_quit_ = false;
   bool recovery_popup_ = false;  // open the recovery question on the next frame
+  bool show_open_dialog_ = false, show_save_as_dialog_ = false, show_save_graph_dialog_ = false;
+  std::optional<std::string> scripted_click_;
   std::chrono::steady_clock::time_point last_autosave_;
   std::string last_autosave_error_;  // the failure last posted, until an autosave succeeds
   std::string title_;

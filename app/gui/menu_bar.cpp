@@ -8,7 +8,7 @@ namespace {
 void file_menu(GuiApp& app) {
   if (!ImGui::BeginMenu("File")) return;
   if (ImGui::MenuItem("New motion")) app.new_document();
-  if (ImGui::MenuItem("Open...", "Ctrl+O")) app.show_open_dialog = true;
+  if (ImGui::MenuItem("Open...", "Ctrl+O")) app.ask_open();
   if (ImGui::BeginMenu("Open recent", !app.settings().recent_files.empty())) {
     for (const std::string& f : app.settings().recent_files)
       if (ImGui::MenuItem(f.c_str())) {
@@ -18,16 +18,10 @@ void file_menu(GuiApp& app) {
       }
     ImGui::EndMenu();
   }
-  const bool has_path = !app.editor.document().path().empty();
-  if (ImGui::MenuItem("Save", "Ctrl+S")) {
-    if (has_path)
-      app.attempt("save", [&] { app.save(); });
-    else
-      app.show_save_as_dialog = true;
-  }
-  if (ImGui::MenuItem("Save as...")) app.show_save_as_dialog = true;
+  if (ImGui::MenuItem("Save", "Ctrl+S")) app.save_or_ask();
+  if (ImGui::MenuItem("Save as...")) app.ask_save_as();
   if (ImGui::MenuItem("Save graph as...", nullptr, false, app.experiment.graph() != nullptr))
-    app.show_save_graph_dialog = true;
+    app.attempt("save graph", [&] { app.ask_save_graph(); });
   ImGui::Separator();
   if (ImGui::MenuItem("Quit")) app.request_quit();
   ImGui::EndMenu();

@@ -1,5 +1,7 @@
 #include "app/gui/script_runner.h"
 
+#include <imgui.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <thread>
@@ -26,7 +28,7 @@ void ScriptRunner::add_final_screenshot(const std::string& path) {
 
 bool ScriptRunner::done() const {
   return next_ >= actions_.size() && frames_left_ == 0 && shot_.empty() && !wait_for_layout_ &&
-         !sleep_until_ && !held_key_;
+         !sleep_until_ && !held_key_ && !click_;
 }
 
 void ScriptRunner::fail(GuiApp& app, const UiAction& action, const std::string& reason) {
@@ -39,6 +41,13 @@ void ScriptRunner::fail(GuiApp& app, const UiAction& action, const std::string& 
 
 void ScriptRunner::before_frame(GuiApp& app) {
   if (frames_left_ > 0) return;
+  if (click_) {
+    // The frame after `click` has been drawn: its dialog pressed the button, or had none.
+    const std::size_t index = *click_;
+    click_.reset();
+    if (app.take_unpressed_click())
+      fail(app, actions_[index], "click: no button '" + actions_[index].text + "' on screen");
+  }
   if (held_key_) {
     // The key goes up in a frame of its own: pressed again at once, ImGui would see it held.
     set_key_chord(*held_key_, false);
@@ -156,7 +165,39 @@ void ScriptRunner::run(GuiApp& app, const UiAction& a) {
       frames_left_ = 1;  // the frame that sees it pressed
       break;
     }
+    case UiActionKind::Type:
+      // What a window system's character callback gives a focused field.
+      ImGui::GetIO().AddInputCharactersUTF8(a.text.c_str());
+      frames_left_ = 1;
+      break;
+    case UiActionKind::Menu:
+      choose_file_menu_item(app, a.text);
+      frames_left_ = 1;  // a dialog it asks for opens in the next frame
+      break;
+    case UiActionKind::Click:
+      app.click_button(a.text);
+      click_ = next_ - 1;
+      frames_left_ = 1;  // the frame that draws the button
+      break;
   }
+}
+
+void ScriptRunner::choose_file_menu_item(GuiApp& app, const std::string& item) {
+  // What menu_bar.cpp's File menu calls for each item.
+  if (item == "new")
+    app.new_document();
+  else if (item == "open")
+    app.ask_open();
+  else if (item == "save")
+    app.save_or_ask();
+  else if (item == "save_as")
+    app.ask_save_as();
+  else if (item == "save_graph")
+    app.ask_save_graph();
+  else if (item == "quit")
+    app.request_quit();
+  else
+    throw std::invalid_argument("menu: no item '" + item + "'");
 }
 
 void ScriptRunner::after_frame(GuiApp& app, GlContext& context) {

@@ -34,6 +34,7 @@ class ScriptRunner {
  private:
   void run(GuiApp& app, const UiAction& action);
   void fail(GuiApp& app, const UiAction& action, const std::string& reason);
+  static void choose_file_menu_item(GuiApp& app, const std::string& item);
 
   std::vector<UiAction> actions_;
   std::string label_;
@@ -45,6 +46,7 @@ class ScriptRunner {
   // `sleep`: idle frames until then (real time, so wall-clock timers such as autosave run).
   std::optional<std::chrono::steady_clock::time_point> sleep_until_;
   std::optional<KeyChord> held_key_;  // `key`: pressed for one frame, released for the next
+  std::optional<std::size_t> click_;  // `click`: the action, checked after its frame
   int failures_ = 0;
 };
 

@@ -1,5 +1,6 @@
 #include "app/gui/ui_script.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -15,7 +16,8 @@ namespace sg {
 namespace {
 
 // What each action takes after its name.
-enum class Args { None, Path, OptionalPath, Word, Number, WordNumber };
+// Text: the rest of the line (words joined by one space), at least one word.
+enum class Args { None, Path, OptionalPath, Word, Number, WordNumber, Text };
 
 struct Spec {
   const char* name;
@@ -48,7 +50,13 @@ const Spec kSpecs[] = {
     {"recover", UiActionKind::Recover, Args::None},
     {"node", UiActionKind::Node, Args::Number, 0, kBig, true},
     {"key", UiActionKind::Key, Args::Word},
+    {"type", UiActionKind::Type, Args::Text},
+    {"menu", UiActionKind::Menu, Args::Word},
+    {"click", UiActionKind::Click, Args::Text},
 };
+
+// The File menu's items, as `menu` names them.
+const char* const kMenuItems[] = {"new", "open", "save", "save_as", "save_graph", "quit"};
 
 std::vector<std::string> split_words(const std::string& line) {
   std::istringstream in(line);
@@ -112,6 +120,11 @@ std::vector<UiAction> parse_ui_script(const std::string& text, const std::string
       case Args::WordNumber:
         wanted_min = wanted_max = 2;
         break;
+      case Args::Text:
+        if (given == 0)
+          throw InputError(file, line, std::string(spec->name) + " takes text, got none");
+        wanted_min = wanted_max = given;
+        break;
     }
     if (given < wanted_min || given > wanted_max) {
       std::ostringstream msg;
@@ -138,10 +151,17 @@ std::vector<UiAction> parse_ui_script(const std::string& text, const std::string
         a.text = words[1];
         a.number = parse_number(words[2], *spec, file, line);
         break;
+      case Args::Text:
+        for (std::size_t i = 1; i < words.size(); ++i) a.text += (i > 1 ? " " : "") + words[i];
+        break;
     }
     if (a.kind == UiActionKind::View && a.text != "viewport" && a.text != "graph" &&
         a.text != "both")
       throw InputError(file, line, "view: '" + a.text + "' is not viewport, graph or both");
+    if (a.kind == UiActionKind::Menu &&
+        std::find(std::begin(kMenuItems), std::end(kMenuItems), a.text) == std::end(kMenuItems))
+      throw InputError(
+          file, line, "menu: '" + a.text + "' is not new, open, save, save_as, save_graph or quit");
     if (a.kind == UiActionKind::Key) {
       try {
         parse_key_chord(a.text);

@@ -22,6 +22,10 @@
 //   recover                       accept the offer to recover an autosave (after `load`)
 //   node ID                       click graph node ID in the graph view (inspect its posture)
 //   key CHORD                     press a key for one frame (ctrl+z, space, right; key_chord.h)
+//   type TEXT                     type TEXT (the rest of the line) into the focused text field
+//   menu ITEM                     choose File > ITEM: new, open, save, save_as, save_graph, quit
+//   click LABEL                   press the button LABEL (the rest of the line) of the dialog
+//                                 on screen ("Save and quit", "Cancel", "OK")
 //
 // Parsing checks every line before anything runs, so a bad script fails with
 // `file:line: reason` and does nothing.
@@ -53,12 +57,15 @@ enum class UiActionKind {
   Recover,
   Node,
   Key,
+  Type,
+  Menu,
+  Click,
 };
 
 struct UiAction {
   UiActionKind kind;
   int line = 0;         // 1-based line in the script
-  std::string text;     // PATH, JOINT, SPEC, view name or key chord
+  std::string text;     // PATH, JOINT, SPEC, view name, key chord, menu item, TEXT or LABEL
   double number = 0;    // KEY, DEGREES, TIME, SECONDS, RUNS, N, ID
   std::string display;  // the line as written, for logs
 };

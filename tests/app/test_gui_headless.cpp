@@ -31,11 +31,15 @@ struct Outcome {
   std::string err;
 };
 
-Outcome run_gui(const TempDir& dir, const std::string& script_text, const std::string& options) {
+// cwd: the folder the app runs in (where an untitled motion's Save as offers a name), or the
+// test's own.
+Outcome run_gui(const TempDir& dir, const std::string& script_text, const std::string& options,
+                const std::string& cwd = "") {
   const std::string script = dir / "script.txt";
   std::ofstream(script) << script_text;
   const std::string err = dir / "stderr.txt";
-  const std::string command = std::string(SG_SENSEGRAPH_EXE) + " gui " + options + " --script " +
+  const std::string command = (cwd.empty() ? "" : "cd '" + cwd + "' && ") +
+                              std::string(SG_SENSEGRAPH_EXE) + " gui " + options + " --script " +
                               script + " > /dev/null 2> " + err;
   const int status = std::system(command.c_str());
   Outcome r;
@@ -47,8 +51,9 @@ Outcome run_gui(const TempDir& dir, const std::string& script_text, const std::s
   return r;
 }
 
-Outcome run_headless(const TempDir& dir, const std::string& script_text) {
-  return run_gui(dir, script_text, "--headless --frame-info --size 1280x800");
+Outcome run_headless(const TempDir& dir, const std::string& script_text,
+                     const std::string& cwd = "") {
+  return run_gui(dir, script_text, "--headless --frame-info --size 1280x800", cwd);
 }
 
 nlohmann::json frame_info(const std::string& png) {
@@ -589,6 +594,80 @@ TEST(GuiKeys, KeysGoToAFocusedTextFieldNotToTheShortcuts) {
     opened_hq |= message.get<std::string>().find("hq") != std::string::npos;
   EXPECT_TRUE(opened_hq) << info["messages"];
   EXPECT_EQ(info["document"], "crawl.json");
+}
+
+// --- the dialogs, through the script's `menu`, `click` and `type` --------------------------
+
+// An edit on key 3 of crawl (l_shoulder_pitch to -60 degrees), as a script's lines.
+const char* const kEdit = "select l_shoulder_pitch 3\nset l_shoulder_pitch -60\n";
+
+TEST(GuiDialogs, QuitOnASavedMotionQuitsAtOnce) {
+  TempDir dir("gui_quit_clean");
+  const std::string never = dir / "never.png";
+  const Outcome r =
+      run_headless(dir, "load " + copy_crawl(dir) + "\nmenu quit\nscreenshot " + never + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(never));  // the app quit before it
+}
+
+TEST(GuiDialogs, QuitWithUnsavedEditsAsksAndCancelKeepsTheEdits) {
+  TempDir dir("gui_quit_cancel");
+  const std::string asked = dir / "asked.png", after = dir / "after.png";
+  const Outcome r =
+      run_headless(dir, "load " + copy_crawl(dir) + "\n" + kEdit + "menu quit\nscreenshot " +
+                            asked + "\nclick Cancel\nscreenshot " + after + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(frame_info(asked)["modal"], "Unsaved changes");
+  const auto info = frame_info(after);
+  EXPECT_TRUE(info["modal"].is_null()) << info["modal"];
+  EXPECT_EQ(info["document"], "crawl.json*");
+}
+
+TEST(GuiDialogs, QuitWithoutSavingQuitsAndLeavesTheFile) {
+  TempDir dir("gui_quit_discard");
+  const std::string doc = copy_crawl(dir);
+  const std::string never = dir / "never.png";
+  const Outcome r =
+      run_headless(dir, "load " + doc + "\n" + kEdit +
+                            "menu quit\nclick Quit without saving\nscreenshot " + never + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(never));
+  EXPECT_EQ(load_saved(doc), test::crawl_motion());
+}
+
+TEST(GuiDialogs, SaveAndQuitSavesOverTheFileAndQuits) {
+  TempDir dir("gui_quit_save");
+  const std::string doc = copy_crawl(dir);
+  const std::string never = dir / "never.png";
+  const Outcome r =
+      run_headless(dir, "load " + doc + "\n" + kEdit +
+                            "menu quit\nclick Save and quit\nscreenshot " + never + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(never));
+  EXPECT_DOUBLE_EQ(angle_deg(load_saved(doc), 3, "l_shoulder_pitch"), -60);
+}
+
+TEST(GuiDialogs, ClickingAButtonNoDialogShowsFails) {
+  TempDir dir("gui_click_nothing");
+  const std::string shot = dir / "shot.png";
+  const Outcome r = run_headless(dir, "click OK\nscreenshot " + shot + "\n");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("script.txt:1: click: no button 'OK' on screen"), std::string::npos)
+      << r.err;
+  EXPECT_TRUE(std::filesystem::exists(shot));  // the script went on
+}
+
+TEST(GuiDialogs, TypedPathInTheOpenDialogOpensThatFile) {
+  TempDir dir("gui_type_open");
+  const std::string other = dir / "other.json";
+  std::filesystem::copy_file(copy_crawl(dir), other);
+  const std::string shot = dir / "opened.png";
+  const Outcome r = run_headless(dir, "menu open\nframes 2\nkey ctrl+a\ntype " + other +
+                                          "\nkey enter\nscreenshot " + shot + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto info = frame_info(shot);
+  EXPECT_EQ(info["document"], "other.json");
+  EXPECT_TRUE(info["modal"].is_null()) << info["modal"];
 }
 
 TEST(GuiWindow, TheRealGlfwWindowRunsUnderXvfb) {

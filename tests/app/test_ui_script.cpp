@@ -98,6 +98,28 @@ TEST(UiScript, ParsesTheAppsOwnActions) {
   expect_rejected("node -1\n", 1, "outside");
 }
 
+TEST(UiScript, ParsesTheDialogActions) {
+  const auto a = parse_ui_script(
+      "menu save_as\ntype /tmp/a b.json\nclick Save  and quit   # the button\nmenu quit\n",
+      "s.txt");
+  ASSERT_EQ(a.size(), 4u);
+  EXPECT_EQ(a[0].kind, UiActionKind::Menu);
+  EXPECT_EQ(a[0].text, "save_as");
+  EXPECT_STREQ(ui_action_name(a[0].kind), "menu");
+  EXPECT_EQ(a[1].kind, UiActionKind::Type);
+  EXPECT_EQ(a[1].text, "/tmp/a b.json");
+  EXPECT_STREQ(ui_action_name(a[1].kind), "type");
+  EXPECT_EQ(a[2].kind, UiActionKind::Click);
+  EXPECT_EQ(a[2].text, "Save and quit");
+  EXPECT_STREQ(ui_action_name(a[2].kind), "click");
+  EXPECT_EQ(a[3].text, "quit");
+  expect_rejected("menu\n", 1, "takes 1 argument, got 0");
+  expect_rejected("menu exit\n", 1, "'exit' is not new, open, save, save_as, save_graph or quit");
+  expect_rejected("menu save as\n", 1, "takes 1 argument, got 2");
+  expect_rejected("click\n", 1, "click takes text, got none");
+  expect_rejected("type   # nothing\n", 1, "type takes text, got none");
+}
+
 TEST(UiScript, SleepTakesSecondsOfRealTime) {
   const auto a = parse_ui_script("sleep 0.5\nsleep 0\n", "s.txt");
   ASSERT_EQ(a.size(), 2u);
