@@ -55,6 +55,7 @@ add_library(sensegraph_gui STATIC
   gui_app.cpp
   help_window.cpp
   menu_bar.cpp
+  path_dialog.cpp
   message_banner.cpp
   node_panel.cpp
   pose_panel.cpp

@@ -56,6 +56,8 @@ class Experiment {
   // The graph to replay: the last one recorded or loaded.
   const std::shared_ptr<const MotionGraph>& graph() const { return graph_; }
   const std::string& graph_label() const { return graph_label_; }
+  // Tells one graph() from the next (0 while there is none): what the graph's Save as belongs to.
+  std::uint64_t graph_id() const { return graph_ ? graph_base_ : 0; }
   void set_graph(std::shared_ptr<const MotionGraph> graph, std::string label);
   DisplayedGraph displayed_graph() const;
 

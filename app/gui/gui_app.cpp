@@ -47,6 +47,17 @@ const char* sim_job_name(SimJobKind kind) {
   return "none";
 }
 
+// "stem.json" in the current folder, or "stem-2.json", ... : the first name no file has, so
+// that a default never invites overwriting someone's file.
+std::string unused_file_name(const std::string& stem) {
+  std::error_code ec;
+  for (int i = 1; i < 1000; ++i) {
+    const std::string name = i == 1 ? stem + ".json" : stem + "-" + std::to_string(i) + ".json";
+    if (!std::filesystem::exists(name, ec) && !ec) return name;
+  }
+  return stem + ".json";
+}
+
 }  // namespace
 
 GuiApp::GuiApp(std::shared_ptr<const RobotModel> robot_model, AppSettings settings,
@@ -108,6 +119,8 @@ void GuiApp::open(const std::string& path) {
     MotionGraph g = load_graph_for_robot(path, robot->joint_names(), robot->fsr_names());
     const std::size_t n = g.node_count(), e = g.edge_count();
     experiment.set_graph(std::make_shared<const MotionGraph>(std::move(g)), path);
+    graph_path_ = path;
+    graph_path_id_ = experiment.graph_id();
     graph_view.selected.reset();
     graph_view.auto_fit = true;
     post("opened graph " + path + " (" + std::to_string(n) + " nodes, " + std::to_string(e) +
@@ -175,6 +188,8 @@ void GuiApp::save(const std::string& path) {
 void GuiApp::save_graph(const std::string& path) {
   if (!experiment.graph()) throw std::invalid_argument("no graph to save");
   sg::save_graph(*experiment.graph(), path);
+  graph_path_ = path;
+  graph_path_id_ = experiment.graph_id();
   post("saved graph " + path);
 }
 
@@ -186,16 +201,27 @@ void GuiApp::save_or_ask() {
 }
 
 void GuiApp::ask_open() {
-  show_open_dialog_ = true;
+  open_dialog_.open(open_path_);
 }
 
 void GuiApp::ask_save_as() {
-  show_save_as_dialog_ = true;
+  save_as_dialog_.open(save_as_path(), editor.document_id());
 }
 
 void GuiApp::ask_save_graph() {
   if (!experiment.graph()) throw std::invalid_argument("no graph to save");
-  show_save_graph_dialog_ = true;
+  save_graph_dialog_.open(save_graph_path(), experiment.graph_id());
+}
+
+std::string GuiApp::save_as_path() const {
+  const std::string& path = editor.document().path();
+  return path.empty() ? unused_file_name("untitled") : path;
+}
+
+std::string GuiApp::save_graph_path() const {
+  return graph_path_id_ == experiment.graph_id() && !graph_path_.empty()
+             ? graph_path_
+             : unused_file_name("graph");
 }
 
 bool GuiApp::modal_button(const char* label, float width) {
@@ -447,118 +473,98 @@ void GuiApp::autosave_tick() {
 }
 
 namespace {
-
-// A one-line path field with OK / Cancel; returns true when OK was pressed with a path.
-bool path_dialog(GuiApp& app, const char* title, const char* prompt, std::string& path,
-                 bool& open) {
-  bool ok = false;
-  if (open) {
-    ImGui::OpenPopup(title);
-    open = false;
-  }
-  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
-  if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    app.frame_info.modal = title;
-    static char buffer[1024];
-    if (ImGui::IsWindowAppearing()) {
-      std::snprintf(buffer, sizeof buffer, "%s", path.c_str());
-      ImGui::SetKeyboardFocusHere();
-    }
-    ImGui::TextUnformatted(prompt);
-    ImGui::SetNextItemWidth(500);
-    const bool enter =
-        ImGui::InputText("##path", buffer, sizeof buffer, ImGuiInputTextFlags_EnterReturnsTrue);
-    if ((app.modal_button("OK", 120) || enter) && buffer[0]) {
-      path = buffer;
-      ok = true;
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (app.modal_button("Cancel", 120) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-      ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
-  return ok;
-}
-
+const char* const kQuitQuestion = "Unsaved changes";
 }  // namespace
 
 void GuiApp::draw_modals(Platform& platform) {
-  static std::string open_path, save_path, graph_path = "graph.json";
-  if (path_dialog(*this, "Open file", "Motion or graph file (or drop a file on the window):",
-                  open_path, show_open_dialog_))
-    open_reporting(open_path);
-  if (save_path.empty()) save_path = editor.document().path();
-  if (path_dialog(*this, "Save motion as", "Save the motion to:", save_path, show_save_as_dialog_))
-    attempt("save", [&] { save(save_path); });
-  if (path_dialog(*this, "Save graph as", "Save the graph to:", graph_path,
-                  show_save_graph_dialog_))
-    attempt("save graph", [&] { save_graph(graph_path); });
+  draw_path_dialogs();
+  draw_recovery_question();
+  draw_quit_question(platform);
+}
 
+void GuiApp::draw_path_dialogs() {
+  if (const auto path = open_dialog_.draw(*this)) {
+    open_path_ = *path;
+    open_reporting(*path);
+  }
+  if (const auto path = save_as_dialog_.draw(*this, editor.document_id())) {
+    const bool saved = attempt("save", [&] { save(*path); });
+    if (saved && quit_after_save_ == editor.document_id() && !editor.document().dirty())
+      quit_ = true;
+  }
+  // "Quit after saving" ends with its dialog: saved (and quitting), failed, cancelled, or closed
+  // because another document was opened. The next close then asks again.
+  if (!save_as_dialog_.active()) quit_after_save_.reset();
+  if (const auto path = save_graph_dialog_.draw(*this, experiment.graph_id()))
+    attempt("save graph", [&] { save_graph(*path); });
+}
+
+void GuiApp::draw_recovery_question() {
   if (recovery_popup_) {
     ImGui::OpenPopup("Recover autosave?");
     recovery_popup_ = false;
   }
-  if (ImGui::BeginPopupModal("Recover autosave?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    frame_info.modal = "Recover autosave?";
-    if (!recovery_offer_) {
+  if (!ImGui::BeginPopupModal("Recover autosave?", nullptr, ImGuiWindowFlags_AlwaysAutoResize))
+    return;
+  frame_info.modal = "Recover autosave?";
+  if (!recovery_offer_) {
+    ImGui::CloseCurrentPopup();
+  } else {
+    ImGui::Text("%s has an autosave newer than the file:", recovery_offer_->c_str());
+    ImGui::TextDisabled("%s", autosave_path_for(*recovery_offer_).c_str());
+    ImGui::TextUnformatted("It holds edits that were not saved (the app closed before).");
+    if (modal_button("Recover the edits", 160)) {
+      attempt("recover", [&] { accept_recovery(); });
       ImGui::CloseCurrentPopup();
-    } else {
-      ImGui::Text("%s has an autosave newer than the file:", recovery_offer_->c_str());
-      ImGui::TextDisabled("%s", autosave_path_for(*recovery_offer_).c_str());
-      ImGui::TextUnformatted("It holds edits that were not saved (the app closed before).");
-      if (modal_button("Recover the edits", 160)) {
-        attempt("recover", [&] { accept_recovery(); });
-        ImGui::CloseCurrentPopup();
-      }
-      ImGui::SameLine();
-      if (modal_button("Discard the autosave", 160)) {
-        decline_recovery();
-        ImGui::CloseCurrentPopup();
-      }
-      ImGui::SameLine();
-      if (modal_button("Decide later", 120)) {
-        recovery_offer_.reset();
-        ImGui::CloseCurrentPopup();
-      }
     }
-    ImGui::EndPopup();
+    ImGui::SameLine();
+    if (modal_button("Discard the autosave", 160)) {
+      decline_recovery();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (modal_button("Decide later", 120)) {
+      recovery_offer_.reset();
+      ImGui::CloseCurrentPopup();
+    }
   }
+  ImGui::EndPopup();
+}
 
-  // Closing the window (or File > Quit) with unsaved edits asks first.
+void GuiApp::draw_quit_question(Platform& platform) {
+  // Closing the window (or File > Quit) with unsaved edits asks first — every time: a choice
+  // that did not quit (Cancel, a failed or cancelled save) leaves nothing decided, and a close
+  // while the question is on screen leaves it there.
   if (platform.close_requested() || quit_asked_) {
     quit_asked_ = false;
-    if (editor.document().dirty() && !confirm_quit_) {
-      platform.cancel_close();
-      confirm_quit_ = true;
-      ImGui::OpenPopup("Unsaved changes");
+    if (!editor.document().dirty()) {
+      quit_ = true;
     } else {
-      quit_ = true;
+      platform.cancel_close();
+      if (!ImGui::IsPopupOpen(kQuitQuestion)) ImGui::OpenPopup(kQuitQuestion);
     }
   }
-  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    frame_info.modal = "Unsaved changes";
-    ImGui::Text("%s has unsaved changes.", editor.document().title().c_str());
-    if (modal_button("Save and quit", 130)) {
-      if (editor.document().path().empty())
-        show_save_as_dialog_ = true;
-      else if (attempt("save", [&] { save(); }))
-        quit_ = true;
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (modal_button("Quit without saving", 150)) {
-      editor.document().discard_autosave();  // said so: nothing to recover next time
+  if (!ImGui::BeginPopupModal(kQuitQuestion, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  frame_info.modal = kQuitQuestion;
+  ImGui::Text("%s has unsaved changes.", editor.document().title().c_str());
+  if (modal_button("Save and quit", 130)) {
+    if (editor.document().path().empty()) {
+      ask_save_as();  // quits once that save succeeds
+      quit_after_save_ = editor.document_id();
+    } else if (attempt("save", [&] { save(); })) {
       quit_ = true;
-      ImGui::CloseCurrentPopup();
     }
-    ImGui::SameLine();
-    if (modal_button("Cancel", 90)) {
-      confirm_quit_ = false;
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::EndPopup();
+    ImGui::CloseCurrentPopup();
   }
+  ImGui::SameLine();
+  if (modal_button("Quit without saving", 150)) {
+    editor.document().discard_autosave();  // said so: nothing to recover next time
+    quit_ = true;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (modal_button("Cancel", 90)) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
 }
 
 }  // namespace sg

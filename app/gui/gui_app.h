@@ -21,6 +21,7 @@
 #include "app/gui/graph_view_transform.h"
 #include "app/gui/messages.h"
 #include "app/gui/panel_layout.h"
+#include "app/gui/path_dialog.h"
 #include "app/gui/platform.h"
 #include "render/camera.h"
 
@@ -149,7 +150,14 @@ class GuiApp {
   void handle_shortcuts(Platform& platform);
   void autosave_tick();
   void draw_modals(Platform& platform);
+  void draw_path_dialogs();
+  void draw_recovery_question();
+  void draw_quit_question(Platform& platform);
   void check_recovery(const std::string& path);
+  // What Save as offers: the motion's file, or for an untitled one a name no file has yet.
+  std::string save_as_path() const;
+  // What Save graph as offers: the file the graph was opened from or last saved to.
+  std::string save_graph_path() const;
 
   AppSettings settings_;
   std::optional<std::string> recovery_offer_;
@@ -161,9 +169,17 @@ class GuiApp {
   float menu_height_ = 0;
   bool quit_ = false;
   bool quit_asked_ = false;
-  bool confirm_quit_ = false;
+  // "Save and quit" of an untitled motion: the document (Editor::document_id) whose Save as,
+  // once it succeeds, quits. Cleared whenever that dialog closes, however it closed.
+  std::optional<std::uint64_t> quit_after_save_;
   bool recovery_popup_ = false;  // open the recovery question on the next frame
-  bool show_open_dialog_ = false, show_save_as_dialog_ = false, show_save_graph_dialog_ = false;
+  PathDialog open_dialog_{"Open file", "Motion or graph file (or drop a file on the window):"};
+  PathDialog save_as_dialog_{"Save motion as", "Save the motion to:"};
+  PathDialog save_graph_dialog_{"Save graph as", "Save the graph to:"};
+  std::string open_path_;  // the path last opened through the dialog, offered again
+  // The graph's file (opened from or saved to) and which graph it is (Experiment::graph_id).
+  std::string graph_path_;
+  std::uint64_t graph_path_id_ = 0;
   std::optional<std::string> scripted_click_;
   std::chrono::steady_clock::time_point last_autosave_;
   std::string last_autosave_error_;  // the failure last posted, until an autosave succeeds

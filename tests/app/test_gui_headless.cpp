@@ -670,6 +670,163 @@ TEST(GuiDialogs, TypedPathInTheOpenDialogOpensThatFile) {
   EXPECT_TRUE(info["modal"].is_null()) << info["modal"];
 }
 
+// --- issue 11: Save as offers the right file; "quit after saving" ends with its dialog -----
+
+// Two documents opened in turn: Save as offers the one open now. (It offered the session's
+// first document, and Enter wrote the second motion over the first file.)
+TEST(GuiDialogs, SaveAsOffersTheOpenDocumentsPathNotTheFirstOnes) {
+  TempDir dir("gui_save_as_current");
+  const std::string first = copy_crawl(dir), second = dir / "second.json";
+  std::filesystem::copy_file(first, second);
+  const std::string before = slurp(first);
+  const std::string shot = dir / "saved.png";
+  const Outcome r =
+      run_headless(dir, "load " + first + "\nframes 1\nload " + second + "\n" + kEdit +
+                            "menu save_as\nframes 2\nkey enter\nscreenshot " + shot + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(slurp(first) == before) << first << " was overwritten";
+  EXPECT_DOUBLE_EQ(angle_deg(load_saved(second), 3, "l_shoulder_pitch"), -60);
+  const auto info = frame_info(shot);
+  EXPECT_EQ(info["document"], "second.json");
+  EXPECT_TRUE(info["modal"].is_null()) << info["modal"];
+}
+
+// An untitled motion's Save as offers a name in the current folder that no file has yet.
+TEST(GuiDialogs, SaveAsOfAnUntitledMotionOffersANameNoFileHas) {
+  TempDir dir("gui_save_as_untitled");
+  std::ofstream(dir / "untitled.json") << "someone's file";
+  const std::string shot = dir / "saved.png";
+  const Outcome r = run_headless(
+      dir, "insert 0.5\nmenu save_as\nframes 2\nkey enter\nscreenshot " + shot + "\n", dir.path());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(dir / "untitled.json"), "someone's file");
+  ASSERT_TRUE(std::filesystem::exists(dir / "untitled-2.json"));
+  EXPECT_EQ(load_saved(dir / "untitled-2.json").keys.size(), 2u);
+  EXPECT_EQ(frame_info(shot)["document"], "untitled-2.json");
+}
+
+// Another document opened (a file dropped) while Save as is open: the dialog was the first
+// document's, it closes unanswered (Enter wrote the new document over the old one's file).
+TEST(GuiDialogs, OpeningAnotherDocumentClosesItsSaveAsDialog) {
+  TempDir dir("gui_save_as_replaced");
+  const std::string first = copy_crawl(dir), second = dir / "second.json";
+  Motion edited = test::crawl_motion();
+  edited.keys[3].angles[static_cast<std::size_t>(edited.joint_index("l_shoulder_pitch"))] =
+      degrees_to_radians(-60);
+  save_motion(edited, second);
+  const std::string before = slurp(first);
+  const std::string shot = dir / "after.png";
+  const Outcome r = run_headless(dir, "load " + first + "\nmenu save_as\nframes 2\nload " + second +
+                                          "\nkey enter\nscreenshot " + shot + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(slurp(first) == before) << first << " was overwritten";
+  const auto info = frame_info(shot);
+  EXPECT_EQ(info["document"], "second.json");
+  EXPECT_TRUE(info["modal"].is_null()) << info["modal"];
+}
+
+// "Save and quit" on an untitled motion opens Save as; cancelling it cancels the quit, and the
+// next close asks again. (The quit stayed decided: the next close quit with new edits unsaved.)
+TEST(GuiDialogs, CancellingTheSaveAsOfSaveAndQuitAsksAgainAtTheNextQuit) {
+  TempDir dir("gui_quit_cancel_save_as");
+  const std::string save_as = dir / "save_as.png", asked = dir / "asked.png";
+  const Outcome r =
+      run_headless(dir,
+                   "insert 0.5\nmenu quit\nclick Save and quit\nscreenshot " + save_as +
+                       "\nclick Cancel\ninsert 0.7\nmenu quit\nscreenshot " + asked + "\n",
+                   dir.path());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(frame_info(save_as)["modal"], "Save motion as");
+  ASSERT_TRUE(std::filesystem::exists(asked)) << "quit without asking";
+  const auto info = frame_info(asked);
+  EXPECT_EQ(info["modal"], "Unsaved changes");
+  EXPECT_EQ(info["keys"], 3);
+}
+
+// "Save and quit" on an untitled motion: the Save as it opens saves, then the app quits.
+TEST(GuiDialogs, SaveAndQuitOfAnUntitledMotionQuitsOnceItsSaveAsSucceeds) {
+  TempDir dir("gui_quit_save_as");
+  const std::string never = dir / "never.png";
+  const Outcome r = run_headless(
+      dir,
+      "insert 0.5\nmenu quit\nclick Save and quit\nframes 2\nkey enter\nscreenshot " + never + "\n",
+      dir.path());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(never));
+  ASSERT_TRUE(std::filesystem::exists(dir / "untitled.json"));
+  EXPECT_EQ(load_saved(dir / "untitled.json").keys.size(), 2u);
+}
+
+// The Save as of "Save and quit" fails: no quit, and the next close asks again.
+TEST(GuiDialogs, AFailedSaveOfSaveAndQuitAsksAgainAtTheNextQuit) {
+  TempDir dir("gui_quit_failed_save_as");
+  const std::string missing = dir / "missing/motion.json";
+  const std::string asked = dir / "asked.png";
+  const Outcome r =
+      run_headless(dir,
+                   "insert 0.5\nmenu quit\nclick Save and quit\nframes 2\nkey ctrl+a\ntype " +
+                       missing + "\nkey enter\ninsert 0.7\nmenu quit\nscreenshot " + asked + "\n",
+                   dir.path());
+  ASSERT_TRUE(std::filesystem::exists(asked)) << "quit without asking; " << r.err;
+  const auto info = frame_info(asked);
+  EXPECT_EQ(info["modal"], "Unsaved changes");
+  EXPECT_TRUE(message_shown(info, missing + ": cannot save")) << info["messages"];
+  EXPECT_FALSE(std::filesystem::exists(dir / "missing"));
+}
+
+// "Save and quit" over the motion's own file fails (a read-only disk): no quit, and the next
+// close asks again.
+TEST(GuiDialogs, AFailedSaveAndQuitOverTheFileAsksAgainAtTheNextQuit) {
+  TempDir dir("gui_quit_failed_save");
+  test::TmpfsMount disk(dir.path() / "disk", 64 * 1024);
+  if (!disk.ok()) GTEST_SKIP() << disk.error();
+  const std::string doc = (disk.folder() / "crawl.json").string();
+  std::filesystem::copy_file(test::asset("assets/motions/crawl.json"), doc);
+  if (!disk.make_read_only()) GTEST_SKIP() << disk.error();
+  const std::string failed = dir / "failed.png", asked = dir / "asked.png";
+  const Outcome r = run_headless(
+      dir, "load " + doc + "\n" + kEdit + "menu quit\nclick Save and quit\n" + "screenshot " +
+               failed + "\nset l_shoulder_pitch -50\nmenu quit\n" + "screenshot " + asked + "\n");
+  ASSERT_TRUE(std::filesystem::exists(failed)) << r.err;
+  const auto after_failure = frame_info(failed);
+  EXPECT_TRUE(after_failure["modal"].is_null()) << after_failure["modal"];
+  EXPECT_TRUE(message_shown(after_failure, "Read-only file system")) << after_failure["messages"];
+  ASSERT_TRUE(std::filesystem::exists(asked)) << "quit without asking";
+  EXPECT_EQ(frame_info(asked)["modal"], "Unsaved changes");
+}
+
+// Save graph as offers the file of the graph shown, not the one saved before: a new recording
+// is offered a new name. (It offered the path last typed, the previous graph's file.)
+TEST(GuiDialogs, SaveGraphAsOffersANewNameForANewRecording) {
+  TempDir dir("gui_save_graph_as");
+  const std::string first = dir / "first.graph.json";
+  const std::string shot = dir / "saved.png";
+  const Outcome r = run_headless(
+      dir,
+      "load " + copy_crawl(dir) + "\nrecord 1\nwait\nmenu save_graph\nframes 2\nkey ctrl+a\ntype " +
+          first +
+          "\nkey enter\nframes 1\nrecord 1\nwait\nmenu save_graph\nframes 2\nkey enter\n"
+          "screenshot " +
+          shot + "\n",
+      dir.path());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(first));
+  EXPECT_TRUE(std::filesystem::exists(dir / "graph.json"));
+  EXPECT_TRUE(message_shown(frame_info(shot), "saved graph graph.json"))
+      << frame_info(shot)["messages"];
+}
+
+// A second close while the question is on screen leaves it there: it does not quit unsaved.
+TEST(GuiDialogs, ClosingAgainWhileAskedKeepsAsking) {
+  TempDir dir("gui_quit_twice");
+  const std::string asked = dir / "asked.png";
+  const Outcome r = run_headless(dir, "load " + copy_crawl(dir) + "\n" + kEdit +
+                                          "menu quit\nmenu quit\nscreenshot " + asked + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(std::filesystem::exists(asked)) << "quit without saving";
+  EXPECT_EQ(frame_info(asked)["modal"], "Unsaved changes");
+}
+
 TEST(GuiWindow, TheRealGlfwWindowRunsUnderXvfb) {
   if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
     GTEST_SKIP() << "xvfb-run is not installed";
