@@ -2,7 +2,7 @@
 // time ruler to scrub the playhead. A key's diamond is filled in a joint's row where that
 // joint changes at the key, hollow where it holds. Click selects (Ctrl adds), dragging a key
 // moves it in time (one undoable MoveKey on release), dragging on empty rows box-selects,
-// double-click inserts a key.
+// double-click inserts a key. The drag lives in GuiApp::dope_sheet (panel_state.h).
 #include <algorithm>
 #include <cmath>
 
@@ -17,22 +17,22 @@ constexpr float kRowHeight = 17;
 constexpr float kRulerHeight = 22;
 constexpr float kKeyHalf = 5;
 
-// Interaction that lasts over several frames.
-struct DragState {
-  enum class Kind { None, Key, Box, Scrub } kind = Kind::None;
-  std::size_t key = 0;
-  double key_time = 0;
-  ImVec2 start;
-};
-
-DragState g_drag;
-int g_scrolled_to = -1;  // the joint row last scrolled into view
+using Drag = DopeSheetState::Drag;
 
 struct TimeAxis {
   float x0, x1;
   double end;
   float x(double t) const { return x0 + static_cast<float>(t / end) * (x1 - x0); }
   double t(float x) const { return std::clamp((x - x0) / (x1 - x0) * end, 0.0, end); }
+};
+
+// What rows() draws into: the time axis, the top left of the first row, the number of rows.
+struct Grid {
+  TimeAxis axis;
+  ImVec2 origin;
+  std::size_t joints;
+  float height() const { return kRowHeight * static_cast<float>(joints); }
+  float row_y(std::size_t joint) const { return origin.y + kRowHeight * static_cast<float>(joint); }
 };
 
 bool changes_at(const Motion& m, std::size_t key, std::size_t joint) {
@@ -83,117 +83,158 @@ void ruler(GuiApp& app, const TimeAxis& axis, ImVec2 p0, float width) {
                         IM_COL32(255, 80, 70, 255));
 }
 
-void rows(GuiApp& app, const TimeAxis& axis, ImVec2 origin) {
-  Editor& ed = app.editor;
-  const Motion& m = ed.motion();
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  const ImGuiIO& io = ImGui::GetIO();
-  const std::size_t joints = m.joints.size();
-  const float height = kRowHeight * static_cast<float>(joints);
-  const float width = axis.x1 - origin.x;
+// --- drawing -------------------------------------------------------------------------------
 
-  // Names (click selects the joint for the pose panel).
-  for (std::size_t j = 0; j < joints; ++j) {
-    const float y = origin.y + kRowHeight * static_cast<float>(j);
+// The joint names, one row each; a click selects the joint for the pose panel.
+void draw_joint_names(Editor& ed, const Grid& g) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const Motion& m = ed.motion();
+  for (std::size_t j = 0; j < g.joints; ++j) {
+    const float y = g.row_y(j);
     const bool sel = static_cast<int>(j) == ed.selected_joint();
     if (j % 2 == 0 || sel)
-      dl->AddRectFilled(ImVec2(origin.x, y), ImVec2(axis.x1, y + kRowHeight),
+      dl->AddRectFilled(ImVec2(g.origin.x, y), ImVec2(g.axis.x1, y + kRowHeight),
                         sel ? IM_COL32(70, 80, 110, 255) : IM_COL32(38, 38, 42, 255));
-    ImGui::SetCursorScreenPos(ImVec2(origin.x + 2, y));
+    ImGui::SetCursorScreenPos(ImVec2(g.origin.x + 2, y));
     ImGui::PushID(static_cast<int>(j));
     if (ImGui::Selectable(m.joints[j].c_str(), sel, 0, ImVec2(kNameWidth - 6, kRowHeight - 2)))
       ed.select_joint(static_cast<int>(j));
     ImGui::PopID();
   }
+}
 
-  // A joint selected elsewhere (pose panel, script) is scrolled into view once.
-  if (ed.selected_joint() != g_scrolled_to) {
-    g_scrolled_to = ed.selected_joint();
-    const float row_y = kRowHeight * static_cast<float>(g_scrolled_to);
-    ImGui::SetScrollY(std::max(0.0f, row_y - ImGui::GetWindowHeight() / 2));
-  }
+// A joint selected elsewhere (pose panel, script) is scrolled into view once.
+void scroll_to_selected_joint(const Editor& ed, DopeSheetState& s) {
+  if (ed.selected_joint() == s.scrolled_to) return;
+  s.scrolled_to = ed.selected_joint();
+  const float row_y = kRowHeight * static_cast<float>(s.scrolled_to);
+  ImGui::SetScrollY(std::max(0.0f, row_y - ImGui::GetWindowHeight() / 2));
+}
 
-  // The key area: one invisible button for the whole grid, hit tests by hand.
-  ImGui::SetCursorScreenPos(ImVec2(axis.x0 - kKeyHalf, origin.y));
-  ImGui::InvisibleButton("##keys",
-                         ImVec2(std::max(1.0f, axis.x1 - axis.x0 + 2 * kKeyHalf), height));
-  const bool hovered = ImGui::IsItemHovered();
-  auto key_under = [&](ImVec2 p) -> std::optional<std::size_t> {
-    for (std::size_t k = 0; k < m.keys.size(); ++k)
-      if (std::abs(p.x - axis.x(m.keys[k].time)) <= kKeyHalf + 1) return k;
-    return std::nullopt;
-  };
-  const int row_under = static_cast<int>((io.MousePos.y - origin.y) / kRowHeight);
-  if (ImGui::IsItemClicked(ImGuiMouseButton_Left)) {
-    if (const auto k = key_under(io.MousePos)) {
-      ed.select_key(*k, io.KeyCtrl);
-      ed.select_joint(row_under);
-      g_drag = {DragState::Kind::Key, *k, m.keys[*k].time, io.MousePos};
-    } else {
-      g_drag = {DragState::Kind::Box, 0, 0, io.MousePos};
-    }
-    app.viewport.source = ViewportSource::Editor;
-  }
-  if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && !key_under(io.MousePos))
-    app.attempt("insert key",
-                [&] { ed.insert_key(std::round(axis.t(io.MousePos.x) * 100) / 100); });
+// Where the key being dragged is drawn and would land: snapped to 10 ms unless Shift is held.
+double dragged_time(const DopeSheetState& s, const TimeAxis& axis) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const double dt = (io.MousePos.x - s.start_x) / (axis.x1 - axis.x0) * axis.end;
+  const double t = std::max(0.0, s.key_time + dt);
+  return io.KeyShift ? t : std::round(t * 100) / 100;
+}
 
-  const bool held = ImGui::IsItemActive();
-  const double drag_dt = (io.MousePos.x - g_drag.start.x) / (axis.x1 - axis.x0) * axis.end;
-  // Keys snap to 10 ms unless Shift is held.
-  auto dragged_time = [&] {
-    double t = std::max(0.0, g_drag.key_time + drag_dt);
-    return io.KeyShift ? t : std::round(t * 100) / 100;
-  };
-  if (!held && g_drag.kind != DragState::Kind::None) {
-    if (g_drag.kind == DragState::Kind::Key && std::abs(io.MousePos.x - g_drag.start.x) > 2) {
-      const double t = dragged_time();
-      app.attempt("move key", [&] { ed.move_key(g_drag.key, t); });
-    } else if (g_drag.kind == DragState::Kind::Box) {
-      const double ta = axis.t(std::min(g_drag.start.x, io.MousePos.x));
-      const double tb = axis.t(std::max(g_drag.start.x, io.MousePos.x));
-      if (std::abs(io.MousePos.x - g_drag.start.x) > 3) {
-        std::set<std::size_t> keys;
-        for (std::size_t k = 0; k < m.keys.size(); ++k)
-          if (m.keys[k].time >= ta && m.keys[k].time <= tb) keys.insert(k);
-        ed.select_keys(std::move(keys));
-      } else if (!io.KeyCtrl) {
-        ed.clear_selection();
-        ed.set_playhead(axis.t(io.MousePos.x));
-        ed.select_joint(row_under);
-      }
-    }
-    g_drag.kind = DragState::Kind::None;
-  }
-
-  // Loop end and playhead.
+// The loop end, the keys (the one being dragged where the mouse has it), the playhead and the
+// box being dragged.
+void draw_keys(const Editor& ed, const DopeSheetState& s, const Grid& g, bool held) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const Motion& m = ed.motion();
+  const TimeAxis& axis = g.axis;
+  const float top = g.origin.y, bottom = g.origin.y + g.height();
   if (m.loop)
-    dl->AddLine(ImVec2(axis.x(m.period), origin.y), ImVec2(axis.x(m.period), origin.y + height),
+    dl->AddLine(ImVec2(axis.x(m.period), top), ImVec2(axis.x(m.period), bottom),
                 IM_COL32(120, 200, 120, 200), 2);
-  // Keys.
   for (std::size_t k = 0; k < m.keys.size(); ++k) {
     const bool primary = ed.selected_key() == k;
     const bool selected = ed.selected_keys().count(k) > 0;
     float x = axis.x(m.keys[k].time);
-    if (held && g_drag.kind == DragState::Kind::Key && g_drag.key == k) x = axis.x(dragged_time());
+    if (held && s.drag == Drag::Key && s.key == k) x = axis.x(dragged_time(s, axis));
     if (selected)
-      dl->AddRectFilled(ImVec2(x - kKeyHalf - 1, origin.y),
-                        ImVec2(x + kKeyHalf + 1, origin.y + height), IM_COL32(255, 200, 60, 40));
+      dl->AddRectFilled(ImVec2(x - kKeyHalf - 1, top), ImVec2(x + kKeyHalf + 1, bottom),
+                        IM_COL32(255, 200, 60, 40));
     const ImU32 colour = primary    ? IM_COL32(255, 170, 40, 255)
                          : selected ? IM_COL32(255, 220, 110, 255)
                                     : IM_COL32(200, 200, 210, 255);
-    for (std::size_t j = 0; j < joints; ++j) {
-      const ImVec2 c(x, origin.y + kRowHeight * (static_cast<float>(j) + 0.5f));
+    for (std::size_t j = 0; j < g.joints; ++j) {
+      const ImVec2 c(x, g.row_y(j) + 0.5f * kRowHeight);
       diamond(dl, c, kKeyHalf, colour, changes_at(m, k, j));
     }
   }
   const float ph = axis.x(ed.playhead());
-  dl->AddLine(ImVec2(ph, origin.y - kRulerHeight), ImVec2(ph, origin.y + height),
-              IM_COL32(255, 80, 70, 255), 1.5f);
-  // The box being dragged.
-  if (held && g_drag.kind == DragState::Kind::Box)
-    dl->AddRect(g_drag.start, io.MousePos, IM_COL32(255, 220, 110, 255));
-  (void)width;
+  dl->AddLine(ImVec2(ph, top - kRulerHeight), ImVec2(ph, bottom), IM_COL32(255, 80, 70, 255), 1.5f);
+  if (held && s.drag == Drag::Box)
+    dl->AddRect(ImVec2(s.start_x, s.start_y), ImGui::GetIO().MousePos,
+                IM_COL32(255, 220, 110, 255));
+}
+
+// --- hit testing ---------------------------------------------------------------------------
+
+// The key whose column is under x, if any.
+std::optional<std::size_t> key_under(const Motion& m, const TimeAxis& axis, float x) {
+  for (std::size_t k = 0; k < m.keys.size(); ++k)
+    if (std::abs(x - axis.x(m.keys[k].time)) <= kKeyHalf + 1) return k;
+  return std::nullopt;
+}
+
+int row_under(const Grid& g, float y) {
+  return static_cast<int>((y - g.origin.y) / kRowHeight);
+}
+
+// --- the mouse -----------------------------------------------------------------------------
+
+// A press on the key area: on a key selects it (Ctrl adds) and starts moving it, elsewhere
+// starts a box; a double click off the keys inserts one there.
+void begin_drag(GuiApp& app, DopeSheetState& s, const Grid& g) {
+  Editor& ed = app.editor;
+  const Motion& m = ed.motion();
+  const ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::IsItemClicked(ImGuiMouseButton_Left)) {
+    s.start_x = io.MousePos.x;
+    s.start_y = io.MousePos.y;
+    if (const auto k = key_under(m, g.axis, io.MousePos.x)) {
+      ed.select_key(*k, io.KeyCtrl);
+      ed.select_joint(row_under(g, io.MousePos.y));
+      s.drag = Drag::Key;
+      s.key = *k;
+      s.key_time = m.keys[*k].time;
+    } else {
+      s.drag = Drag::Box;
+    }
+    app.viewport.source = ViewportSource::Editor;
+  }
+  if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) &&
+      !key_under(m, g.axis, io.MousePos.x))
+    app.attempt("insert key",
+                [&] { ed.insert_key(std::round(g.axis.t(io.MousePos.x) * 100) / 100); });
+}
+
+// The mouse went up: a moved key becomes one MoveKey; a box selects the keys it spans, and a
+// click on empty rows (no box) clears the selection and moves the playhead there.
+void finish_drag(GuiApp& app, DopeSheetState& s, const Grid& g) {
+  Editor& ed = app.editor;
+  const Motion& m = ed.motion();
+  const ImGuiIO& io = ImGui::GetIO();
+  const float moved = std::abs(io.MousePos.x - s.start_x);
+  if (s.drag == Drag::Key && moved > 2) {
+    const double t = dragged_time(s, g.axis);
+    app.attempt("move key", [&] { ed.move_key(s.key, t); });
+  } else if (s.drag == Drag::Box) {
+    if (moved > 3) {
+      const double ta = g.axis.t(std::min(s.start_x, io.MousePos.x));
+      const double tb = g.axis.t(std::max(s.start_x, io.MousePos.x));
+      std::set<std::size_t> keys;
+      for (std::size_t k = 0; k < m.keys.size(); ++k)
+        if (m.keys[k].time >= ta && m.keys[k].time <= tb) keys.insert(k);
+      ed.select_keys(std::move(keys));
+    } else if (!io.KeyCtrl) {
+      ed.clear_selection();
+      ed.set_playhead(g.axis.t(io.MousePos.x));
+      ed.select_joint(row_under(g, io.MousePos.y));
+    }
+  }
+  s.drag = Drag::None;
+}
+
+void rows(GuiApp& app, const Grid& g) {
+  DopeSheetState& s = app.dope_sheet;
+  draw_joint_names(app.editor, g);
+  scroll_to_selected_joint(app.editor, s);
+  // The key area: one invisible button for the whole grid, hit tests by hand. Its id is the
+  // document's, so that a press held while another document opens is let go.
+  ImGui::SetCursorScreenPos(ImVec2(g.axis.x0 - kKeyHalf, g.origin.y));
+  ImGui::PushID(static_cast<int>(app.editor.document_id()));
+  ImGui::InvisibleButton("##keys",
+                         ImVec2(std::max(1.0f, g.axis.x1 - g.axis.x0 + 2 * kKeyHalf), g.height()));
+  ImGui::PopID();
+  begin_drag(app, s, g);
+  const bool held = ImGui::IsItemActive();
+  if (!held && s.drag != Drag::None) finish_drag(app, s, g);
+  draw_keys(app.editor, s, g, held);
 }
 
 }  // namespace
@@ -201,6 +242,12 @@ void rows(GuiApp& app, const TimeAxis& axis, ImVec2 origin) {
 void draw_dope_sheet_panel(GuiApp& app) {
   if (begin_panel(app, Panel::DopeSheet)) {
     Editor& ed = app.editor;
+    // A drag begun in another document ends with it: its key index is not this motion's.
+    DopeSheetState& s = app.dope_sheet;
+    if (s.document != ed.document_id()) {
+      s.drag = Drag::None;
+      s.document = ed.document_id();
+    }
     if (ImGui::Button("Insert key"))
       app.attempt("insert key", [&] { ed.insert_key(ed.playhead()); });
     ImGui::SameLine();
@@ -217,10 +264,8 @@ void draw_dope_sheet_panel(GuiApp& app) {
                         ed.timeline_end()};
     ruler(app, axis, p0, width);
     ImGui::SetCursorScreenPos(ImVec2(p0.x, p0.y + kRulerHeight + 2));
-    if (ImGui::BeginChild("##rows", ImVec2(0, 0), false)) {
-      const ImVec2 origin = ImGui::GetCursorScreenPos();
-      rows(app, axis, origin);
-    }
+    if (ImGui::BeginChild("##rows", ImVec2(0, 0), false))
+      rows(app, Grid{axis, ImGui::GetCursorScreenPos(), ed.motion().joints.size()});
     ImGui::EndChild();
   }
   ImGui::End();

@@ -13,18 +13,19 @@ namespace {
 
 const char* const kPresets[] = {"flat", "friction=0.1", "mass=0.5", "slope=20", "rough", "noise"};
 
+// The condition as typed. The field keeps its text (GuiApp::condition_field) and is filled
+// again when the condition changes elsewhere (a preset, the script).
 void condition_field(GuiApp& app) {
   Experiment& ex = app.experiment;
-  static char text[256] = "";
-  static std::string shown;
-  if (shown != ex.condition_text()) {
-    std::snprintf(text, sizeof text, "%s", ex.condition_text().c_str());
-    shown = ex.condition_text();
+  ConditionFieldState& f = app.condition_field;
+  if (f.shown != ex.condition_text()) {
+    std::snprintf(f.text.data(), f.text.size(), "%s", ex.condition_text().c_str());
+    f.shown = ex.condition_text();
   }
   ImGui::SetNextItemWidth(-90);
-  if (ImGui::InputText("condition", text, sizeof text)) {
-    ex.set_condition(text);
-    shown = ex.condition_text();
+  if (ImGui::InputText("condition", f.text.data(), f.text.size())) {
+    ex.set_condition(f.text.data());
+    f.shown = ex.condition_text();
   }
   for (std::size_t i = 0; i < std::size(kPresets); ++i) {
     if (i) ImGui::SameLine();

@@ -21,6 +21,7 @@
 #include "app/gui/graph_view_transform.h"
 #include "app/gui/messages.h"
 #include "app/gui/panel_layout.h"
+#include "app/gui/panel_state.h"
 #include "app/gui/path_dialog.h"
 #include "app/gui/platform.h"
 #include "render/camera.h"
@@ -131,6 +132,9 @@ class GuiApp {
   GraphLayoutWorker layouts;
   GraphViewState graph_view;
   ViewportState viewport;
+  DopeSheetState dope_sheet;
+  PosePanelState pose_panel;
+  ConditionFieldState condition_field;
   Messages messages;
   PanelVisibility panels;
   FrameInfo frame_info;  // where things were drawn this frame (for --frame-info and tests)
