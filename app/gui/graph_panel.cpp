@@ -15,6 +15,15 @@ namespace {
 
 const ImU32 kPaper = IM_COL32(250, 250, 247, 255);
 
+// A node's place in the layout, or null for a node made after it. A layout places every node
+// of the graph it was made for, in id order, so a node past its end has no place — and asked
+// of GraphLayout::find, which scans the whole layout for an id it does not hold at its index,
+// each such node and each of its edges cost a scan: during a recording, which grows faster
+// than layouts arrive, a frame took (new nodes and edges) x (layout size).
+const NodePlacement* placement(const GraphLayout& layout, NodeId id) {
+  return id < layout.nodes.size() ? layout.find(id) : nullptr;
+}
+
 void legend(bool trace) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   auto swatch = [&](const NodeStyle& s, const char* text) {
@@ -85,8 +94,8 @@ void draw_edges(ImDrawList* dl, const MotionGraph& graph, const GraphLayout& lay
   const float scale = static_cast<float>(std::clamp(view.zoom, 0.3, 1.5));
   const ImVec2 clip_min = dl->GetClipRectMin(), clip_max = dl->GetClipRectMax();
   for (const Edge& e : graph.edges()) {
-    const NodePlacement* a = layout.find(e.from);
-    const NodePlacement* b = layout.find(e.to);
+    const NodePlacement* a = placement(layout, e.from);
+    const NodePlacement* b = placement(layout, e.to);
     if (!a || !b) continue;
     const ScreenPoint p = view.to_screen(a->centre), q = view.to_screen(b->centre);
     if (std::max(p.x, q.x) < clip_min.x || std::min(p.x, q.x) > clip_max.x ||
@@ -128,7 +137,7 @@ void draw_nodes(GuiApp& app, ImDrawList* dl, const MotionGraph& graph, const Gra
   const bool has_current = trace && now.has_value();
   const NodeId current = has_current ? *now : 0;
   for (const Node& n : graph.nodes()) {
-    const NodePlacement* p = layout.find(n.id);
+    const NodePlacement* p = placement(layout, n.id);
     if (!p) continue;  // made after this layout: drawn once the next one arrives
     const ScreenPoint s = g.view.to_screen(p->centre);
     const ImVec2 c(static_cast<float>(s.x), static_cast<float>(s.y));

@@ -122,6 +122,7 @@ void GuiApp::open(const std::string& path) {
     graph_path_ = path;
     graph_path_id_ = experiment.graph_id();
     graph_view.selected.reset();
+    graph_view.selected_edge.reset();  // an edge id of the graph before
     graph_view.auto_fit = true;
     post("opened graph " + path + " (" + std::to_string(n) + " nodes, " + std::to_string(e) +
          " edges)");
@@ -252,6 +253,7 @@ void GuiApp::start_record(int runs) {
   viewport.source = ViewportSource::Simulation;
   viewport.reframe = true;
   graph_view.selected.reset();
+  graph_view.selected_edge.reset();
   graph_view.auto_fit = true;
 }
 
