@@ -21,6 +21,8 @@
 #include "app/gui/graph_view_transform.h"
 #include "app/gui/messages.h"
 #include "app/gui/panel_layout.h"
+#include "app/gui/panel_state.h"
+#include "app/gui/path_dialog.h"
 #include "app/gui/platform.h"
 #include "render/camera.h"
 
@@ -80,6 +82,12 @@ class GuiApp {
   // Saves the motion (over its file, or to path). Throws std::runtime_error on failure.
   void save(const std::string& path = "");
   void save_graph(const std::string& path);
+  // File > Save (and Ctrl+S): over the motion's file, or Save as for an untitled motion.
+  void save_or_ask();
+  // The path dialogs of File > Open, Save as, Save graph as: shown from the next frame.
+  void ask_open();
+  void ask_save_as();
+  void ask_save_graph();  // throws std::invalid_argument without a graph (the item is disabled)
   // The autosave of the open document is newer than its file: the app offers it.
   bool recovery_offered() const { return recovery_offer_.has_value(); }
   void accept_recovery();
@@ -124,19 +132,36 @@ class GuiApp {
   GraphLayoutWorker layouts;
   GraphViewState graph_view;
   ViewportState viewport;
+  DopeSheetState dope_sheet;
+  PosePanelState pose_panel;
+  ConditionFieldState condition_field;
   Messages messages;
   PanelVisibility panels;
   FrameInfo frame_info;  // where things were drawn this frame (for --frame-info and tests)
   bool headless;
   bool show_help = false;
-  bool show_open_dialog = false, show_save_as_dialog = false, show_save_graph_dialog = false;
+
+  // The buttons of the dialogs (path dialogs, "Unsaved changes", "Recover autosave?"): a
+  // dialog draws each with modal_button(), which is also pressed when the script's `click`
+  // named it. click_button() presses the button so labelled in the next frame;
+  // take_unpressed_click() then says (and forgets) whether no such button was drawn.
+  bool modal_button(const char* label, float width);
+  void click_button(std::string label) { scripted_click_ = std::move(label); }
+  bool take_unpressed_click();
 
  private:
   void sync_and_layout();
   void handle_shortcuts(Platform& platform);
   void autosave_tick();
   void draw_modals(Platform& platform);
+  void draw_path_dialogs();
+  void draw_recovery_question();
+  void draw_quit_question(Platform& platform);
   void check_recovery(const std::string& path);
+  // What Save as offers: the motion's file, or for an untitled one a name no file has yet.
+  std::string save_as_path() const;
+  // What Save graph as offers: the file the graph was opened from or last saved to.
+  std::string save_graph_path() const;
 
   AppSettings settings_;
   std::optional<std::string> recovery_offer_;
@@ -148,8 +173,18 @@ class GuiApp {
   float menu_height_ = 0;
   bool quit_ = false;
   bool quit_asked_ = false;
-  bool confirm_quit_ = false;
+  // "Save and quit" of an untitled motion: the document (Editor::document_id) whose Save as,
+  // once it succeeds, quits. Cleared whenever that dialog closes, however it closed.
+  std::optional<std::uint64_t> quit_after_save_;
   bool recovery_popup_ = false;  // open the recovery question on the next frame
+  PathDialog open_dialog_{"Open file", "Motion or graph file (or drop a file on the window):"};
+  PathDialog save_as_dialog_{"Save motion as", "Save the motion to:"};
+  PathDialog save_graph_dialog_{"Save graph as", "Save the graph to:"};
+  std::string open_path_;  // the path last opened through the dialog, offered again
+  // The graph's file (opened from or saved to) and which graph it is (Experiment::graph_id).
+  std::string graph_path_;
+  std::uint64_t graph_path_id_ = 0;
+  std::optional<std::string> scripted_click_;
   std::chrono::steady_clock::time_point last_autosave_;
   std::string last_autosave_error_;  // the failure last posted, until an autosave succeeds
   std::string title_;

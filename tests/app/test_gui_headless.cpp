@@ -31,11 +31,15 @@ struct Outcome {
   std::string err;
 };
 
-Outcome run_gui(const TempDir& dir, const std::string& script_text, const std::string& options) {
+// cwd: the folder the app runs in (where an untitled motion's Save as offers a name), or the
+// test's own.
+Outcome run_gui(const TempDir& dir, const std::string& script_text, const std::string& options,
+                const std::string& cwd = "") {
   const std::string script = dir / "script.txt";
   std::ofstream(script) << script_text;
   const std::string err = dir / "stderr.txt";
-  const std::string command = std::string(SG_SENSEGRAPH_EXE) + " gui " + options + " --script " +
+  const std::string command = (cwd.empty() ? "" : "cd '" + cwd + "' && ") +
+                              std::string(SG_SENSEGRAPH_EXE) + " gui " + options + " --script " +
                               script + " > /dev/null 2> " + err;
   const int status = std::system(command.c_str());
   Outcome r;
@@ -47,8 +51,9 @@ Outcome run_gui(const TempDir& dir, const std::string& script_text, const std::s
   return r;
 }
 
-Outcome run_headless(const TempDir& dir, const std::string& script_text) {
-  return run_gui(dir, script_text, "--headless --frame-info --size 1280x800");
+Outcome run_headless(const TempDir& dir, const std::string& script_text,
+                     const std::string& cwd = "") {
+  return run_gui(dir, script_text, "--headless --frame-info --size 1280x800", cwd);
 }
 
 nlohmann::json frame_info(const std::string& png) {
@@ -589,6 +594,237 @@ TEST(GuiKeys, KeysGoToAFocusedTextFieldNotToTheShortcuts) {
     opened_hq |= message.get<std::string>().find("hq") != std::string::npos;
   EXPECT_TRUE(opened_hq) << info["messages"];
   EXPECT_EQ(info["document"], "crawl.json");
+}
+
+// --- the dialogs, through the script's `menu`, `click` and `type` --------------------------
+
+// An edit on key 3 of crawl (l_shoulder_pitch to -60 degrees), as a script's lines.
+const char* const kEdit = "select l_shoulder_pitch 3\nset l_shoulder_pitch -60\n";
+
+TEST(GuiDialogs, QuitOnASavedMotionQuitsAtOnce) {
+  TempDir dir("gui_quit_clean");
+  const std::string never = dir / "never.png";
+  const Outcome r =
+      run_headless(dir, "load " + copy_crawl(dir) + "\nmenu quit\nscreenshot " + never + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(never));  // the app quit before it
+}
+
+TEST(GuiDialogs, QuitWithUnsavedEditsAsksAndCancelKeepsTheEdits) {
+  TempDir dir("gui_quit_cancel");
+  const std::string asked = dir / "asked.png", after = dir / "after.png";
+  const Outcome r =
+      run_headless(dir, "load " + copy_crawl(dir) + "\n" + kEdit + "menu quit\nscreenshot " +
+                            asked + "\nclick Cancel\nscreenshot " + after + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(frame_info(asked)["modal"], "Unsaved changes");
+  const auto info = frame_info(after);
+  EXPECT_TRUE(info["modal"].is_null()) << info["modal"];
+  EXPECT_EQ(info["document"], "crawl.json*");
+}
+
+TEST(GuiDialogs, QuitWithoutSavingQuitsAndLeavesTheFile) {
+  TempDir dir("gui_quit_discard");
+  const std::string doc = copy_crawl(dir);
+  const std::string never = dir / "never.png";
+  const Outcome r =
+      run_headless(dir, "load " + doc + "\n" + kEdit +
+                            "menu quit\nclick Quit without saving\nscreenshot " + never + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(never));
+  EXPECT_EQ(load_saved(doc), test::crawl_motion());
+}
+
+TEST(GuiDialogs, SaveAndQuitSavesOverTheFileAndQuits) {
+  TempDir dir("gui_quit_save");
+  const std::string doc = copy_crawl(dir);
+  const std::string never = dir / "never.png";
+  const Outcome r =
+      run_headless(dir, "load " + doc + "\n" + kEdit +
+                            "menu quit\nclick Save and quit\nscreenshot " + never + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(never));
+  EXPECT_DOUBLE_EQ(angle_deg(load_saved(doc), 3, "l_shoulder_pitch"), -60);
+}
+
+TEST(GuiDialogs, ClickingAButtonNoDialogShowsFails) {
+  TempDir dir("gui_click_nothing");
+  const std::string shot = dir / "shot.png";
+  const Outcome r = run_headless(dir, "click OK\nscreenshot " + shot + "\n");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("script.txt:1: click: no button 'OK' on screen"), std::string::npos)
+      << r.err;
+  EXPECT_TRUE(std::filesystem::exists(shot));  // the script went on
+}
+
+TEST(GuiDialogs, TypedPathInTheOpenDialogOpensThatFile) {
+  TempDir dir("gui_type_open");
+  const std::string other = dir / "other.json";
+  std::filesystem::copy_file(copy_crawl(dir), other);
+  const std::string shot = dir / "opened.png";
+  const Outcome r = run_headless(dir, "menu open\nframes 2\nkey ctrl+a\ntype " + other +
+                                          "\nkey enter\nscreenshot " + shot + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto info = frame_info(shot);
+  EXPECT_EQ(info["document"], "other.json");
+  EXPECT_TRUE(info["modal"].is_null()) << info["modal"];
+}
+
+// --- issue 11: Save as offers the right file; "quit after saving" ends with its dialog -----
+
+// Two documents opened in turn: Save as offers the one open now. (It offered the session's
+// first document, and Enter wrote the second motion over the first file.)
+TEST(GuiDialogs, SaveAsOffersTheOpenDocumentsPathNotTheFirstOnes) {
+  TempDir dir("gui_save_as_current");
+  const std::string first = copy_crawl(dir), second = dir / "second.json";
+  std::filesystem::copy_file(first, second);
+  const std::string before = slurp(first);
+  const std::string shot = dir / "saved.png";
+  const Outcome r =
+      run_headless(dir, "load " + first + "\nframes 1\nload " + second + "\n" + kEdit +
+                            "menu save_as\nframes 2\nkey enter\nscreenshot " + shot + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(slurp(first) == before) << first << " was overwritten";
+  EXPECT_DOUBLE_EQ(angle_deg(load_saved(second), 3, "l_shoulder_pitch"), -60);
+  const auto info = frame_info(shot);
+  EXPECT_EQ(info["document"], "second.json");
+  EXPECT_TRUE(info["modal"].is_null()) << info["modal"];
+}
+
+// An untitled motion's Save as offers a name in the current folder that no file has yet.
+TEST(GuiDialogs, SaveAsOfAnUntitledMotionOffersANameNoFileHas) {
+  TempDir dir("gui_save_as_untitled");
+  std::ofstream(dir / "untitled.json") << "someone's file";
+  const std::string shot = dir / "saved.png";
+  const Outcome r = run_headless(
+      dir, "insert 0.5\nmenu save_as\nframes 2\nkey enter\nscreenshot " + shot + "\n", dir.path());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(dir / "untitled.json"), "someone's file");
+  ASSERT_TRUE(std::filesystem::exists(dir / "untitled-2.json"));
+  EXPECT_EQ(load_saved(dir / "untitled-2.json").keys.size(), 2u);
+  EXPECT_EQ(frame_info(shot)["document"], "untitled-2.json");
+}
+
+// Another document opened (a file dropped) while Save as is open: the dialog was the first
+// document's, it closes unanswered (Enter wrote the new document over the old one's file).
+TEST(GuiDialogs, OpeningAnotherDocumentClosesItsSaveAsDialog) {
+  TempDir dir("gui_save_as_replaced");
+  const std::string first = copy_crawl(dir), second = dir / "second.json";
+  Motion edited = test::crawl_motion();
+  edited.keys[3].angles[static_cast<std::size_t>(edited.joint_index("l_shoulder_pitch"))] =
+      degrees_to_radians(-60);
+  save_motion(edited, second);
+  const std::string before = slurp(first);
+  const std::string shot = dir / "after.png";
+  const Outcome r = run_headless(dir, "load " + first + "\nmenu save_as\nframes 2\nload " + second +
+                                          "\nkey enter\nscreenshot " + shot + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(slurp(first) == before) << first << " was overwritten";
+  const auto info = frame_info(shot);
+  EXPECT_EQ(info["document"], "second.json");
+  EXPECT_TRUE(info["modal"].is_null()) << info["modal"];
+}
+
+// "Save and quit" on an untitled motion opens Save as; cancelling it cancels the quit, and the
+// next close asks again. (The quit stayed decided: the next close quit with new edits unsaved.)
+TEST(GuiDialogs, CancellingTheSaveAsOfSaveAndQuitAsksAgainAtTheNextQuit) {
+  TempDir dir("gui_quit_cancel_save_as");
+  const std::string save_as = dir / "save_as.png", asked = dir / "asked.png";
+  const Outcome r =
+      run_headless(dir,
+                   "insert 0.5\nmenu quit\nclick Save and quit\nscreenshot " + save_as +
+                       "\nclick Cancel\ninsert 0.7\nmenu quit\nscreenshot " + asked + "\n",
+                   dir.path());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(frame_info(save_as)["modal"], "Save motion as");
+  ASSERT_TRUE(std::filesystem::exists(asked)) << "quit without asking";
+  const auto info = frame_info(asked);
+  EXPECT_EQ(info["modal"], "Unsaved changes");
+  EXPECT_EQ(info["keys"], 3);
+}
+
+// "Save and quit" on an untitled motion: the Save as it opens saves, then the app quits.
+TEST(GuiDialogs, SaveAndQuitOfAnUntitledMotionQuitsOnceItsSaveAsSucceeds) {
+  TempDir dir("gui_quit_save_as");
+  const std::string never = dir / "never.png";
+  const Outcome r = run_headless(
+      dir,
+      "insert 0.5\nmenu quit\nclick Save and quit\nframes 2\nkey enter\nscreenshot " + never + "\n",
+      dir.path());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(never));
+  ASSERT_TRUE(std::filesystem::exists(dir / "untitled.json"));
+  EXPECT_EQ(load_saved(dir / "untitled.json").keys.size(), 2u);
+}
+
+// The Save as of "Save and quit" fails: no quit, and the next close asks again.
+TEST(GuiDialogs, AFailedSaveOfSaveAndQuitAsksAgainAtTheNextQuit) {
+  TempDir dir("gui_quit_failed_save_as");
+  const std::string missing = dir / "missing/motion.json";
+  const std::string asked = dir / "asked.png";
+  const Outcome r =
+      run_headless(dir,
+                   "insert 0.5\nmenu quit\nclick Save and quit\nframes 2\nkey ctrl+a\ntype " +
+                       missing + "\nkey enter\ninsert 0.7\nmenu quit\nscreenshot " + asked + "\n",
+                   dir.path());
+  ASSERT_TRUE(std::filesystem::exists(asked)) << "quit without asking; " << r.err;
+  const auto info = frame_info(asked);
+  EXPECT_EQ(info["modal"], "Unsaved changes");
+  EXPECT_TRUE(message_shown(info, missing + ": cannot save")) << info["messages"];
+  EXPECT_FALSE(std::filesystem::exists(dir / "missing"));
+}
+
+// "Save and quit" over the motion's own file fails (a read-only disk): no quit, and the next
+// close asks again.
+TEST(GuiDialogs, AFailedSaveAndQuitOverTheFileAsksAgainAtTheNextQuit) {
+  TempDir dir("gui_quit_failed_save");
+  test::TmpfsMount disk(dir.path() / "disk", 64 * 1024);
+  if (!disk.ok()) GTEST_SKIP() << disk.error();
+  const std::string doc = (disk.folder() / "crawl.json").string();
+  std::filesystem::copy_file(test::asset("assets/motions/crawl.json"), doc);
+  if (!disk.make_read_only()) GTEST_SKIP() << disk.error();
+  const std::string failed = dir / "failed.png", asked = dir / "asked.png";
+  const Outcome r = run_headless(
+      dir, "load " + doc + "\n" + kEdit + "menu quit\nclick Save and quit\n" + "screenshot " +
+               failed + "\nset l_shoulder_pitch -50\nmenu quit\n" + "screenshot " + asked + "\n");
+  ASSERT_TRUE(std::filesystem::exists(failed)) << r.err;
+  const auto after_failure = frame_info(failed);
+  EXPECT_TRUE(after_failure["modal"].is_null()) << after_failure["modal"];
+  EXPECT_TRUE(message_shown(after_failure, "Read-only file system")) << after_failure["messages"];
+  ASSERT_TRUE(std::filesystem::exists(asked)) << "quit without asking";
+  EXPECT_EQ(frame_info(asked)["modal"], "Unsaved changes");
+}
+
+// Save graph as offers the file of the graph shown, not the one saved before: a new recording
+// is offered a new name. (It offered the path last typed, the previous graph's file.)
+TEST(GuiDialogs, SaveGraphAsOffersANewNameForANewRecording) {
+  TempDir dir("gui_save_graph_as");
+  const std::string first = dir / "first.graph.json";
+  const std::string shot = dir / "saved.png";
+  const Outcome r = run_headless(
+      dir,
+      "load " + copy_crawl(dir) + "\nrecord 1\nwait\nmenu save_graph\nframes 2\nkey ctrl+a\ntype " +
+          first +
+          "\nkey enter\nframes 1\nrecord 1\nwait\nmenu save_graph\nframes 2\nkey enter\n"
+          "screenshot " +
+          shot + "\n",
+      dir.path());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(first));
+  EXPECT_TRUE(std::filesystem::exists(dir / "graph.json"));
+  EXPECT_TRUE(message_shown(frame_info(shot), "saved graph graph.json"))
+      << frame_info(shot)["messages"];
+}
+
+// A second close while the question is on screen leaves it there: it does not quit unsaved.
+TEST(GuiDialogs, ClosingAgainWhileAskedKeepsAsking) {
+  TempDir dir("gui_quit_twice");
+  const std::string asked = dir / "asked.png";
+  const Outcome r = run_headless(dir, "load " + copy_crawl(dir) + "\n" + kEdit +
+                                          "menu quit\nmenu quit\nscreenshot " + asked + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(std::filesystem::exists(asked)) << "quit without saving";
+  EXPECT_EQ(frame_info(asked)["modal"], "Unsaved changes");
 }
 
 TEST(GuiWindow, TheRealGlfwWindowRunsUnderXvfb) {
