@@ -54,7 +54,7 @@ int cmd_replay(const Arguments& argv) {
   ProgressBar bar("replay " + loaded.metadata().motion_name);
   options.progress = [&bar](double f) { bar.update(f); };
   // Pruning first, as the paper suggests: one out-edge per node, the mode of its histogram.
-  const MotionGraph pruned = loaded.metadata().pruned ? loaded : prune(loaded);
+  const MotionGraph pruned = prune_unless_pruned(loaded);
   const ReplayResult r = replay_graph(in.robot, pruned, in.condition, in.config, options, replay);
   bar.finish();
   const GraphReplayStats& g = r.run.graph;

@@ -32,21 +32,6 @@ bool looks_like_graph_file(const std::string& path) {
          std::string::npos;
 }
 
-// The job's name in the frame info.
-const char* sim_job_name(SimJobKind kind) {
-  switch (kind) {
-    case SimJobKind::Play:
-      return "play";
-    case SimJobKind::Record:
-      return "record";
-    case SimJobKind::Replay:
-      return "replay";
-    case SimJobKind::None:
-      break;
-  }
-  return "none";
-}
-
 // "stem.json" in the current folder, or "stem-2.json", ... : the first name no file has, so
 // that a default never invites overwriting someone's file.
 std::string unused_file_name(const std::string& stem) {
@@ -360,7 +345,7 @@ void GuiApp::frame(Platform& platform) {
   frame_info.selected_node = graph_view.selected;
   for (const Message* m : messages.visible()) frame_info.messages.push_back(m->text);
   const SimView& sim = experiment.view();
-  frame_info.sim_job = sim_job_name(sim.job);
+  frame_info.sim_job = sim_job_names(sim.job).name;
   frame_info.sim_running = sim.running;
   frame_info.sim_paused = sim.paused;
   frame_info.help = show_help;
