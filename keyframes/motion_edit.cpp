@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "keyframes/io/number_text.h"
 #include "keyframes/mirror.h"
 #include "keyframes/motion_validate.h"
-#include "keyframes/io/number_text.h"
 
 namespace sg {
 

@@ -1,6 +1,6 @@
 // The velocity numbers the plots show, read from the results.json that `sensegraph paper`
-// writes (core/experiment/paper_protocol.h, paper_results_json): per condition, every open-loop and graph
-// run with its mean velocity and its v(t) series, and the paper's own values beside them.
+// writes (core/experiment/paper_protocol.h, paper_results_json): per condition, every open-loop and
+// graph run with its mean velocity and its v(t) series, and the paper's own values beside them.
 #pragma once
 
 #include <cstdint>

@@ -47,7 +47,9 @@ struct ServoParams {
 
 // Viscous damping of a servo, N m s / rad: the motor's back-EMF (stall torque over no-load
 // speed) plus any extra kd.
-inline double servo_damping(const ServoParams& s) { return s.max_torque / s.max_speed + s.kd; }
+inline double servo_damping(const ServoParams& s) {
+  return s.max_torque / s.max_speed + s.kd;
+}
 
 struct RobotJoint {
   std::string name;

@@ -14,11 +14,11 @@
 namespace sg {
 
 struct OdeRobot {
-  std::vector<dBodyID> bodies;   // per link
-  std::vector<dJointID> hinges;  // per joint
+  std::vector<dBodyID> bodies;             // per link
+  std::vector<dJointID> hinges;            // per joint
   std::vector<dJointID> gearbox_friction;  // one angular motor per joint with friction
-  std::vector<dGeomID> geoms;    // per FSR (collision shape), in RobotModel::fsr_names() order
-  std::vector<int> geom_link;    // link of each geom
+  std::vector<dGeomID> geoms;  // per FSR (collision shape), in RobotModel::fsr_names() order
+  std::vector<int> geom_link;  // link of each geom
   std::vector<Eigen::Vector3d> link_com;  // centre of mass in the link frame
   double total_mass = 0;
 

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/graph/graph_pruning.h"
 #include "core/experiment/graph_runs.h"
+#include "core/graph/graph_pruning.h"
 #include "keyframes/motion_file.h"
 #include "robot_fixture.h"
 
