@@ -146,16 +146,9 @@ TEST(BadInputCommands, WrongTypesDuplicateJointsAndNonFiniteNumbersInAMotion) {
 
 // --- robot files (inspect --robot, --side) ---------------------------------------------------
 
-constexpr const char* kArm = R"(<?xml version="1.0"?>
-<robot name="arm">
-  <link name="base"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
-  <link name="tip"><inertial><mass value="0.5"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
-  <joint name="j1" type="revolute">
-    <parent link="base"/><child link="tip"/>
-    <axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="6"/>
-  </joint>
-</robot>
-)";
+// The two-link arm every robot-file test starts from (tests/core/data/two_links.urdf, also a
+// seed of the URDF fuzz corpus): the line numbers below are its lines.
+const std::string kArm = test::two_links_urdf();
 
 TEST(BadInputCommands, BadRobotFilesNameTheirLine) {
   TempDir dir("bad_robot");
@@ -171,22 +164,23 @@ TEST(BadInputCommands, BadRobotFilesNameTheirLine) {
   const std::string cut = arm.substr(0, arm.find("<joint"));
   expect_refused(cut, 1 + static_cast<int>(std::count(cut.begin(), cut.end(), '\n')),
                  "malformed XML: the file ends before </robot> (truncated?)");
-  expect_refused(replaced(arm, "<link name=\"tip\">", "<link name=\"base\">"), 4,
+  expect_refused(replaced(arm, "<link name=\"tip\">", "<link name=\"base\">"), 7,
                  "duplicate link 'base'");
   expect_refused(
       replaced(arm, "</robot>",
                R"(<joint name="j1" type="fixed"><parent link="tip"/><child link="base"/></joint>
 </robot>)"),
-      9, "duplicate joint 'j1' (first at line 5)");
+      21, "duplicate joint 'j1' (first at line 12)");
   expect_refused(
       replaced(arm, "</robot>",
                R"(<joint name="back" type="fixed"><parent link="tip"/><child link="base"/></joint>
 </robot>)"),
       3, "the joints form a cycle");
-  expect_refused(replaced(arm, "</robot>", "<link name=\"stray\"/>\n</robot>"), 9,
+  expect_refused(replaced(arm, "</robot>", "<link name=\"stray\"/>\n</robot>"), 21,
                  "the robot is not one tree: links 'base' and 'stray' both have no parent joint");
-  expect_refused(replaced(arm, "lower=\"-1\"", "lower=\"nan\""), 7, "'nan' is not a finite number");
-  expect_refused(replaced(arm, "xyz=\"0 1 0\"", "xyz=\"0 inf 0\""), 7,
+  expect_refused(replaced(arm, "lower=\"-1\"", "lower=\"nan\""), 15,
+                 "'nan' is not a finite number");
+  expect_refused(replaced(arm, "xyz=\"0 1 0\"", "xyz=\"0 inf 0\""), 14,
                  "'inf' is not a finite number");
 }
 
