@@ -1,6 +1,7 @@
 // sensegraph paper: the paper's experiments (Sec. III) in one command.
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "app/cli_args.h"
 #include "app/commands.h"

@@ -1,5 +1,6 @@
 // sensegraph play --motion M: the motion played open-loop (feed-forward) on the simulated robot.
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "app/cli_args.h"
 #include "app/commands.h"

@@ -1,5 +1,6 @@
 // sensegraph replay: the motion reproduced through its graph (Sec. II-B).
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "app/cli_args.h"
 #include "app/commands.h"

@@ -1,6 +1,7 @@
 #include "render/velocity_results.h"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "keyframes/io/json_fields.h"
 

@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+// The declarations only: the full header costs seconds of compile time in every includer.
+#include <nlohmann/json_fwd.hpp>
 
 #include "keyframes/io/json_document.h"
 

@@ -2,7 +2,8 @@
 // (results.md) and the JSON with every run and seed (results.json).
 #pragma once
 
-#include <nlohmann/json.hpp>
+// The declarations only: the full header costs seconds of compile time in every includer.
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 #include "core/experiment/paper_protocol.h"

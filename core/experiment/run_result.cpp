@@ -1,6 +1,7 @@
 #include "core/experiment/run_result.h"
 
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "core/experiment/metrics.h"
 

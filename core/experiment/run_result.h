@@ -4,7 +4,8 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <nlohmann/json.hpp>
+// The declarations only: the full header costs seconds of compile time in every includer.
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 

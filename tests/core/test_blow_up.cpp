@@ -3,6 +3,7 @@
 // error, is recorded as failed in the results, and the runs beside it go on. A robot that only
 // travels far along the ground (sliding down a slope) has not blown up.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <limits>

@@ -1,6 +1,7 @@
 // The built-in crawl: it loads against the built-in robot, and played open-loop on flat ground
 // it crawls forward on hands and knees — torso off the floor, upright in roll.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "core/experiment/open_loop_run.h"
 #include "keyframes/motion_file.h"

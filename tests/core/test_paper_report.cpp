@@ -1,6 +1,7 @@
 // The paper protocol's report on hand-made results: the table rows, and what it says about t_T
 // when the flat replays measured it and when they could not (the paper's 45 ms stands in).
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "core/experiment/paper_report.h"
 
