@@ -22,5 +22,10 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
 fi
 
+# ccache where the machine has it (a rebuild after a small change is then mostly cache hits);
+# CMake reads these when it configures a new build folder.
+if command -v ccache >/dev/null; then
+  export CMAKE_C_COMPILER_LAUNCHER=ccache CMAKE_CXX_COMPILER_LAUNCHER=ccache
+fi
 cmake --preset "$preset" >/dev/null
 cmake --build --preset "$preset"

@@ -10,6 +10,7 @@ add_executable(sensegraph
   cmd_record.cpp
   cmd_replay.cpp
   cmd_snapshot.cpp
+  cmd_timestep_study.cpp
   main.cpp
   progress_bar.cpp
   sim_options.cpp

@@ -18,5 +18,6 @@ int cmd_paper(const Arguments& args);
 int cmd_figures(const Arguments& args);
 int cmd_snapshot(const Arguments& args);
 int cmd_gui(const Arguments& args);
+int cmd_timestep_study(const Arguments& args);
 
 }  // namespace sg

@@ -25,6 +25,8 @@ const Command kCommands[] = {
     {"snapshot", sg::cmd_snapshot, "render the robot at one moment of an open-loop run to PNG"},
     {"gui", sg::cmd_gui, "the desktop app (or, --headless, the same UI offscreen, scripted)"},
     {"inspect", sg::cmd_inspect, "print the joints, limits, masses and sensors of a robot file"},
+    {"timestep-study", sg::cmd_timestep_study,
+     "the convergence study behind the time step and solver iterations (docs/simulation.md)"},
 };
 
 void print_usage(std::FILE* out) {

@@ -5,6 +5,7 @@ target_sources(sensegraph_core PRIVATE
   graph_player_source.cpp
   graph_recorder_observer.cpp
   graph_runs.cpp
+  kneeling_checks.cpp
   keyframe_source.cpp
   metrics.cpp
   noisy_transition_source.cpp
@@ -16,4 +17,5 @@ target_sources(sensegraph_core PRIVATE
   run_meter.cpp
   run_result.cpp
   servo_noise.cpp
+  timestep_study.cpp
 )

@@ -53,7 +53,7 @@ RecordResult GraphRecording::run() {
   for (int run = 0; run < runs; ++run) {
     SimConfig c = config_;
     c.seed = config_.seed + static_cast<std::uint64_t>(run);
-    KeyFrameSource source = KeyFrameSource::sampled(motion_, c.dt, k, options_.sample_period);
+    KeyFrameSource source(motion_, c.dt);
     RunSetup setup{robot_,
                    condition_,
                    c,

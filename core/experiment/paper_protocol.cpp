@@ -140,9 +140,16 @@ PaperResults run_paper_protocol(const RobotModel& robot, const Motion& motion,
   out.threads = threads;
   record_stage(robot, motion, protocol, progress, out);
   if (!out.record_ok) return out;
+  const auto seconds_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  const auto conditions_start = std::chrono::steady_clock::now();
   conditions_stage(robot, motion, protocol, threads, progress, out);
+  out.conditions_wall_s = seconds_since(conditions_start);
   transition_time_stage(out);
+  const auto noise_start = std::chrono::steady_clock::now();
   noise_stage(robot, motion, protocol, threads, progress, out);
+  out.noise_wall_s = seconds_since(noise_start);
   out.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;

@@ -59,7 +59,9 @@ struct PaperResults {
   std::vector<std::unique_ptr<MotionGraph>> traces;  // seed-1 graph replay per condition (Fig. 4)
   double transition_time_s = 0;           // t_T measured in the flat graph replays (or the paper's)
   bool transition_time_measured = false;  // false: no flat replay completed a transition
-  double record_wall_s = 0, wall_time_s = 0;
+  // Wall time of the whole protocol and of its stages (the transition time is measured
+  // between conditions and noise, in no time).
+  double record_wall_s = 0, conditions_wall_s = 0, noise_wall_s = 0, wall_time_s = 0;
   int threads = 1;
   bool record_ok = true;
   std::string record_error;

@@ -75,9 +75,11 @@ std::string paper_results_markdown(const PaperResults& r) {
                 "%g; runs of "
                 "%.0f s; %d seed(s) per condition and mode; %d noise runs each way. Mean velocity "
                 "v (paper Sec. "
-                "III, T = 4 s), cm/s, mean ± sd over seeds. Wall time %.0f s on %d thread(s).\n\n",
+                "III, T = 4 s), cm/s, mean ± sd over seeds. Wall time %.0f s on %d thread(s) "
+                "(record %.0f s, conditions %.0f s, noise %.0f s).\n\n",
                 p.quick ? " (--quick)" : "", p.record_executions, p.Delta, p.duration, p.seeds,
-                p.noise_runs, r.wall_time_s, r.threads);
+                p.noise_runs, r.wall_time_s, r.threads, r.record_wall_s, r.conditions_wall_s,
+                r.noise_wall_s);
   md += buf;
   if (!r.record_ok) return md + "Recording failed: " + r.record_error + "\n";
   std::snprintf(buf, sizeof buf, "Graph: **%zu nodes, %zu edges** (paper: %d nodes, %d edges).\n\n",
@@ -153,6 +155,9 @@ nlohmann::json paper_results_json(const PaperResults& r) {
                    {"time_step_s", SimConfig{}.dt}};
   j["threads"] = r.threads;
   j["wall_time_s"] = r.wall_time_s;
+  j["stage_wall_time_s"] = {{"record", r.record_wall_s},
+                            {"conditions", r.conditions_wall_s},
+                            {"noise", r.noise_wall_s}};
   j["record"] = {{"ok", r.record_ok},
                  {"error", r.record_error},
                  {"wall_time_s", r.record_wall_s},

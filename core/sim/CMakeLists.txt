@@ -5,6 +5,7 @@ target_sources(sensegraph_core PRIVATE
   ode_random.cpp
   ode_robot.cpp
   ode_runtime.cpp
+  ode_terrain.cpp
   simulation.cpp
   terrain.cpp
 )

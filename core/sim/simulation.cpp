@@ -10,6 +10,7 @@
 #include "core/robot/kinematics.h"
 #include "core/sim/ode_robot.h"
 #include "core/sim/ode_runtime.h"
+#include "core/sim/ode_terrain.h"
 
 namespace sg {
 
@@ -47,7 +48,6 @@ struct Simulation::Impl {
 
   dWorldID world = nullptr;
   dSpaceID robot_space = nullptr;
-  dSpaceID env_space = nullptr;
   dJointGroupID contact_group = nullptr;
   dThreadingImplementationID threading = nullptr;
   // ODE raised an internal error inside a step: its threading implementation still holds the
@@ -55,6 +55,7 @@ struct Simulation::Impl {
   // allocated, a few kilobytes per failed run (LSan suppression: tests/core/ode_failed_step.supp).
   bool ode_failed = false;
   OdeRobot body;
+  OdeTerrain ground;  // the plane and the tiles: geoms of no space and no body
 
   std::uint32_t ode_random = 0;
   std::mt19937_64 sensor_rng;
@@ -79,7 +80,6 @@ struct Simulation::Impl {
   ~Impl() {
     if (contact_group) dJointGroupDestroy(contact_group);
     if (robot_space) dSpaceDestroy(robot_space);
-    if (env_space) dSpaceDestroy(env_space);
     if (world) dWorldDestroy(world);
     if (threading && !ode_failed) dThreadingFreeImplementation(threading);
   }
@@ -94,27 +94,15 @@ struct Simulation::Impl {
                                          threading);
     dWorldSetGravity(world, 0, 0, -9.81);
     dWorldSetQuickStepNumIterations(world, config.iterations);
+    dWorldSetQuickStepW(world, config.over_relaxation);
     dWorldSetERP(world, 0.2);
     dWorldSetCFM(world, 1e-6);
     dWorldSetContactSurfaceLayer(world, 0.0005);
     robot_space = dSimpleSpaceCreate(nullptr);
-    env_space = dHashSpaceCreate(nullptr);
-    dHashSpaceSetLevels(env_space, -3, 2);
     contact_group = dJointGroupCreate(0);
     mu = config.friction * condition.friction_scale;
 
-    const Eigen::Vector3d& n = terrain.plane_normal;
-    dCreatePlane(env_space, n.x(), n.y(), n.z(), 0);
-    for (const TerrainBox& t : terrain.tiles) {
-      dGeomID g = dCreateBox(env_space, t.size.x(), t.size.y(), t.size.z());
-      dGeomSetPosition(g, t.center.x(), t.center.y(), t.center.z());
-      dMatrix3 r;
-      for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) r[i * 4 + j] = t.rotation(i, j);
-        r[i * 4 + 3] = 0;
-      }
-      dGeomSetRotation(g, r);
-    }
+    ground.build(terrain);
     body.build(world, robot_space, robot, condition.mass_scale);
     // Fixed for the world's life: contact joints point into this vector during a step.
     max_contacts = std::max(kMinContacts, kContactsPerShape * body.geoms.size());
@@ -125,13 +113,22 @@ struct Simulation::Impl {
   // Is any robot geom touching the environment?
   bool touches_environment() {
     bool touching = false;
-    dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), reinterpret_cast<dGeomID>(env_space),
-                   &touching, [](void* data, dGeomID a, dGeomID b) {
-                     dContactGeom c;
-                     if (dCollide(a, b, 1, &c, sizeof(dContactGeom)) > 0)
-                       *static_cast<bool*>(data) = true;
-                   });
+    for_each_terrain_pair([&](dGeomID a, dGeomID b) {
+      dContactGeom c;
+      if (dCollide(a, b, 1, &c, sizeof(dContactGeom)) > 0) touching = true;
+    });
     return touching;
+  }
+
+  // Every (robot geom, terrain geom) pair whose bounding boxes overlap, robot geoms in FSR
+  // order, each one's terrain geoms in OdeTerrain's order.
+  template <typename Visit>
+  void for_each_terrain_pair(Visit&& visit) {
+    for (dGeomID g : body.geoms) {
+      dReal aabb[6];
+      dGeomGetAABB(g, aabb);
+      ground.for_each_near(aabb, [&](dGeomID e) { visit(g, e); });
+    }
   }
 
   void place(const Eigen::VectorXd& q0, const Eigen::Vector3d& rpy) {
@@ -343,8 +340,7 @@ struct Simulation::Impl {
     try {
       // The whole step (collision included) draws from this world's own ODE random state.
       const OwnRandomState random(ode_random);
-      dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), reinterpret_cast<dGeomID>(env_space),
-                     this, &near_callback);
+      for_each_terrain_pair([this](dGeomID a, dGeomID b) { collide(a, b); });
       if (config.self_collision) dSpaceCollide(robot_space, this, &near_callback);
       dWorldQuickStep(world, config.dt);
     } catch (const OdeInternalError& e) {

@@ -18,8 +18,11 @@
 namespace sg {
 
 struct SimConfig {
-  double dt = 0.001;               // s; see docs/simulation.md for how it was chosen
-  int iterations = 20;             // dWorldQuickStep iterations
+  double dt = 0.001;    // s; see docs/simulation.md for how it was chosen
+  int iterations = 20;  // dWorldQuickStep iterations
+  // QuickStep's successive over-relaxation factor w (ODE's default 1.3): the articulated
+  // chain converges in fewer iterations with more (docs/simulation.md, the convergence study).
+  double over_relaxation = 1.3;
   double friction = 1.0;           // reference Coulomb friction robot/ground (rubber pads on a mat)
   double contact_stiffness = 5e4;  // N/m, soft contact (servo horn rubber, FSR pads)
   double contact_damping = 300;    // N s/m

@@ -295,8 +295,20 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
                    "--condition: ", "'noise' applies to graph replay");
   expect_bad_input(run(dir, "frobnicate --json " + out), "sensegraph: ",
                    "unknown command 'frobnicate' (commands: play, record, replay, paper, figures, "
-                   "snapshot, gui, inspect)");
+                   "snapshot, gui, inspect, timestep-study)");
   EXPECT_FALSE(fs::exists(out));
+  const std::string study = "timestep-study --out " + (dir / "study") + " ";
+  expect_bad_input(run(dir, study + "--settings 1:20"), "sensegraph timestep-study: ",
+                   "--settings: expected MS:N:W, got '1:20'");
+  expect_bad_input(run(dir, study + "--w 2.5"), "sensegraph timestep-study: ",
+                   "over-relaxation must be below 2");
+  expect_bad_input(run(dir, study + "--iterations 10.5"), "sensegraph timestep-study: ",
+                   "iterations must be whole numbers");
+  expect_bad_input(run(dir, study + "--dt 0,1"), "sensegraph timestep-study: ",
+                   "--dt: '0' is not a positive number");
+  expect_bad_input(run(dir, study + "--duration 5"), "sensegraph timestep-study: ",
+                   "--duration must be over 8 s");
+  EXPECT_FALSE(fs::exists(dir / "study"));
 }
 
 }  // namespace

@@ -1,13 +1,13 @@
 // Shared by the core tests and benchmarks: the built-in robot, the small general test robot
-// (tests/core/data/two_links.urdf, also a seed of the URDF fuzz corpus), and a kneeling (hands
-// and knees) posture, the start posture of a crawl, built from joint names so it reads like the
-// paper's description rather than a list of numbers.
+// (tests/core/data/two_links.urdf, also a seed of the URDF fuzz corpus), and the kneeling (hands
+// and knees) posture, the start posture of a crawl.
 #pragma once
 
 #include <Eigen/Core>
 #include <cmath>
 #include <string>
 
+#include "core/experiment/kneeling_checks.h"
 #include "core/robot/robot_loader.h"
 #include "core/robot/robot_model.h"
 #include "keyframes/io/input_file.h"
@@ -42,24 +42,10 @@ inline const Motion& crawl_motion() {
 }
 
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kKneelPitchDeg = 75.0;  // torso pitched forward: prone, head a little up
 
-// Thighs vertical, shins flat on the floor, feet pointed back, arms straight down to the floor.
-inline Eigen::VectorXd kneeling_pose(const RobotModel& r) {
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(r.joints.size()));
-  auto set = [&](const char* name, double deg) { q[r.joint_index(name)] = deg * kDeg; };
-  for (const char* side : {"l_", "r_"}) {
-    const std::string s = side;
-    set((s + "hip_pitch").c_str(), -kKneelPitchDeg);
-    set((s + "knee_pitch").c_str(), kKneelPitchDeg);
-    set((s + "ankle_pitch").c_str(), 80);
-    set((s + "shoulder_pitch").c_str(), -kKneelPitchDeg);
-  }
-  return q;
-}
-
-inline Eigen::Vector3d kneeling_rpy() {
-  return Eigen::Vector3d(0, kKneelPitchDeg * kDeg, 0);
-}
+// The kneeling posture lives in core (core/experiment/kneeling_checks.h): the time-step study
+// measures the same physical expectations as the tests.
+using sg::kneeling_pose;
+using sg::kneeling_rpy;
 
 }  // namespace sg::test

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "core/experiment/kneeling_checks.h"
 #include "core/experiment/open_loop_run.h"
 #include "core/robot/kinematics.h"
 #include "core/sim/simulation.h"
@@ -17,27 +18,21 @@ using test::humanoid;
 using test::kneeling_pose;
 using test::kneeling_rpy;
 
+namespace limit = kneeling_limit;
+
 Simulation kneeling(const std::string& condition, std::uint64_t seed = 1) {
   SimConfig config;
   config.seed = seed;
-  return Simulation(humanoid(), Condition::parse(condition), config, kneeling_pose(humanoid()),
-                    kneeling_rpy());
+  return kneeling_simulation(humanoid(), condition, config);
 }
 
 void run_for(Simulation& sim, double seconds) {
-  const long n = std::lround(seconds / sim.config().dt);
-  for (long i = 0; i < n; ++i) sim.step();
+  step_for(sim, seconds);
 }
 
 // Mean of the FSR forces' sum over a window (single steps jitter with the contact solver).
 double mean_fsr_sum(Simulation& sim, double seconds) {
-  const long n = std::lround(seconds / sim.config().dt);
-  double sum = 0;
-  for (long i = 0; i < n; ++i) {
-    sim.step();
-    sum += sim.fsr_forces().sum();
-  }
-  return sum / static_cast<double>(n);
+  return step_for(sim, seconds);
 }
 
 TEST(Physics, PlacementPutsTheJointsAtTheStartPostureAndClearOfTheGround) {
@@ -71,17 +66,17 @@ TEST(Physics, KneelingRobotStaysPutOnFlatGround) {
   // 2 mm in 5 s: QuickStep's 20 iterations leave a creep of about 0.3 mm/s with the
   // back-EMF servo model (exact dWorldStep: none), 0.3 % of the crawl's speed
   // (docs/simulation.md).
-  EXPECT_LT((sim.center_of_mass() - start).norm(), 2e-3);
+  EXPECT_LT((sim.center_of_mass() - start).norm(), limit::kCreep);
   // Servos hold the posture: every joint within 1 degree of its target.
   EXPECT_LT((sim.true_joint_angles() - kneeling_pose(humanoid())).cwiseAbs().maxCoeff(),
-            1.0 * test::kDeg);
+            limit::kHoldError);
 }
 
 TEST(Physics, TouchSensorsCarryTheWholeWeight) {
   Simulation sim = kneeling("flat");
   run_for(sim, 1.5);
   const double weight = humanoid().total_mass() * 9.81;
-  EXPECT_NEAR(mean_fsr_sum(sim, 0.5), weight, 0.05 * weight);
+  EXPECT_NEAR(mean_fsr_sum(sim, 0.5), weight, limit::kWeightTolerance * weight);
   // Kneeling means hands and knees (shins) carry it, not the torso.
   const std::vector<std::string> names = humanoid().fsr_names();
   double hands = 0, shins = 0, trunk = 0;
@@ -93,8 +88,8 @@ TEST(Physics, TouchSensorsCarryTheWholeWeight) {
         names[i].rfind("head", 0) == 0)
       trunk += f;
   }
-  EXPECT_GT(hands, 0.2 * weight);
-  EXPECT_GT(shins, 0.2 * weight);
+  EXPECT_GT(hands, limit::kLimbShare * weight);
+  EXPECT_GT(shins, limit::kLimbShare * weight);
   EXPECT_EQ(trunk, 0.0);
 }
 
@@ -105,30 +100,19 @@ TEST(Physics, HalfMassHalvesTheForceOnTheSensors) {
   run_for(half, 1.5);
   EXPECT_NEAR(half.total_mass(), 0.5 * humanoid().total_mass(), 1e-9);
   const double ratio = mean_fsr_sum(half, 0.5) / mean_fsr_sum(full, 0.5);
-  EXPECT_NEAR(ratio, 0.5, 0.025);
+  EXPECT_NEAR(ratio, 0.5, limit::kHalfMassTolerance);
 }
 
 double slide_after_push(const std::string& condition) {
-  Simulation sim = kneeling(condition);
-  run_for(sim, 1.0);
-  const Eigen::Vector3d start = sim.center_of_mass();
-  // 6 N forward at the torso for 0.4 s: above the sliding threshold at friction 0.1
-  // (~2.6 N), below it at the reference friction. That threshold is about 7 N, not mu m g =
-  // 26 N: a push at torso height unloads the knees (docs/simulation.md).
-  for (int i = 0; i < 400; ++i) {
-    sim.apply_root_force(Eigen::Vector3d(6, 0, 0));
-    sim.step();
-  }
-  run_for(sim, 1.0);
-  return sim.center_of_mass().x() - start.x();
+  return sg::slide_after_push(humanoid(), condition, SimConfig{});
 }
 
 TEST(Physics, LowFrictionLetsAPushedRobotSlideFurther) {
   const double reference = slide_after_push("flat");
   const double slippery = slide_after_push("friction=0.1");
-  EXPECT_LT(std::abs(reference), 0.01);
-  EXPECT_GT(slippery, 0.05);
-  EXPECT_GT(slippery, 10 * std::abs(reference));
+  EXPECT_LT(std::abs(reference), limit::kReferenceSlide);
+  EXPECT_GT(slippery, limit::kSlipperySlide);
+  EXPECT_GT(slippery, limit::kSlipperyOverReference * std::abs(reference));
 }
 
 TEST(Physics, SlopeTiltsTheContactNormals) {
@@ -158,9 +142,10 @@ TEST(Physics, ServosReachTheirTargetsWithinTheirSpeedLimit) {
   sim.set_servo_targets(q);
   run_for(sim, 0.05);
   // The head cannot turn faster than the servo's no-load speed.
-  EXPECT_LT(sim.true_joint_angles()[neck], 0.05 * humanoid().joints[neck].servo.max_speed + 1e-3);
+  EXPECT_LT(sim.true_joint_angles()[neck],
+            0.05 * humanoid().joints[neck].servo.max_speed + limit::kNeckSpeedMargin);
   run_for(sim, 1.0);
-  EXPECT_NEAR(sim.true_joint_angles()[neck], 0.6, 0.01);
+  EXPECT_NEAR(sim.true_joint_angles()[neck], 0.6, limit::kNeckReach);
 }
 
 TEST(Physics, TargetsAreClampedToTheJointLimits) {

@@ -105,16 +105,14 @@ TEST(RunLoop, ReportsProgressUpToTheWholeRun) {
   for (std::size_t i = 1; i < fractions.size(); ++i) EXPECT_GT(fractions[i], fractions[i - 1]);
 }
 
-TEST(RunLoop, KeyFramesAreSampledOnEachRunsOwnClock) {
+TEST(RunLoop, KeyFramesAreSampledAtTheStartOfEveryStep) {
   const Motion& m = test::crawl_motion();
-  KeyFrameSource open_loop(m, 0.001);
-  KeyFrameSource recording = KeyFrameSource::sampled(m, 0.001, 2, 0.002);
+  KeyFrameSource source(m, 0.002);
+  Simulation sim(test::humanoid(), Condition{}, SimConfig{}, start_posture(m), start_rpy(m));
   for (long step : {0L, 1L, 2L, 3L, 1001L, 123457L}) {
-    EXPECT_DOUBLE_EQ(open_loop.motion_time(step), 0.001 * static_cast<double>(step));
-    EXPECT_DOUBLE_EQ(recording.motion_time(step), 0.001 * static_cast<double>(step));
+    EXPECT_EQ(source.motion_time(step), 0.002 * static_cast<double>(step));
+    EXPECT_EQ(source.targets(sim, step), m.sample(0.002 * static_cast<double>(step)));
   }
-  // the recording's clock: sample start + i * dt, exactly as recorded graphs were made
-  EXPECT_EQ(recording.motion_time(7), 3 * 0.002 + 1 * 0.001);
 }
 
 TEST(RunLoop, OpenLoopRunIsTheLoopWithKeyFramesAndItsMeter) {
