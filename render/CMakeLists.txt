@@ -44,10 +44,14 @@ add_library(sensegraph_render STATIC
   robot_renderer.cpp
   scene_colors.cpp
   shader_program.cpp
+  screen_rect.cpp
+  shadow_footprint.cpp
   shadow_map.cpp
   shape_bounds.cpp
   simulation_scene.cpp
   terrain_geometry.cpp
+  tile_batch.cpp
+  tile_mesh.cpp
   # the paper's figures: Graphviz graphs, cairo plots
   cairo_output.cpp
   figure_legend.cpp

@@ -3,7 +3,10 @@
 #include <glad/gl.h>
 
 #include <algorithm>
-#include <cstdint>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "render/gpu_mesh.h"
@@ -11,17 +14,19 @@
 #include "render/render_target.h"
 #include "render/renderer_shaders.h"
 #include "render/scene_colors.h"
+#include "render/screen_rect.h"
 #include "render/shader_program.h"
+#include "render/shadow_footprint.h"
 #include "render/shadow_map.h"
 #include "render/shape_bounds.h"
 #include "render/terrain_geometry.h"
+#include "render/tile_batch.h"
 
 namespace sg {
 
 namespace {
 
 const Rgb kGroundColor{0.80, 0.79, 0.76};
-const Rgb kTileColor{0.66, 0.57, 0.46};
 const Eigen::Vector4f kMinorGridColor(0.38f, 0.40f, 0.44f, 0.35f);
 const Eigen::Vector4f kMajorGridColor(0.30f, 0.32f, 0.36f, 0.75f);
 constexpr double kGroundSize = 200;  // m: the "infinite" plane, well past the grid's fade
@@ -29,6 +34,10 @@ constexpr double kGridLift = 0.001;  // m above the plane, over the plane's dept
 constexpr float kShadowStrength = 0.75f;
 constexpr float kCatcherAlpha = 0.35f;  // shadow darkness without a drawn ground
 constexpr double kShadowOffsetTexels = 3.5;
+// Texels around the casters' extent where a lookup can still see them: the offset along the
+// normal plus the filter taps (0.75 texel out, each a bilinear 2x2), rounded up.
+constexpr double kFootprintMarginTexels = 8;
+constexpr GLuint kColorAttribute = 2;  // the lit shader's a_color
 
 Eigen::Vector3f to_float(const Rgb& c) {
   return Eigen::Vector3f(static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b));
@@ -53,15 +62,6 @@ Eigen::Vector3d mesh_scale(const CollisionShape& s) {
   return Eigen::Vector3d::Ones();
 }
 
-// A small, fixed variation per tile so neighbouring tiles of the rough field stay apart.
-Rgb tile_color(size_t index) {
-  std::uint32_t h = static_cast<std::uint32_t>(index) * 2654435761u;
-  h ^= h >> 15;
-  const double f = 0.80 + 0.40 * static_cast<double>(h % 1000) / 999.0;
-  return {std::min(1.0, kTileColor.r * f), std::min(1.0, kTileColor.g * f),
-          std::min(1.0, kTileColor.b * f)};
-}
-
 // Texture coordinates from clip space: [-1, 1] to [0, 1] on every axis.
 Eigen::Matrix4d clip_to_texture() {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity() * 0.5;
@@ -77,7 +77,10 @@ Eigen::Vector3d sun_direction() {
 }
 
 struct RobotRenderer::Impl {
-  ShaderProgram lit{shaders::kLitVertex, shaders::kLitFragment, "lit"};
+  // What the robot's shadow can fall on, and the rest (shadow_footprint.h).
+  ShaderProgram lit_shadowed{shaders::kLitVertex, shaders::lit_fragment_source(true).c_str(),
+                             "lit (shadowed)"};
+  ShaderProgram lit_plain{shaders::kLitVertex, shaders::lit_fragment_source(false).c_str(), "lit"};
   ShaderProgram flat{shaders::kFlatVertex, shaders::kFlatFragment, "flat"};
   ShaderProgram depth{shaders::kDepthVertex, shaders::kDepthFragment, "depth"};
   GpuMesh box{make_unit_box()};
@@ -85,9 +88,17 @@ struct RobotRenderer::Impl {
   GpuMesh cylinder{make_unit_cylinder()};
   GpuMesh quad{make_unit_quad()};
   StreamedGeometry lines;
+  TileBatch tiles;
   RenderTarget target;
   ShadowMap shadow_map;
-  std::vector<std::pair<double, size_t>> tile_order;  // reused every frame
+  // This frame's shadow: none, or where it can fall (the casters' corners, the footprint, the
+  // tiles it may reach); where it can be seen: a rectangle of pixels and the rest of the
+  // viewport around it, or no rectangle for everywhere.
+  std::vector<Eigen::Vector3d> caster_points;
+  std::optional<ShadowFootprint> footprint;
+  std::vector<char> tile_shadowed;
+  std::optional<PixelRect> shadow_rect;
+  std::vector<PixelRect> around_shadow;
 
   explicit Impl(const RendererOptions& options)
       : target(options.msaa_samples), shadow_map(options.shadow_map_size) {}
@@ -104,17 +115,38 @@ struct RobotRenderer::Impl {
     return box;
   }
 
-  void draw_lit(const GpuMesh& mesh, const Eigen::Matrix4d& model, const Rgb& color) const {
+  const ShaderProgram& lit(bool shadowed) const { return shadowed ? lit_shadowed : lit_plain; }
+
+  // One shape with the program in use (`program`), in one colour.
+  void draw_lit(const ShaderProgram& program, const GpuMesh& mesh, const Eigen::Matrix4d& model,
+                const Rgb& color) const {
     const Eigen::Matrix3d normal_matrix = model.block<3, 3>(0, 0).inverse().transpose();
-    lit.set("u_model", Eigen::Matrix4f(model.cast<float>()));
-    lit.set("u_normal_matrix", Eigen::Matrix3f(normal_matrix.cast<float>()));
-    lit.set("u_color", to_float(color));
+    program.set("u_model", Eigen::Matrix4f(model.cast<float>()));
+    program.set("u_normal_matrix", Eigen::Matrix3f(normal_matrix.cast<float>()));
+    // The unit meshes have no colour array: the attribute's current value colours the shape.
+    const Eigen::Vector3f c = to_float(color);
+    glVertexAttrib3f(kColorAttribute, c.x(), c.y(), c.z());
     mesh.draw();
   }
 
-  // The robot's depth as the sun sees it. Sets the lit shader's shadow uniforms.
-  void draw_shadow_casters(const Scene& scene) const {
-    const std::vector<Eigen::Vector3d> points = shape_corner_points(*scene.robot, scene.link_poses);
+  // Uniforms of this frame, in both lit programs; leaves lit_shadowed in use.
+  void set_frame_uniforms(const Eigen::Matrix4f& view_projection, const OrbitCamera& camera) {
+    for (const ShaderProgram* p : {&lit_plain, &lit_shadowed}) {
+      p->use();
+      p->set("u_view_projection", view_projection);
+      p->set("u_eye", Eigen::Vector3f(camera.eye().cast<float>()));
+      p->set("u_light_direction", Eigen::Vector3f(sun_direction().cast<float>()));
+    }
+    shadow_map.bind_texture(0);
+    lit_shadowed.set_sampler("u_shadow_map", 0);
+    lit_shadowed.set("u_shadow_catcher", 0.0f);
+  }
+
+  // The robot's depth as the sun sees it. Sets the shadowed lit shader's shadow uniforms and
+  // this frame's footprint.
+  void draw_shadow_casters(const Scene& scene) {
+    caster_points = shape_corner_points(*scene.robot, scene.link_poses);
+    const std::vector<Eigen::Vector3d>& points = caster_points;
     Eigen::AlignedBox3d box;
     for (const Eigen::Vector3d& p : points) box.extend(p);
     const Eigen::Vector3d center = box.center();
@@ -140,12 +172,13 @@ struct RobotRenderer::Impl {
     }
     glDisable(GL_POLYGON_OFFSET_FILL);
     glEnable(GL_CULL_FACE);
-    lit.use();
-    lit.set("u_shadow_matrix", Eigen::Matrix4f((clip_to_texture() * sun).cast<float>()));
-    lit.set("u_shadow_texel", 1.0f / static_cast<float>(shadow_map.size()));
+    lit_shadowed.use();
+    lit_shadowed.set("u_shadow_matrix", Eigen::Matrix4f((clip_to_texture() * sun).cast<float>()));
+    lit_shadowed.set("u_shadow_texel", 1.0f / static_cast<float>(shadow_map.size()));
     const double texel_m = 2 * radius / shadow_map.size();
-    lit.set("u_shadow_offset", static_cast<float>(kShadowOffsetTexels * texel_m));
-    lit.set("u_shadow_strength", kShadowStrength);
+    lit_shadowed.set("u_shadow_offset", static_cast<float>(kShadowOffsetTexels * texel_m));
+    lit_shadowed.set("u_shadow_strength", kShadowStrength);
+    footprint.emplace(sun, points, kFootprintMarginTexels * 2.0 / shadow_map.size());
   }
 
   Eigen::Isometry3d ground_pose(const Terrain& terrain, const OrbitCamera& camera) const {
@@ -155,34 +188,86 @@ struct RobotRenderer::Impl {
     return pose;
   }
 
+  // Which tiles the shadow may reach (tile_shadowed), uploading the tiles if they changed.
+  void classify_tiles(const Terrain& terrain) {
+    tiles.set_tiles(terrain.tiles);
+    tile_shadowed.resize(tiles.size());
+    for (size_t i = 0; i < tiles.size(); ++i)
+      tile_shadowed[i] = footprint && footprint->may_shadow(tiles.mesh().corners[i].data(), 8);
+  }
+
+  // The pixels where the shadow can be seen: the screen rectangle around its prism
+  // (shadow_footprint.h) down to the lowest receiver. Where that cannot be bounded — the
+  // prism reaches behind the camera or past the far plane — every pixel counts.
+  void find_shadow_region(const Scene& scene, const Eigen::Matrix4d& view_projection, int width,
+                          int height) {
+    shadow_rect.reset();
+    const Eigen::Vector3d n =
+        scene.terrain ? scene.terrain->plane_normal.normalized() : Eigen::Vector3d::UnitZ();
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& p : caster_points) lowest = std::min(lowest, n.dot(p));
+    if (scene.terrain) lowest = std::min(lowest, 0.0);  // the plane, drawn or a shadow catcher
+    for (size_t i = 0; i < tile_shadowed.size(); ++i)
+      if (tile_shadowed[i])
+        for (const Eigen::Vector3d& p : tiles.mesh().corners[i])
+          lowest = std::min(lowest, n.dot(p));
+    const auto prism = footprint->prism(n, lowest - 0.01);  // a centimetre more for rounding
+    if (!prism) return;
+    shadow_rect = screen_rect({prism->begin(), prism->end()}, view_projection, width, height);
+    if (shadow_rect) around_shadow = rects_around(*shadow_rect, width, height);
+  }
+
+  // draw(program) with the program in use: with the shadow lookups where the shadow can be
+  // seen, without them elsewhere, split by scissor rectangles (each pixel is drawn once).
+  template <class Draw>
+  void draw_split(bool may_shadow, const Draw& draw) const {
+    if (!footprint || !may_shadow) {
+      lit_plain.use();
+      draw(lit_plain);
+      return;
+    }
+    lit_shadowed.use();
+    if (!shadow_rect) {
+      draw(lit_shadowed);
+      return;
+    }
+    glEnable(GL_SCISSOR_TEST);
+    if (!shadow_rect->empty()) {
+      glScissor(shadow_rect->x, shadow_rect->y, shadow_rect->width, shadow_rect->height);
+      draw(lit_shadowed);
+    }
+    lit_plain.use();
+    for (const PixelRect& r : around_shadow) {
+      glScissor(r.x, r.y, r.width, r.height);
+      draw(lit_plain);
+    }
+    glDisable(GL_SCISSOR_TEST);
+  }
+
   // Tiles nearest first, then the plane: on llvmpipe shading fragments is the cost of a
   // frame, and front to back the depth test rejects hidden ones before they are shaded.
   void draw_ground(const Scene& scene, const OrbitCamera& camera) {
     const Terrain& terrain = *scene.terrain;
-    const Eigen::Vector3d eye = camera.eye();
-    tile_order.resize(terrain.tiles.size());
-    for (size_t i = 0; i < tile_order.size(); ++i)
-      tile_order[i] = {(terrain.tiles[i].center - eye).squaredNorm(), i};
-    std::sort(tile_order.begin(), tile_order.end());
-    for (const auto& [distance, i] : tile_order) {
-      const TerrainBox& t = terrain.tiles[i];
-      Eigen::Isometry3d tile = Eigen::Isometry3d::Identity();
-      tile.linear() = t.rotation;
-      tile.translation() = t.center;
-      draw_lit(box, scaled(tile, t.size), tile_color(i));
+    for (const TileBatch::Run& run : tiles.order(camera.eye(), tile_shadowed)) {
+      draw_split(run.group, [&](const ShaderProgram& p) {
+        p.set("u_model", Eigen::Matrix4f(Eigen::Matrix4f::Identity()));  // world coordinates
+        p.set("u_normal_matrix", Eigen::Matrix3f(Eigen::Matrix3f::Identity()));
+        tiles.draw(run);
+      });
     }
-    if (scene.draw_ground_plane) {
-      // Pushed back in depth so the grid, lifted a millimetre, wins over it.
-      glEnable(GL_POLYGON_OFFSET_FILL);
-      glPolygonOffset(1.0f, 1.0f);
-      draw_lit(quad,
-               scaled(ground_pose(terrain, camera), Eigen::Vector3d(kGroundSize, kGroundSize, 1)),
-               kGroundColor);
-      glDisable(GL_POLYGON_OFFSET_FILL);
-    }
+    if (!scene.draw_ground_plane) return;
+    // Pushed back in depth so the grid, lifted a millimetre, wins over it.
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 1.0f);
+    const Eigen::Matrix4d plane =
+        scaled(ground_pose(terrain, camera), Eigen::Vector3d(kGroundSize, kGroundSize, 1));
+    draw_split(true, [&](const ShaderProgram& p) { draw_lit(p, quad, plane, kGroundColor); });
+    glDisable(GL_POLYGON_OFFSET_FILL);
   }
 
+  // The robot shadows itself: with lookups whenever there is a shadow.
   void draw_robot(const Scene& scene) const {
+    lit(footprint.has_value()).use();
     const RobotModel& robot = *scene.robot;
     const std::vector<Rgb> palette =
         scene.shape_colors.empty() ? link_colors(robot) : std::vector<Rgb>{};
@@ -199,21 +284,29 @@ struct RobotRenderer::Impl {
       for (const CollisionShape& s : robot.links[i].shapes) {
         const Rgb color = k < colors.size() ? colors[k] : Rgb{0.7, 0.7, 0.7};
         ++k;
-        draw_lit(mesh_of(s), scaled(shape_world_pose(s, scene.link_poses[i]), mesh_scale(s)),
-                 color);
+        draw_lit(lit(footprint.has_value()), mesh_of(s),
+                 scaled(shape_world_pose(s, scene.link_poses[i]), mesh_scale(s)), color);
       }
       glDisable(GL_POLYGON_OFFSET_FILL);
     }
   }
 
-  // Only the shadow, on a ground plane that is not drawn (thumbnails on white or clear).
+  // Only the shadow, on a ground plane that is not drawn (thumbnails on white or clear): where
+  // it can be seen only, since elsewhere it would blend fully transparent black.
   void draw_shadow_catcher(const Scene& scene, const OrbitCamera& camera) const {
-    lit.set("u_shadow_catcher", kCatcherAlpha);
+    if (shadow_rect) {
+      if (shadow_rect->empty()) return;
+      glEnable(GL_SCISSOR_TEST);
+      glScissor(shadow_rect->x, shadow_rect->y, shadow_rect->width, shadow_rect->height);
+    }
+    lit_shadowed.use();
+    lit_shadowed.set("u_shadow_catcher", kCatcherAlpha);
     draw_lit(
-        quad,
+        lit_shadowed, quad,
         scaled(ground_pose(*scene.terrain, camera), Eigen::Vector3d(kGroundSize, kGroundSize, 1)),
         kGroundColor);
-    lit.set("u_shadow_catcher", 0.0f);
+    lit_shadowed.set("u_shadow_catcher", 0.0f);
+    glDisable(GL_SCISSOR_TEST);
   }
 
   // Minor lines fade out sooner than major ones: far away, where the ground is seen at a
@@ -274,28 +367,22 @@ void RobotRenderer::draw(const Scene& scene, const OrbitCamera& camera, int widt
   glDisable(GL_SCISSOR_TEST);
 
   const bool shadows = scene.robot && scene.draw_shadow;
-  if (shadows) {
-    r.draw_shadow_casters(scene);
-  } else {
-    r.lit.use();
-    r.lit.set("u_shadow_strength", 0.0f);
-  }
+  r.footprint.reset();
+  if (shadows) r.draw_shadow_casters(scene);
+
+  if (scene.terrain) r.classify_tiles(*scene.terrain);
 
   r.target.bind(width, height);
   glViewport(0, 0, width, height);
   glClearColor(scene.background[0], scene.background[1], scene.background[2], scene.background[3]);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const Eigen::Matrix4f view_projection = camera.view_projection(width, height).cast<float>();
+  const Eigen::Matrix4d view_projection_d = camera.view_projection(width, height);
+  const Eigen::Matrix4f view_projection = view_projection_d.cast<float>();
+  if (r.footprint) r.find_shadow_region(scene, view_projection_d, width, height);
 
   // Solid geometry.
-  r.lit.use();
-  r.lit.set("u_view_projection", view_projection);
-  r.lit.set("u_eye", Eigen::Vector3f(camera.eye().cast<float>()));
-  r.lit.set("u_light_direction", Eigen::Vector3f(sun_direction().cast<float>()));
-  r.shadow_map.bind_texture(0);
-  r.lit.set_sampler("u_shadow_map", 0);
-  r.lit.set("u_shadow_catcher", 0.0f);
+  r.set_frame_uniforms(view_projection, camera);
   if (scene.robot) r.draw_robot(scene);  // in front of the ground: drawn first
   if (scene.terrain) r.draw_ground(scene, camera);
 

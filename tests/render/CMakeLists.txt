@@ -19,6 +19,7 @@ target_compile_definitions(test_figures_command PRIVATE SG_SENSEGRAPH="$<TARGET_
 add_dependencies(test_figures_command sensegraph)
 sg_add_test(test_osmesa_context test_osmesa_context.cpp LIBS sensegraph_render)
 sg_add_test(test_render_geometry test_render_geometry.cpp LIBS sensegraph_render)
+sg_add_test(test_shadow_region test_shadow_region.cpp LIBS sensegraph_render)
 sg_add_test(test_robot_render test_robot_render.cpp LIBS sensegraph_render)
 # Runs the sensegraph executable itself.
 sg_add_test(test_snapshot_command test_snapshot_command.cpp LIBS sensegraph_render)
