@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/experiment/open_loop_run.h"
+
 namespace sg {
 
 namespace {
@@ -61,7 +63,8 @@ double slide_after_push(const RobotModel& humanoid, const std::string& condition
 
 namespace {
 
-void measure(const RobotModel& humanoid, const SimConfig& config, KneelingChecks& c) {
+void measure(const RobotModel& humanoid, const Motion& crawl, const SimConfig& config,
+             KneelingChecks& c) {
   const double weight = humanoid.total_mass() * 9.81;
   {
     Simulation sim = kneeling_simulation(humanoid, "flat", config);
@@ -110,14 +113,22 @@ void measure(const RobotModel& humanoid, const SimConfig& config, KneelingChecks
     step_for(sim, 1.0);
     c.neck_after_1s_rad = sim.true_joint_angles()[neck];
   }
+  {
+    RunOptions o;
+    o.duration = 12;
+    o.keep_velocity_series = false;
+    const RunResult r = run_open_loop(humanoid, crawl, Condition::parse("slope=-45"), config, o);
+    if (!r.ok) c.slope_roll_error = r.error;
+  }
 }
 
 }  // namespace
 
-KneelingChecks measure_kneeling_checks(const RobotModel& humanoid, const SimConfig& config) {
+KneelingChecks measure_kneeling_checks(const RobotModel& humanoid, const Motion& crawl,
+                                       const SimConfig& config) {
   KneelingChecks c;
   try {
-    measure(humanoid, config, c);
+    measure(humanoid, crawl, config, c);
   } catch (const SimulationError& e) {
     c.error = e.what();
   }
@@ -154,6 +165,8 @@ std::vector<std::string> KneelingChecks::failures() const {
        "the head turns faster than its servo's speed limit", neck_after_50ms_rad);
   fail(!(std::abs(neck_after_1s_rad - 0.6) < L::kNeckReach), "the head misses its target",
        neck_after_1s_rad);
+  if (!slope_roll_error.empty())
+    out.push_back("rolling down a 45 degree slope ends early: " + slope_roll_error);
   return out;
 }
 

@@ -1,6 +1,7 @@
 // The kneeling robot's physical expectations, measured: it stays put, its touch sensors carry
 // its weight on hands and knees, half the mass halves that force, a push slides it far only on
-// low friction, and a servo turns the head no faster than its speed limit. The physics tests
+// low friction, and a servo turns the head no faster than its speed limit; and the crawl left
+// to roll down a 45 degree slope holds together for 12 s. The physics tests
 // (tests/core/test_physics.cpp) assert these limits at the default setting; the time-step study
 // (core/experiment/timestep_study.h) measures them for every solver setting it compares, and a
 // setting that fails one is not a candidate.
@@ -13,6 +14,7 @@
 
 #include "core/robot/robot_model.h"
 #include "core/sim/simulation.h"
+#include "keyframes/motion.h"
 
 namespace sg {
 
@@ -49,6 +51,9 @@ struct KneelingChecks {
   double neck_after_50ms_rad = 0;                 // neck yaw 50 ms after a step to 0.6 rad
   double neck_speed_bound_rad = 0;                // what its no-load speed allows in 50 ms
   double neck_after_1s_rad = 0;                   // 1 s later
+  // The crawl left to roll down a 45 degree slope (tests/core/test_blow_up.cpp): the run must
+  // last its 12 s without an error. Empty when it did; else the run's error.
+  std::string slope_roll_error;
   std::string error;  // a check's simulation blew up: the setting fails them all
 
   // The limits above this measurement breaks, one line each; empty when it passes all.
@@ -56,8 +61,10 @@ struct KneelingChecks {
 };
 
 // The humanoid's checks at `config` (its dt, iterations and over-relaxation; seed as given).
+// `crawl` is the motion of the slope check.
 // A simulation that blows up ends the checks there, with its message in `error`.
-KneelingChecks measure_kneeling_checks(const RobotModel& humanoid, const SimConfig& config);
+KneelingChecks measure_kneeling_checks(const RobotModel& humanoid, const Motion& crawl,
+                                       const SimConfig& config);
 
 // The parts, for the tests. Each builds a kneeling robot on `condition` at `config`.
 Simulation kneeling_simulation(const RobotModel& humanoid, const std::string& condition,

@@ -134,9 +134,9 @@ TimestepStudy run_timestep_study(const RobotModel& robot, const Motion& motion,
         return out;
       });
     }
-    jobs.push_back([&robot, s] {
+    jobs.push_back([&robot, &motion, s] {
       JobOutput out;
-      out.checks = measure_kneeling_checks(robot, config_of(s, 1));
+      out.checks = measure_kneeling_checks(robot, motion, config_of(s, 1));
       return out;
     });
   }
@@ -350,6 +350,7 @@ std::string timestep_study_json(const TimestepStudy& study, const StudyTolerance
                        {"neck_after_50ms_rad", k.neck_after_50ms_rad},
                        {"neck_speed_bound_rad", k.neck_speed_bound_rad},
                        {"neck_after_1s_rad", k.neck_after_1s_rad},
+                       {"slope_roll_error", k.slope_roll_error},
                        {"error", k.error},
                        {"failures", k.failures()}};
     row["deviations"] =

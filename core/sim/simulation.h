@@ -18,10 +18,12 @@
 namespace sg {
 
 struct SimConfig {
-  double dt = 0.001;    // s; see docs/simulation.md for how it was chosen
-  int iterations = 20;  // dWorldQuickStep iterations
-  // QuickStep's successive over-relaxation factor w (ODE's default 1.3): the articulated
-  // chain converges in fewer iterations with more (docs/simulation.md, the convergence study).
+  // The time step, QuickStep's iterations and its successive over-relaxation factor w (ODE's
+  // default is 1.3) were chosen together by the convergence study (`sensegraph
+  // timestep-study`, docs/simulation.md "Time step and solver"): the cheapest setting whose
+  // crawl, graph and physical checks stay within tolerance of dt 0.5 ms, 80 iterations.
+  double dt = 0.001;  // s
+  int iterations = 20;
   double over_relaxation = 1.3;
   double friction = 1.0;           // reference Coulomb friction robot/ground (rubber pads on a mat)
   double contact_stiffness = 5e4;  // N/m, soft contact (servo horn rubber, FSR pads)
