@@ -2,7 +2,7 @@
 # Sets up, builds and runs the whole test suite with ctest: the release build (warnings as
 # errors), the same suite under AddressSanitizer + UndefinedBehaviorSanitizer, the threaded
 # tests under ThreadSanitizer, and every fuzz target over its seed corpus plus a short
-# mutation run (docs/fuzzing.md). Prints each stage's wall time at the end (docs/testing.md).
+# mutation run (docs/fuzzing.md). Prints each stage's wall time at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

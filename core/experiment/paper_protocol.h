@@ -24,7 +24,7 @@ struct PaperProtocol {
   bool quick = false;
 
   static PaperProtocol full() { return {}; }
-  // A smaller version for CI and a first look (under 2 minutes on 2 cores).
+  // A smaller version for CI and a first look (37 s on 2 cores, docs/simulation.md).
   static PaperProtocol quick_version() { return {20, 2.0, 60, 1, 3, true}; }
 };
 
