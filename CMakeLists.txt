@@ -13,6 +13,9 @@ option(SENSEGRAPH_WERROR "Treat compiler warnings as errors" OFF)
 option(SENSEGRAPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SENSEGRAPH_TSAN "Build with ThreadSanitizer (the threaded tests: tsan preset)" OFF)
 option(SENSEGRAPH_BUILD_TESTS "Build the tests and benchmarks" ON)
+# The sanitizer presets turn the benchmarks off: they measure nothing useful there, and the
+# release build keeps them compiling.
+option(SENSEGRAPH_BUILD_BENCHMARKS "Build tests/bench (with the tests)" ON)
 option(SENSEGRAPH_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
 # -ffp-contract=off: no fused multiply-add, so a seed gives the same floating-point
