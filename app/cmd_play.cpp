@@ -8,6 +8,7 @@
 #include "app/sim_options.h"
 #include "core/experiment/open_loop_run.h"
 #include "keyframes/io/atomic_file.h"
+#include "keyframes/io/input_error.h"
 
 namespace sg {
 
@@ -18,6 +19,7 @@ const std::vector<OptionSpec> kOptions = {
     sim_option::duration("seconds of motion to simulate (default 240, the paper's 4 minutes)"),
     sim_option::seed(
         "random seed: ODE constraint order, rough terrain without its own seed (default 1)"),
+    {"tempo", true, "K", "play q(K t): K > 1 faster, K < 1 slower than authored (default 1)"},
     {"json", true, "OUT", "write the result as JSON (written atomically)"},
     {"series", false, "", "include the v(t) and COM series in the JSON"},
     sim_option::robot(),
@@ -35,7 +37,8 @@ int cmd_play(const Arguments& argv) {
     std::printf(
         "%s",
         format_help(
-            "sensegraph play --motion M [--condition C] [--duration S] [--seed N] [--json OUT]",
+            "sensegraph play --motion M [--condition C] [--duration S] [--seed N] [--tempo K] "
+            "[--json OUT]",
             "Plays a key-frame motion open-loop on the simulated robot and reports its mean\n"
             "velocity v (paper Sec. III, T = 4 s) and the variance of the torso roll.",
             kOptions)
@@ -47,6 +50,10 @@ int cmd_play(const Arguments& argv) {
   RunOptions options;
   options.duration = in.duration;
   options.keep_trajectory = args.has("series");
+  options.tempo = args.get_double("tempo", 1.0);
+  if (!(options.tempo > 0.0))
+    throw InputError("sensegraph play", 0,
+                     "option '--tempo' must be > 0, got '" + args.get("tempo") + "'");
   ProgressBar bar("play " + motion.name);
   options.progress = [&bar](double f) { bar.update(f); };
   const RunResult result = run_open_loop(in.robot, motion, in.condition, in.config, options);

@@ -2,6 +2,7 @@
 # metrics and results, servo noise eta(v) (III-C), parallel runs and the paper's protocol.
 target_sources(sensegraph_core PRIVATE
   com_trail.cpp
+  decision_log.cpp
   graph_player_source.cpp
   graph_recorder_observer.cpp
   graph_runs.cpp

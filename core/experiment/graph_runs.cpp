@@ -92,6 +92,7 @@ PlayerParams player_params(const MotionGraph& graph, const ReplayOptions& option
   PlayerParams params;
   params.index = options.index;
   params.record_trace = options.keep_trace;
+  params.record_decisions = options.record_decisions;
   params.sample_period = graph.metadata().sample_period;
   return params;
 }
@@ -152,6 +153,9 @@ ReplayResult GraphReplay::run() {
   g.hold_commands = player.stats().hold_commands;
   g.stalled_edges = player.stats().stalled_edges;
   g.mean_transition_time_s = player.stats().mean_transition_time();
+  result.tempo = player.stats().tempo();
+  g.set_decisions(player.stats().decisions, graph_.metadata());
+  out_.decisions = player.decisions();
   if (const ReplayTrace* trace = player.trace()) {
     g.visited_offline_nodes = static_cast<long>(trace->visited_offline_nodes().size());
     g.new_states = static_cast<long>(trace->online_nodes().size());

@@ -78,13 +78,15 @@ GraphMetadata graph_metadata_for(const RobotModel& robot, const Motion& motion,
 
 struct ReplayOptions {
   IndexKind index = IndexKind::KdTree;
-  std::uint64_t noise_seed = 0;  // servo noise stream (when the condition has `noise`)
-  bool keep_trace = true;        // the Fig. 4 trace graph in the result
+  std::uint64_t noise_seed = 0;   // servo noise stream (when the condition has `noise`)
+  bool keep_trace = true;         // the Fig. 4 trace graph in the result
+  bool record_decisions = false;  // every Decision in the result (replay --decisions)
 };
 
 struct ReplayResult {
   RunResult run;                       // metrics, as for an open-loop run (mode "graph")
   std::unique_ptr<MotionGraph> trace;  // offline graph + online-only nodes (Fig. 4); may be null
+  std::vector<Decision> decisions;     // when ReplayOptions::record_decisions
 };
 
 // Replays the (pruned or full) graph for run_options.duration seconds; the robot starts in the

@@ -17,9 +17,10 @@ namespace sg {
 
 class NoisyTransitionSource : public TargetSource {
  public:
-  // meter: where v(t) is read before each new target; it must observe the same run.
+  // meter: where v(t) is read before each new target; it must observe the same run. The
+  // nominal postures are the motion's at tempo * t (KeyFrameSource).
   NoisyTransitionSource(const Motion& motion, double dt, double transition_time,
-                        std::uint64_t noise_seed, const RunMeter& meter);
+                        std::uint64_t noise_seed, const RunMeter& meter, double tempo = 1.0);
 
   const Eigen::VectorXd& targets(const Simulation& sim, long step) override;
 
@@ -27,6 +28,7 @@ class NoisyTransitionSource : public TargetSource {
   const Motion& motion_;
   double dt_;
   double t_T_;
+  double tempo_;
   GaussianNoise noise_;
   const RunMeter& meter_;
   Eigen::VectorXd from_, to_, q_;

@@ -29,14 +29,15 @@ RunResult run_open_loop(const RobotModel& robot, const Motion& motion, const Con
   result.motion = motion.name;
   result.condition = condition.to_string();
   result.seed = config.seed;
+  result.tempo = options.tempo;
   RunMeter meter(metric_sample_every(options, config), config.dt, result, options.keep_trajectory,
                  options.keep_velocity_series);
   std::unique_ptr<TargetSource> source;
   if (condition.servo_noise)
     source = std::make_unique<NoisyTransitionSource>(motion, config.dt, options.transition_time,
-                                                     options.noise_seed, meter);
+                                                     options.noise_seed, meter, options.tempo);
   else
-    source = std::make_unique<KeyFrameSource>(motion, config.dt);
+    source = std::make_unique<KeyFrameSource>(motion, config.dt, options.tempo);
   std::vector<RunObserver*> observers{&meter};
   observers.insert(observers.end(), options.observers.begin(), options.observers.end());
   const RunSetup setup{robot,

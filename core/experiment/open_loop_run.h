@@ -29,6 +29,9 @@ struct RunOptions {
   // paper did: linear transitions over transition_time between nominal postures, each
   // target perturbed by Gaussian noise of standard deviation eta(v).
   double transition_time = 0.045;  // s, t_T (the paper measured 45 ms in graph replay)
+  // Open-loop: plays q(tempo * t) (KeyFrameSource; under noise, the nominal postures of the
+  // transitions). 1 is the motion as authored.
+  double tempo = 1.0;
   std::uint64_t noise_seed = 0;
   // Called now and then with the fraction done (0..1); may be empty.
   std::function<void(double)> progress;

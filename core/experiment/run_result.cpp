@@ -7,6 +7,44 @@
 
 namespace sg {
 
+void GraphReplayStats::set_decisions(const DecisionCounts& counts, const GraphMetadata& metadata) {
+  decisions_per_branch = counts.per_branch;
+  for (std::size_t b = 0; b < kDecisionBranchCount; ++b)
+    mean_distance_per_branch[b] =
+        counts.per_branch[b] > 0
+            ? counts.distance_sum[b] / static_cast<double>(counts.per_branch[b])
+            : 0.0;
+  decisions_per_channel_kind = {};
+  channel_names.clear();
+  decisions_per_channel = counts.per_axis;
+  for (std::size_t a = 0; a < counts.per_axis.size(); ++a) {
+    const StateChannel c = state_channel(metadata, a);
+    channel_names.push_back(c.name);
+    decisions_per_channel_kind[static_cast<std::size_t>(c.kind)] += counts.per_axis[a];
+  }
+}
+
+namespace {
+
+nlohmann::json decisions_json(const GraphReplayStats& g) {
+  nlohmann::json branches, distances, kinds, channels;
+  for (std::size_t b = 0; b < kDecisionBranchCount; ++b) {
+    const char* name = to_string(static_cast<DecisionBranch>(b));
+    branches[name] = g.decisions_per_branch[b];
+    distances[name] = g.mean_distance_per_branch[b];
+  }
+  for (std::size_t k = 0; k < kChannelKindCount; ++k)
+    kinds[to_string(static_cast<ChannelKind>(k))] = g.decisions_per_channel_kind[k];
+  for (std::size_t a = 0; a < g.channel_names.size() && a < g.decisions_per_channel.size(); ++a)
+    channels[g.channel_names[a]] = g.decisions_per_channel[a];
+  return {{"per_branch", branches},
+          {"mean_distance_per_branch", distances},
+          {"per_channel_kind", kinds},
+          {"per_channel", channels}};
+}
+
+}  // namespace
+
 nlohmann::json RunResult::to_json(bool with_series) const {
   nlohmann::json j;
   j["ok"] = ok;
@@ -16,6 +54,7 @@ nlohmann::json RunResult::to_json(bool with_series) const {
   j["condition"] = condition;
   j["seed"] = seed;
   j["duration_s"] = duration_s;
+  j["tempo"] = tempo;
   j["mean_velocity_cm_s"] = mean_velocity_cm_s;
   j["velocity_measured"] = velocity_measured;
   j["roll_variance_rad2"] = roll_variance_rad2;
@@ -40,7 +79,8 @@ nlohmann::json RunResult::to_json(bool with_series) const {
                   {"reach_commands", graph.reach_commands},
                   {"hold_commands", graph.hold_commands},
                   {"stalled_edges", graph.stalled_edges},
-                  {"mean_transition_time_s", graph.mean_transition_time_s}};
+                  {"mean_transition_time_s", graph.mean_transition_time_s},
+                  {"decisions", decisions_json(graph)}};
   }
   if (with_series) {
     j["sample_period_s"] = sample_period_s;

@@ -3,11 +3,14 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 // The declarations only: the full header costs seconds of compile time in every includer.
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
+
+#include "core/graph/decision.h"
 
 namespace sg {
 
@@ -22,6 +25,18 @@ struct GraphReplayStats {
   long hold_commands = 0;          // no node satisfied the time rule
   long stalled_edges = 0;          // edge commands after which the robot was still in the tail node
   double mean_transition_time_s = 0;  // t_T
+  // Every decision by branch (DecisionBranch order: edge, inside-no-edge, reach, hold), the
+  // mean distance to the nearest node per branch (normalised units, Delta is the threshold),
+  // and by the channel that set that distance: per kind (joint, force, time) and per
+  // channel (channel_names: the joints, the FSRs, then "time").
+  std::array<std::int64_t, kDecisionBranchCount> decisions_per_branch{};
+  std::array<double, kDecisionBranchCount> mean_distance_per_branch{};
+  std::array<std::int64_t, kChannelKindCount> decisions_per_channel_kind{};
+  std::vector<std::string> channel_names;
+  std::vector<std::int64_t> decisions_per_channel;
+
+  // Fills the decision fields from a player's counts.
+  void set_decisions(const DecisionCounts& counts, const GraphMetadata& metadata);
 };
 
 struct RunResult {
@@ -32,6 +47,9 @@ struct RunResult {
   std::string condition;
   std::uint64_t seed = 0;
   double duration_s = 0;  // simulated seconds of motion actually run
+  // Motion seconds per clock second: open-loop, the tempo K it played q(K t) at; graph
+  // replay, how fast its virtual time t* advanced (GraphPlayer: PlayerStats::tempo).
+  double tempo = 1.0;
   double mean_velocity_cm_s = 0;
   // v(t) exists from 2T = 8 s on; a shorter run has no mean velocity (then 0 above).
   bool velocity_measured = false;

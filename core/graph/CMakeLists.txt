@@ -2,6 +2,7 @@
 # graph, its recorder (II-A), pruning, the player (II-B), nearest-node search and the graph
 # file. Pure algorithms: no simulation, no GUI.
 target_sources(sensegraph_core PRIVATE
+  decision.cpp
   dwell_histogram.cpp
   graph_compatibility.cpp
   graph_dot.cpp

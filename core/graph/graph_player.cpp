@@ -43,6 +43,9 @@ void GraphPlayer::begin(const Eigen::VectorXd& angles, const Eigen::VectorXd& fo
   has_command_ = false;
   command_ = MotorCommand{};
   stats_ = PlayerStats{};
+  stats_.decisions = DecisionCounts(graph_.normaliser().dimension());
+  decisions_.clear();
+  begun_at_ = now;
   started_ = true;
   if (trace_) trace_->begin(sensed, now);
 }
@@ -73,6 +76,7 @@ const Eigen::VectorXd& GraphPlayer::step(const Eigen::VectorXd& angles,
   if (!started_) throw std::logic_error("GraphPlayer::step before begin");
   const SensoryState sensed{angles, forces, virtual_time_};
   if (trace_) trace_->observe(sensed, now);
+  stats_.elapsed = now + sample_period_ - begun_at_;  // this sample's targets hold one period
   if (!has_command_ || command_finished(now)) {
     if (has_command_ && command_.kind != CommandKind::Hold) {
       ++stats_.transitions;
@@ -95,6 +99,7 @@ void GraphPlayer::decide(const SensoryState& sensed, double now) {
   cmd.nearest = c->index;
   cmd.nearest_distance = c->distance;
   cmd.inside_delta = c->distance <= graph_.metadata().Delta;
+  cmd.distance_axis = distance_axis(s, c->index);
 
   // Inside Delta, the heaviest out-edge whose head is later than t* (the virtual-time rule,
   // virtual_time_rule.h). This also covers a transition that failed: after an edge c -> b,
@@ -138,14 +143,50 @@ void GraphPlayer::decide(const SensoryState& sensed, double now) {
     }
     cmd.duration = std::max(params_.T_C, sample_period_);
   }
+  const double t_star_before = virtual_time_;
   if (cmd.target) {
     // "When a motor command is issued the current time is assumed to be the time of the
     // target node, whether the target state was actually reached or not."
     virtual_time_ = graph_.node(*cmd.target).time;
     if (hook_) hook_(cmd.to);
   }
+  note_decision(cmd, t_star_before);
   command_ = std::move(cmd);
   has_command_ = true;
+}
+
+// The coordinate where ||s_c - s||_inf is reached (the first, on ties).
+std::size_t GraphPlayer::distance_axis(const Eigen::VectorXd& s, NodeId c) const {
+  const StateMetric& metric = index_->metric();
+  const Eigen::VectorXd& centre = graph_.node(c).centre;
+  std::size_t best = 0;
+  double best_distance = -1.0;
+  for (std::size_t k = 0; k < metric.dimension(); ++k) {
+    const auto i = static_cast<Eigen::Index>(k);
+    const double d = metric.axis_distance(k, s[i], centre[i]);
+    if (d > best_distance) best = k, best_distance = d;
+  }
+  return best;
+}
+
+void GraphPlayer::note_decision(const MotorCommand& cmd, double t_star_before) {
+  Decision d;
+  d.clock = cmd.issued_at;
+  d.branch = cmd.kind == CommandKind::Edge   ? DecisionBranch::Edge
+             : cmd.kind == CommandKind::Hold ? DecisionBranch::Hold
+             : cmd.inside_delta              ? DecisionBranch::InsideNoEdge
+                                             : DecisionBranch::OutsideReach;
+  d.nearest = cmd.nearest;
+  d.distance = cmd.nearest_distance;
+  d.distance_axis = cmd.distance_axis;
+  d.target = cmd.target;
+  d.t_star_before = t_star_before;
+  d.t_star_after = virtual_time_;
+  d.duration = cmd.duration;
+  stats_.decisions.add(d);
+  if (cmd.target)
+    stats_.virtual_time_advance += time_rule_.time_ahead(d.t_star_after, t_star_before);
+  if (params_.record_decisions) decisions_.push_back(d);
 }
 
 }  // namespace sg

@@ -39,6 +39,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/graph/decision.h"
 #include "core/graph/motion_graph.h"
 #include "core/graph/motor_command.h"
 #include "core/graph/nearest_node_index.h"
@@ -54,7 +55,8 @@ struct PlayerParams {
   double T_C = 0.05;           // seconds, duration of commands issued outside Delta
   double sample_period = 0.0;  // seconds between step() calls; 0: the graph's sample period
   IndexKind index = IndexKind::KdTree;
-  bool record_trace = true;  // keep the Fig. 4 bookkeeping (one more search per sample)
+  bool record_trace = true;       // keep the Fig. 4 bookkeeping (one more search per sample)
+  bool record_decisions = false;  // keep every Decision (decisions()); the counts are always kept
 };
 
 struct PlayerStats {
@@ -68,12 +70,21 @@ struct PlayerStats {
   // decision (its duration rounded up to whole samples).
   std::int64_t transitions = 0;
   double transition_time_sum = 0.0;
+  // Every decision, counted by branch and by the channel that set its distance.
+  DecisionCounts decisions;
+  // How far t* moved forward in motion time (around the cycle, for a periodic motion) over
+  // all decisions, and the player clock time since begin(): their ratio is the replay's own
+  // tempo, 1 when it keeps the key-frames' pace.
+  double virtual_time_advance = 0.0;
+  double elapsed = 0.0;
 
   // Mean state-transition time t_T (Sec. III-C: 45 ms in the paper), seconds; 0 before the
   // first transition completes.
   double mean_transition_time() const {
     return transitions > 0 ? transition_time_sum / static_cast<double>(transitions) : 0.0;
   }
+  // Motion seconds per clock second; 0 before any clock time has passed.
+  double tempo() const { return elapsed > 0.0 ? virtual_time_advance / elapsed : 0.0; }
 };
 
 class GraphPlayer {
@@ -107,11 +118,15 @@ class GraphPlayer {
   double sample_period() const { return sample_period_; }
   // The Fig. 4 bookkeeping; null when record_trace is off.
   const ReplayTrace* trace() const { return trace_.get(); }
+  // Every decision since begin(), when params.record_decisions; empty otherwise.
+  const std::vector<Decision>& decisions() const { return decisions_; }
 
  private:
   void decide(const SensoryState& sensed, double now);
   bool command_finished(double now) const;
   std::optional<NodeId> next_node_in_time(double t_star) const;
+  std::size_t distance_axis(const Eigen::VectorXd& s, NodeId c) const;
+  void note_decision(const MotorCommand& cmd, double t_star_before);
 
   const MotionGraph& graph_;
   PlayerParams params_;
@@ -126,7 +141,9 @@ class GraphPlayer {
   double virtual_time_ = 0.0;  // t*
   MotorCommand command_;
   Eigen::VectorXd targets_;
+  double begun_at_ = 0.0;
   PlayerStats stats_;
+  std::vector<Decision> decisions_;
 };
 
 }  // namespace sg

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <optional>
 
 #include "core/graph/motion_graph.h"
@@ -20,6 +21,7 @@ struct MotorCommand {
   NodeId nearest = 0;             // c = arg min ||s_i - s||
   double nearest_distance = 0.0;  // ||s_c - s||_inf
   bool inside_delta = false;      // nearest_distance <= Delta
+  std::size_t distance_axis = 0;  // the state coordinate that sets nearest_distance
   std::optional<EdgeId> edge;     // e_h, for Edge
   std::optional<NodeId> target;   // head of e_h (Edge) or n_d (Reach)
   Eigen::VectorXd from;           // servo targets at the start, radians

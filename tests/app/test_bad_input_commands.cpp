@@ -291,6 +291,10 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
                    "sensegraph play: ", "option '--seed' given twice");
   expect_bad_input(run(dir, play + "--duration"),
                    "sensegraph play: ", "option '--duration' needs a value");
+  expect_bad_input(run(dir, play + "--tempo 0"),
+                   "sensegraph play: ", "option '--tempo' must be > 0, got '0'");
+  expect_bad_input(run(dir, play + "--tempo fast"),
+                   "sensegraph play: ", "option '--tempo' needs a number, got 'fast'");
   expect_bad_input(run(dir, play + "--condition noise"),
                    "--condition: ", "'noise' applies to graph replay");
   expect_bad_input(run(dir, "frobnicate --json " + out), "sensegraph: ",
@@ -298,16 +302,16 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
                    "snapshot, gui, inspect, timestep-study)");
   EXPECT_FALSE(fs::exists(out));
   const std::string study = "timestep-study --out " + (dir / "study") + " ";
-  expect_bad_input(run(dir, study + "--settings 1:20"), "sensegraph timestep-study: ",
-                   "--settings: expected MS:N:W, got '1:20'");
-  expect_bad_input(run(dir, study + "--w 2.5"), "sensegraph timestep-study: ",
-                   "over-relaxation must be below 2");
-  expect_bad_input(run(dir, study + "--iterations 10.5"), "sensegraph timestep-study: ",
-                   "iterations must be whole numbers");
-  expect_bad_input(run(dir, study + "--dt 0,1"), "sensegraph timestep-study: ",
-                   "--dt: '0' is not a positive number");
-  expect_bad_input(run(dir, study + "--duration 5"), "sensegraph timestep-study: ",
-                   "--duration must be over 8 s");
+  expect_bad_input(run(dir, study + "--settings 1:20"),
+                   "sensegraph timestep-study: ", "--settings: expected MS:N:W, got '1:20'");
+  expect_bad_input(run(dir, study + "--w 2.5"),
+                   "sensegraph timestep-study: ", "over-relaxation must be below 2");
+  expect_bad_input(run(dir, study + "--iterations 10.5"),
+                   "sensegraph timestep-study: ", "iterations must be whole numbers");
+  expect_bad_input(run(dir, study + "--dt 0,1"),
+                   "sensegraph timestep-study: ", "--dt: '0' is not a positive number");
+  expect_bad_input(run(dir, study + "--duration 5"),
+                   "sensegraph timestep-study: ", "--duration must be over 8 s");
   EXPECT_FALSE(fs::exists(dir / "study"));
 }
 

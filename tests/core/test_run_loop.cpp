@@ -115,6 +115,28 @@ TEST(RunLoop, KeyFramesAreSampledAtTheStartOfEveryStep) {
   }
 }
 
+TEST(RunLoop, KeyFramesPlayedAtATempoAreTheMotionAtScaledTime) {
+  // play --tempo K: q(K t). At K = 1.3 step 1000 of 1 ms is motion time 1.3 s.
+  const Motion& m = test::crawl_motion();
+  KeyFrameSource source(m, 0.001, 1.3);
+  Simulation sim(test::humanoid(), Condition{}, SimConfig{}, start_posture(m), start_rpy(m));
+  for (long step : {0L, 7L, 1000L, 54321L}) {
+    const double t = 1.3 * 0.001 * static_cast<double>(step);
+    EXPECT_DOUBLE_EQ(source.motion_time(step), t);
+    EXPECT_TRUE(source.targets(sim, step).isApprox(m.sample(t), 1e-12)) << step;
+  }
+  EXPECT_THROW(KeyFrameSource(m, 0.001, 0.0), std::invalid_argument);
+  EXPECT_THROW(KeyFrameSource(m, 0.001, -1.0), std::invalid_argument);
+  // A faster tempo covers the same gait in less time: more distance in the same 20 s.
+  RunOptions options;
+  options.duration = 20;
+  const RunResult normal = run_open_loop(test::humanoid(), m, Condition{}, SimConfig{}, options);
+  options.tempo = 1.3;
+  const RunResult faster = run_open_loop(test::humanoid(), m, Condition{}, SimConfig{}, options);
+  EXPECT_DOUBLE_EQ(faster.tempo, 1.3);
+  EXPECT_GT(faster.forward_progress_m, 1.1 * normal.forward_progress_m);
+}
+
 TEST(RunLoop, OpenLoopRunIsTheLoopWithKeyFramesAndItsMeter) {
   // The same run, once through run_open_loop and once assembled from the parts, ends in the
   // same state; extra observers (here the COM trail) see every step.

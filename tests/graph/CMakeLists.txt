@@ -10,3 +10,4 @@ sg_add_test(test_graph_nearest_node_index test_nearest_node_index.cpp LIBS sense
 sg_add_test(test_graph_file test_graph_file.cpp LIBS sensegraph_core)
 sg_add_test(test_graph_dot test_graph_dot.cpp LIBS sensegraph_core)
 sg_add_test(test_graph_virtual_time_rule test_virtual_time_rule.cpp LIBS sensegraph_core)
+sg_add_test(test_graph_decisions test_decisions.cpp LIBS sensegraph_core)
