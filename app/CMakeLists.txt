@@ -10,10 +10,12 @@ add_executable(sensegraph
   cmd_record.cpp
   cmd_replay.cpp
   cmd_snapshot.cpp
+  cmd_sweep.cpp
   cmd_timestep_study.cpp
   main.cpp
   progress_bar.cpp
   sim_options.cpp
+  study_options.cpp
 )
 target_include_directories(sensegraph PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sensegraph PRIVATE sensegraph_gui sensegraph_render sensegraph_core sensegraph_keyframes)

@@ -6,6 +6,7 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/progress_bar.h"
+#include "app/study_options.h"
 #include "core/experiment/paper_protocol.h"
 #include "core/experiment/paper_report.h"
 #include "core/experiment/parallel_runs.h"
@@ -25,10 +26,9 @@ const std::vector<OptionSpec> kOptions = {
     {"out", true, "DIR",
      "folder for results.md, results.json, the graph, the replay traces and the figures"},
     {"quick", false, "", "fewer and shorter runs (20 executions, 60 s runs, 1 seed, 3 noise runs)"},
-    {"jobs", true, "N",
-     "runs in parallel (default: all hardware threads); results do not depend on it"},
-    {"motion", true, "M", "motion (default: assets/motions/crawl.json next to the robot)"},
-    {"robot", true, "URDF", "robot file (default: the built-in humanoid22)"},
+    study_option::jobs(),
+    study_option::motion(),
+    study_option::robot(),
 };
 
 std::string file_name_for(const std::string& condition) {
@@ -56,20 +56,12 @@ int cmd_paper(const Arguments& argv) {
             .c_str());
     return 0;
   }
-  const std::filesystem::path out = args.require("out");
-  const std::string robot_path = args.get("robot", builtin_robot_path());
-  const RobotModel robot = load_robot(robot_path);
-  const std::string motion_path = args.get(
-      "motion",
-      (std::filesystem::path(robot_path).parent_path().parent_path() / "motions/crawl.json")
-          .string());
-  const Motion motion = load_motion(motion_path, robot.joint_limits());
-  const int jobs =
-      static_cast<int>(args.get_uint("jobs", static_cast<std::uint64_t>(available_threads())));
-  if (jobs < 1) throw InputError("sensegraph paper", 0, "--jobs must be at least 1");
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) throw InputError(out.string(), 0, "cannot create the output folder: " + ec.message());
+  const StudyInputs in = parse_study_options(args, "sensegraph paper");
+  const RobotModel& robot = in.robot;
+  const Motion& motion = in.motion;
+  const int jobs = in.jobs;
+  const std::filesystem::path& out = in.out;
+  create_output_folder(out);
   const PaperProtocol protocol =
       args.has("quick") ? PaperProtocol::quick_version() : PaperProtocol::full();
 

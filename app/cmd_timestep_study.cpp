@@ -11,6 +11,7 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/progress_bar.h"
+#include "app/study_options.h"
 #include "core/experiment/parallel_runs.h"
 #include "core/experiment/timestep_study.h"
 #include "core/robot/robot_loader.h"
@@ -37,8 +38,8 @@ const std::vector<OptionSpec> kOptions = {
     {"first-seed", true, "S",
      "the first seed (default 101: not the protocol's seeds 1-3, on which it reports)"},
     {"record-seeds", true, "N", "graphs recorded, on the first N seeds (default 3)"},
-    {"jobs", true, "N", "runs in parallel (default: all hardware threads)"},
-    {"robot", true, "URDF", "robot file (default: the built-in humanoid22)"},
+    study_option::jobs(),
+    study_option::robot(),
 };
 
 double number(const std::string& text, const std::string& option) {
@@ -102,13 +103,10 @@ int cmd_timestep_study(const Arguments& argv) {
             .c_str());
     return 0;
   }
-  const std::filesystem::path out = args.require("out");
-  const std::string robot_path = args.get("robot", builtin_robot_path());
-  const RobotModel robot = load_robot(robot_path);
-  const Motion motion = load_motion(
-      (std::filesystem::path(robot_path).parent_path().parent_path() / "motions/crawl.json")
-          .string(),
-      robot.joint_limits());
+  const StudyInputs in = parse_study_options(args, kCommand);
+  const RobotModel& robot = in.robot;
+  const Motion& motion = in.motion;
+  const std::filesystem::path& out = in.out;
 
   TimestepStudyOptions options;
   options.settings.push_back(setting_from_text(args.get("reference", "0.5:80:1.3"), "reference"));
@@ -140,13 +138,8 @@ int cmd_timestep_study(const Arguments& argv) {
   for (std::uint64_t s = 0; s < seeds; ++s) options.seeds.push_back(first_seed + s);
   options.record_seeds =
       static_cast<int>(std::min<std::uint64_t>(args.get_uint("record-seeds", 3), 100));
-  options.threads =
-      static_cast<int>(args.get_uint("jobs", static_cast<std::uint64_t>(available_threads())));
-  if (options.threads < 1) throw InputError(kCommand, 0, "--jobs must be at least 1");
-
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) throw InputError(out.string(), 0, "cannot create the output folder: " + ec.message());
+  options.threads = in.jobs;
+  create_output_folder(out);
 
   ProgressBar bar("timestep-study");
   const TimestepStudy study = run_timestep_study(

@@ -19,5 +19,6 @@ int cmd_figures(const Arguments& args);
 int cmd_snapshot(const Arguments& args);
 int cmd_gui(const Arguments& args);
 int cmd_timestep_study(const Arguments& args);
+int cmd_sweep(const Arguments& args);
 
 }  // namespace sg

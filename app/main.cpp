@@ -27,6 +27,8 @@ const Command kCommands[] = {
     {"inspect", sg::cmd_inspect, "print the joints, limits, masses and sensors of a robot file"},
     {"timestep-study", sg::cmd_timestep_study,
      "the convergence study behind the time step and solver iterations (docs/simulation.md)"},
+    {"sweep", sg::cmd_sweep,
+     "parameters x conditions x seeds, open-loop and graph replay, resumable (robustness study)"},
 };
 
 void print_usage(std::FILE* out) {

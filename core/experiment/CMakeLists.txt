@@ -17,6 +17,8 @@ target_sources(sensegraph_core PRIVATE
   run_loop.cpp
   run_meter.cpp
   run_result.cpp
+  sweep.cpp
+  sweep_parameters.cpp
   servo_noise.cpp
   timestep_study.cpp
 )

@@ -19,7 +19,7 @@ GraphMetadata graph_metadata_for(const RobotModel& robot, const Motion& motion,
   m.encoder_sigma = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(m.joint_names.size()),
                                               robot.sensors.encoder_sigma);
   m.fsr_sigma = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(m.fsr_names.size()),
-                                          robot.sensors.fsr_sigma);
+                                          robot.sensors.fsr_sigma * options.fsr_sigma_scale);
   m.Delta = options.Delta;
   m.period = motion.loop ? motion.period : 0.0;
   m.sample_period = options.sample_period;
@@ -89,7 +89,7 @@ RecordResult record_graph(const RobotModel& robot, const Motion& motion, const C
 namespace {
 PlayerParams player_params(const MotionGraph& graph, const ReplayOptions& options) {
   if (graph.node_count() == 0) throw std::invalid_argument("cannot replay an empty graph");
-  PlayerParams params;
+  PlayerParams params = options.player;
   params.index = options.index;
   params.record_trace = options.keep_trace;
   params.record_decisions = options.record_decisions;

@@ -29,6 +29,9 @@ constexpr double kSensorSamplePeriod = 0.002;  // s (interpretation (7))
 struct RecordOptions {
   int executions = 100;  // the paper recorded 100 executions
   double Delta = 2.0;    // the paper's threshold
+  // Multiplies the FSR sigma of the state normalisation (the robustness study's "sigma of the
+  // force channels"; 1 is the sensors' own, the paper's 3 sigma rule).
+  double fsr_sigma_scale = 1.0;
   double sample_period = kSensorSamplePeriod;
   double settle_time = kSettleTime;
   IndexKind index = IndexKind::KdTree;
@@ -81,6 +84,9 @@ struct ReplayOptions {
   std::uint64_t noise_seed = 0;   // servo noise stream (when the condition has `noise`)
   bool keep_trace = true;         // the Fig. 4 trace graph in the result
   bool record_decisions = false;  // every Decision in the result (replay --decisions)
+  // The player's other parameters (T_C, Theta, the readings of the robustness study); its
+  // index, trace, decisions and sample period come from the fields above and the graph.
+  PlayerParams player;
 };
 
 struct ReplayResult {

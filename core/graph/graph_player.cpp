@@ -74,7 +74,11 @@ bool GraphPlayer::command_finished(double now) const {
 const Eigen::VectorXd& GraphPlayer::step(const Eigen::VectorXd& angles,
                                          const Eigen::VectorXd& forces, double now) {
   if (!started_) throw std::logic_error("GraphPlayer::step before begin");
-  const SensoryState sensed{angles, forces, virtual_time_};
+  const double state_time =
+      params_.advancing_state_time && has_command_
+          ? graph_.normaliser().cycle_time(virtual_time_ + now - command_.issued_at)
+          : virtual_time_;
+  const SensoryState sensed{angles, forces, state_time};
   if (trace_) trace_->observe(sensed, now);
   stats_.elapsed = now + sample_period_ - begun_at_;  // this sample's targets hold one period
   if (!has_command_ || command_finished(now)) {
@@ -132,7 +136,7 @@ void GraphPlayer::decide(const SensoryState& sensed, double now) {
     if (d) {
       cmd.kind = CommandKind::Reach;
       cmd.target = *d;
-      cmd.from = sensed.angles;
+      cmd.from = params_.reach_from_targets ? targets_ : sensed.angles;
       cmd.to = graph_.node(*d).angles;
       ++stats_.reach_commands;
     } else {

@@ -57,6 +57,14 @@ struct PlayerParams {
   IndexKind index = IndexKind::KdTree;
   bool record_trace = true;       // keep the Fig. 4 bookkeeping (one more search per sample)
   bool record_decisions = false;  // keep every Decision (decisions()); the counts are always kept
+  // Readings the robustness study compares (docs/robustness.md; the defaults are the paper
+  // read literally, docs/interpretation.md (2) and (9)):
+  //  - reach commands start from the last commanded targets instead of the sensed angles,
+  //    so that the error that was holding the load is not dropped at every decision;
+  //  - the time component of the sensed state is t* plus the clock time since the current
+  //    command was issued, instead of t* frozen at the command's issue.
+  bool reach_from_targets = false;
+  bool advancing_state_time = false;
 };
 
 struct PlayerStats {

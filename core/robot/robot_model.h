@@ -38,7 +38,11 @@ struct RobotLink {
 // constraint system is near-singular and stiff velocity motors made QuickStep creep (see
 // docs/simulation.md).
 struct ServoParams {
-  double kp = 30.0;        // N m / rad
+  double kp = 30.0;  // N m / rad
+  // Integral gain of a PID servo (the paper's "motor's PID controllers", Sec. II-B), N m /
+  // (rad s); 0: the P servo. The integral's torque is clamped to +-max_torque and it stops
+  // integrating while the drive saturates in the error's direction (anti-windup).
+  double ki = 0.0;
   double kd = 0.01;        // N m s / rad (explicit: keep kd * dt / I below 2 for the lightest link)
   double friction = 0.05;  // N m, gearbox
   double max_torque = 1.5;  // N m, stall torque

@@ -11,8 +11,9 @@ constexpr const char* kSideFileFormat = "sensegraph-robot-side";
 constexpr int kSideFileVersion = 1;
 
 void apply_servo(const JsonObject& obj, ServoParams& servo) {
-  obj.allow_only({"kp", "kd", "friction", "max_torque", "max_speed"});
+  obj.allow_only({"kp", "ki", "kd", "friction", "max_torque", "max_speed"});
   servo.kp = obj.number_or("kp", servo.kp, NumberRange::positive());
+  servo.ki = obj.number_or("ki", servo.ki, NumberRange::non_negative());
   servo.kd = obj.number_or("kd", servo.kd, NumberRange::non_negative());
   servo.friction = obj.number_or("friction", servo.friction, NumberRange::non_negative());
   servo.max_torque = obj.number_or("max_torque", servo.max_torque, NumberRange::positive());

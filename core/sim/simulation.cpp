@@ -64,6 +64,7 @@ struct Simulation::Impl {
   double mu = 1.0;
 
   Eigen::VectorXd targets, angles, true_angles, forces, raw_forces, filtered_forces;
+  Eigen::VectorXd servo_integral;  // rad s per joint: the PID servos' integral of the error
   std::vector<ActiveContact> active;
   std::vector<dJointFeedback> feedback;
   size_t max_contacts = kMinContacts;
@@ -202,7 +203,19 @@ struct Simulation::Impl {
       // The force limit is the stall torque (the driver's current limit).
       const double b = servo_damping(s);
       const double error = targets[j] - body.hinge_angle(i);
-      const double u = std::clamp(s.kp * error / s.max_torque, -1.0, 1.0);
+      double drive = s.kp * error;
+      if (s.ki > 0.0) {
+        // PID: the integral holds a static load without a standing error. Anti-windup: it
+        // never asks for more than the stall torque, and it does not grow while the drive is
+        // saturated in the error's direction.
+        double& integral = servo_integral[i];
+        const bool saturated = std::abs(drive + s.ki * integral) >= s.max_torque &&
+                               (drive + s.ki * integral) * error > 0.0;
+        if (!saturated) integral += error * config.dt;
+        integral = std::clamp(integral, -s.max_torque / s.ki, s.max_torque / s.ki);
+        drive += s.ki * integral;
+      }
+      const double u = std::clamp(drive / s.max_torque, -1.0, 1.0);
       const dJointID h = body.hinges[j];
       dJointSetHingeParam(h, dParamVel, s.max_torque * u / b);
       dJointSetHingeParam(h, dParamFMax, s.max_torque);
@@ -397,6 +410,7 @@ Simulation::Simulation(const RobotModel& robot, const Condition& condition, cons
   s.ode_random = static_cast<std::uint32_t>(config.seed * 2654435761ULL);
   s.create_world();
   s.targets = Eigen::VectorXd::Zero(n);
+  s.servo_integral = Eigen::VectorXd::Zero(n);
   s.angles = s.true_angles = Eigen::VectorXd::Zero(n);
   s.forces = s.raw_forces = s.filtered_forces = Eigen::VectorXd::Zero(robot.fsr_count());
   s.place(q0, start_rpy);

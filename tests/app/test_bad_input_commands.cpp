@@ -299,7 +299,7 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
                    "--condition: ", "'noise' applies to graph replay");
   expect_bad_input(run(dir, "frobnicate --json " + out), "sensegraph: ",
                    "unknown command 'frobnicate' (commands: play, record, replay, paper, figures, "
-                   "snapshot, gui, inspect, timestep-study)");
+                   "snapshot, gui, inspect, timestep-study, sweep)");
   EXPECT_FALSE(fs::exists(out));
   const std::string study = "timestep-study --out " + (dir / "study") + " ";
   expect_bad_input(run(dir, study + "--settings 1:20"),
@@ -313,6 +313,25 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
   expect_bad_input(run(dir, study + "--duration 5"),
                    "sensegraph timestep-study: ", "--duration must be over 8 s");
   EXPECT_FALSE(fs::exists(dir / "study"));
+  const std::string sweep = "sweep --out " + (dir / "sweep") + " ";
+  expect_bad_input(run(dir, sweep + "--param servo.kq=1"), "sensegraph sweep: ",
+                   "--param: no parameter 'servo.kq' (sensegraph sweep --list)");
+  expect_bad_input(run(dir, sweep + "--param servo.ki=-1"),
+                   "sensegraph sweep: ", "--param servo.ki: -1 is outside its range");
+  expect_bad_input(run(dir, sweep + "--param player.pruned=0.5"), "sensegraph sweep: ",
+                   "--param player.pruned: 0.5 is outside its range (whole numbers)");
+  expect_bad_input(run(dir, sweep + "--param servo.ki=1,x"),
+                   "sensegraph sweep: ", "--param servo.ki: 'x' is not a number");
+  expect_bad_input(run(dir, sweep + "--param servo.ki"),
+                   "sensegraph sweep: ", "--param: expected NAME=V1,V2,..., got 'servo.ki'");
+  expect_bad_input(run(dir, sweep + "--param servo.ki=1 --param servo.ki=2"),
+                   "sensegraph sweep: ", "--param servo.ki given twice");
+  expect_bad_input(run(dir, sweep + "--seeds 5..1"),
+                   "sensegraph sweep: ", "--seeds: '5..1' is not a range A..B with A <= B");
+  expect_bad_input(run(dir, sweep + "--conditions \"flat;slope=x\""), "--conditions: ", "slope");
+  expect_bad_input(run(dir, sweep + "--duration 3"),
+                   "sensegraph sweep: ", "--duration must be over 8 s");
+  EXPECT_FALSE(fs::exists(dir / "sweep"));
 }
 
 }  // namespace

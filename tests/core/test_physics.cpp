@@ -148,6 +148,29 @@ TEST(Physics, ServosReachTheirTargetsWithinTheirSpeedLimit) {
   EXPECT_NEAR(sim.true_joint_angles()[neck], 0.6, limit::kNeckReach);
 }
 
+TEST(Physics, AnIntegralTermRemovesTheServosStandingErrorUnderLoad) {
+  // Kneeling, the hips and knees carry the body: a P servo holds them about half a degree
+  // below their targets (the error that makes the holding torque). The PID servo's integral
+  // supplies that torque instead, so their standing error shrinks. (The yaw and roll joints,
+  // in the closed loop of four limbs on the ground, have no load to hold and no standing
+  // error worth the name either way.)
+  RobotModel pid = humanoid();
+  for (RobotJoint& j : pid.joints) j.servo.ki = 150;
+  const auto standing_error = [](const RobotModel& robot) {
+    Simulation sim = kneeling_simulation(robot, "flat", SimConfig{});
+    step_for(sim, 4.0);
+    const Eigen::VectorXd e = (sim.true_joint_angles() - kneeling_pose(robot)).cwiseAbs();
+    double worst = 0;
+    for (const char* j : {"l_hip_pitch", "r_hip_pitch", "l_knee_pitch", "r_knee_pitch"})
+      worst = std::max(worst, e[robot.joint_index(j)]);
+    return worst;
+  };
+  const double p_error = standing_error(humanoid());
+  const double pid_error = standing_error(pid);
+  EXPECT_GT(p_error, 0.005);  // about 0.5 degree
+  EXPECT_LT(pid_error, 0.25 * p_error) << "P " << p_error << " rad, PID " << pid_error << " rad";
+}
+
 TEST(Physics, TargetsAreClampedToTheJointLimits) {
   Simulation sim = kneeling("flat");
   Eigen::VectorXd q = kneeling_pose(humanoid());

@@ -1,0 +1,47 @@
+// The named parameters of `sensegraph sweep` (and of the robustness study, docs/robustness.md):
+// every recorder, player, servo and state setting a run depends on, each with its unit, its
+// default and how it is applied to a StudySettings. `sensegraph sweep --list` prints them.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/experiment/graph_runs.h"
+#include "core/robot/robot_model.h"
+#include "core/sim/simulation.h"
+
+namespace sg {
+
+// Everything one cell of a sweep runs with: the robot (its servos and sensors), the solver, the
+// recording of the graph and the replay through it.
+struct StudySettings {
+  RobotModel robot;  // servo parameters are read from its first joint
+  SimConfig config;
+  RecordOptions record;
+  ReplayOptions replay;
+  bool pruned = true;  // replay the pruned graph (the paper's suggestion) or the full one
+};
+
+// What a parameter changes, from the most to the least: the robot or the solver (so the
+// open-loop run, the recording and the replay), the recording (so the graph and the replay),
+// or only the replay. A sweep records one graph per combination of the first two kinds and
+// runs open-loop once per combination of the first.
+enum class SweepAffects { Robot, Graph, Replay };
+
+struct SweepParameter {
+  std::string name;  // "servo.ki"
+  std::string unit;  // "N m/(rad s)", "" for a count, "0/1" for a switch
+  std::string help;
+  SweepAffects affects;
+  double min, max;     // accepted values (inclusive)
+  bool whole = false;  // only whole numbers (counts and switches)
+  std::function<double(const StudySettings&)> get;
+  std::function<void(StudySettings&, double)> set;
+};
+
+const std::vector<SweepParameter>& sweep_parameters();
+// nullptr when there is no parameter of that name.
+const SweepParameter* find_sweep_parameter(const std::string& name);
+
+}  // namespace sg
