@@ -73,7 +73,7 @@ void conditions_stage(const RobotModel& robot, const Motion& motion, const Paper
   });
   size_t k = 0;
   for (const PaperReference& ref : paper_references()) {
-    ConditionRuns cr{ref.condition, ref.label, {}, {}};
+    ConditionRuns cr{ref.condition, ref.label, {}, {}, {}};
     for (int s = 1; s <= protocol.seeds; ++s) {
       cr.open_loop.push_back(done[k++].run);
       const Replay& g = done[k++];
@@ -96,7 +96,37 @@ void transition_time_stage(PaperResults& out) {
   out.transition_time_s = n ? sum / n : kPaperTransitionTime;
 }
 
-// 4. Servo noise on rough terrain, noise_runs each way (Sec. III-C); each run its own tiles.
+// 4. The graph's tempo in identical conditions, and open-loop at that tempo in every condition
+// and seed (the baseline that separates tempo from correction).
+void tempo_stage(const RobotModel& robot, const Motion& motion, const PaperProtocol& protocol,
+                 int threads, const Progress& progress, PaperResults& out) {
+  double sum = 0;
+  int n = 0;
+  for (const RunResult& r : out.conditions[0].graph)
+    if (r.ok && r.tempo > 0) sum += r.tempo, ++n;
+  out.graph_tempo_measured = n > 0;
+  out.graph_tempo = n ? sum / n : 1.0;
+  RunOptions run;
+  run.duration = protocol.duration;
+  run.tempo = out.graph_tempo;
+  std::vector<Job<RunResult>> jobs;
+  for (const ConditionRuns& cr : out.conditions) {
+    const Condition c = Condition::parse(cr.condition);
+    for (int s = 1; s <= protocol.seeds; ++s) {
+      SimConfig config;
+      config.seed = static_cast<std::uint64_t>(s);
+      jobs.push_back([&, c, config] { return run_open_loop(robot, motion, c, config, run); });
+    }
+  }
+  const std::vector<RunResult> done = run_in_parallel<RunResult>(jobs, threads, [&](int d, int m) {
+    if (progress) progress("tempo", d, m);
+  });
+  std::size_t k = 0;
+  for (ConditionRuns& cr : out.conditions)
+    for (int s = 1; s <= protocol.seeds; ++s) cr.open_loop_at_graph_tempo.push_back(done[k++]);
+}
+
+// 5. Servo noise on rough terrain, noise_runs each way (Sec. III-C); each run its own tiles.
 void noise_stage(const RobotModel& robot, const Motion& motion, const PaperProtocol& protocol,
                  int threads, const Progress& progress, PaperResults& out) {
   const MotionGraph& pruned = *out.pruned;
@@ -122,7 +152,7 @@ void noise_stage(const RobotModel& robot, const Motion& motion, const PaperProto
   const std::vector<RunResult> done = run_in_parallel<RunResult>(jobs, threads, [&](int d, int m) {
     if (progress) progress("noise", d, m);
   });
-  out.noise = {noisy.to_string(), "rough terrain + servo noise", {}, {}};
+  out.noise = {noisy.to_string(), "rough terrain + servo noise", {}, {}, {}};
   for (size_t i = 0; i < done.size(); i += 2) {
     out.noise.open_loop.push_back(done[i]);
     out.noise.graph.push_back(done[i + 1]);
@@ -147,6 +177,9 @@ PaperResults run_paper_protocol(const RobotModel& robot, const Motion& motion,
   conditions_stage(robot, motion, protocol, threads, progress, out);
   out.conditions_wall_s = seconds_since(conditions_start);
   transition_time_stage(out);
+  const auto tempo_start = std::chrono::steady_clock::now();
+  tempo_stage(robot, motion, protocol, threads, progress, out);
+  out.tempo_wall_s = seconds_since(tempo_start);
   const auto noise_start = std::chrono::steady_clock::now();
   noise_stage(robot, motion, protocol, threads, progress, out);
   out.noise_wall_s = seconds_since(noise_start);

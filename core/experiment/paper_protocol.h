@@ -47,6 +47,10 @@ struct ConditionRuns {
   std::string condition;
   std::string label;
   std::vector<RunResult> open_loop, graph;
+  // A baseline the paper does not have: open-loop played at the graph replay's own tempo
+  // (measured in identical conditions), which tells a gain of tempo from a gain of correction
+  // (docs/robustness.md). Not for the noise row.
+  std::vector<RunResult> open_loop_at_graph_tempo;
 };
 
 struct PaperResults {
@@ -59,9 +63,15 @@ struct PaperResults {
   std::vector<std::unique_ptr<MotionGraph>> traces;  // seed-1 graph replay per condition (Fig. 4)
   double transition_time_s = 0;           // t_T measured in the flat graph replays (or the paper's)
   bool transition_time_measured = false;  // false: no flat replay completed a transition
+  // The tempo of the graph replays in identical conditions (mean over the seeds; t* advance
+  // per clock second), at which the open_loop_at_graph_tempo baselines play; 1 when no flat
+  // replay completed.
+  double graph_tempo = 1;
+  bool graph_tempo_measured = false;
   // Wall time of the whole protocol and of its stages (the transition time is measured
   // between conditions and noise, in no time).
-  double record_wall_s = 0, conditions_wall_s = 0, noise_wall_s = 0, wall_time_s = 0;
+  double record_wall_s = 0, conditions_wall_s = 0, tempo_wall_s = 0, noise_wall_s = 0,
+         wall_time_s = 0;
   int threads = 1;
   bool record_ok = true;
   std::string record_error;

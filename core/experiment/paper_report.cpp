@@ -1,5 +1,6 @@
 #include "core/experiment/paper_report.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -76,10 +77,10 @@ std::string paper_results_markdown(const PaperResults& r) {
                 "%.0f s; %d seed(s) per condition and mode; %d noise runs each way. Mean velocity "
                 "v (paper Sec. "
                 "III, T = 4 s), cm/s, mean ± sd over seeds. Wall time %.0f s on %d thread(s) "
-                "(record %.0f s, conditions %.0f s, noise %.0f s).\n\n",
+                "(record %.0f s, conditions %.0f s, tempo baseline %.0f s, noise %.0f s).\n\n",
                 p.quick ? " (--quick)" : "", p.record_executions, p.Delta, p.duration, p.seeds,
                 p.noise_runs, r.wall_time_s, r.threads, r.record_wall_s, r.conditions_wall_s,
-                r.noise_wall_s);
+                r.tempo_wall_s, r.noise_wall_s);
   md += buf;
   if (!r.record_ok) return md + "Recording failed: " + r.record_error + "\n";
   std::snprintf(buf, sizeof buf, "Graph: **%zu nodes, %zu edges** (paper: %d nodes, %d edges).\n\n",
@@ -139,6 +140,60 @@ std::string paper_results_markdown(const PaperResults& r) {
   };
   for (const ConditionRuns& c : r.conditions) progress_row(c);
   progress_row(r.noise);
+
+  // Tempo: the graph replay's t* runs faster or slower than the key-frames' clock; open-loop
+  // at that tempo is the baseline that tells tempo from correction.
+  std::snprintf(buf, sizeof buf,
+                "\nTempo of the graph replay in identical conditions (t* advance per second): "
+                "%.3f%s. Open-loop at that tempo, beside the graph:\n\n",
+                r.graph_tempo, r.graph_tempo_measured ? "" : " (not measured: 1 is used)");
+  md += buf;
+  md +=
+      "| condition | open-loop at the graph's tempo, cm/s | graph / it | forward, m | graph "
+      "forward, m |\n|---|---|---|---|---|\n";
+  for (const ConditionRuns& c : r.conditions) {
+    const Stats t = stats_of(c.open_loop_at_graph_tempo, &RunResult::mean_velocity_cm_s);
+    const Stats g = stats_of(c.graph, &RunResult::mean_velocity_cm_s);
+    std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s | %s |\n", c.label.c_str(), fmt(t).c_str(),
+                  ratio(t.mean, g.mean).c_str(),
+                  fmt(stats_of(c.open_loop_at_graph_tempo, &RunResult::forward_progress_m)).c_str(),
+                  fmt(stats_of(c.graph, &RunResult::forward_progress_m)).c_str());
+    md += buf;
+  }
+
+  // How the replay decided (Sec. II-B's branches) and which channel set the distance to the
+  // nearest node, summed over the seeds.
+  md +=
+      "\nReplay decisions, share of all decisions over the seeds:\n\n| condition | edge | "
+      "inside Δ, no later edge | reach | hold | distance set by joints | forces | time | "
+      "tempo |\n|---|---|---|---|---|---|---|---|---|\n";
+  auto decision_row = [&](const ConditionRuns& c) {
+    std::array<double, kDecisionBranchCount> branch{};
+    std::array<double, kChannelKindCount> kind{};
+    double total = 0, tempo = 0;
+    int n = 0;
+    for (const RunResult& g : c.graph) {
+      if (!g.ok) continue;
+      for (std::size_t b = 0; b < kDecisionBranchCount; ++b) {
+        branch[b] += static_cast<double>(g.graph.decisions_per_branch[b]);
+        total += static_cast<double>(g.graph.decisions_per_branch[b]);
+      }
+      for (std::size_t k = 0; k < kChannelKindCount; ++k)
+        kind[k] += static_cast<double>(g.graph.decisions_per_channel_kind[k]);
+      tempo += g.tempo;
+      ++n;
+    }
+    if (!(total > 0)) return;
+    const auto pc = [&](double x) { return 100.0 * x / total; };
+    std::snprintf(buf, sizeof buf,
+                  "| %s | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.0f %% | "
+                  "%.2f |\n",
+                  c.label.c_str(), pc(branch[0]), pc(branch[1]), pc(branch[2]), pc(branch[3]),
+                  pc(kind[0]), pc(kind[1]), pc(kind[2]), tempo / n);
+    md += buf;
+  };
+  for (const ConditionRuns& c : r.conditions) decision_row(c);
+  decision_row(r.noise);
   return md;
 }
 
@@ -157,6 +212,7 @@ nlohmann::json paper_results_json(const PaperResults& r) {
   j["wall_time_s"] = r.wall_time_s;
   j["stage_wall_time_s"] = {{"record", r.record_wall_s},
                             {"conditions", r.conditions_wall_s},
+                            {"tempo", r.tempo_wall_s},
                             {"noise", r.noise_wall_s}};
   j["record"] = {{"ok", r.record_ok},
                  {"error", r.record_error},
@@ -166,6 +222,8 @@ nlohmann::json paper_results_json(const PaperResults& r) {
                  {"pruned_edges", r.pruned ? r.pruned->edge_count() : 0}};
   j["transition_time_s"] = r.transition_time_s;
   j["transition_time_measured"] = r.transition_time_measured;
+  j["graph_tempo"] = r.graph_tempo;
+  j["graph_tempo_measured"] = r.graph_tempo_measured;
   nlohmann::json conditions = nlohmann::json::array();
   for (size_t i = 0; i < r.conditions.size(); ++i) {
     const ConditionRuns& c = r.conditions[i];
@@ -174,7 +232,8 @@ nlohmann::json paper_results_json(const PaperResults& r) {
                           {"label", c.label},
                           {"paper", {{"open_loop_cm_s", ref.open_loop}, {"graph_cm_s", ref.graph}}},
                           {"open_loop", runs_json(c.open_loop)},
-                          {"graph", runs_json(c.graph)}});
+                          {"graph", runs_json(c.graph)},
+                          {"open_loop_at_graph_tempo", runs_json(c.open_loop_at_graph_tempo)}});
   }
   j["conditions"] = conditions;
   j["noise"] = {{"condition", r.noise.condition},

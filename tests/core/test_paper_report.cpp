@@ -8,11 +8,22 @@
 namespace sg {
 namespace {
 
-RunResult run(double v, double t_T = 0) {
+RunResult run(double v, double t_T = 0, double tempo = 1) {
   RunResult r;
   r.mean_velocity_cm_s = v;
   r.velocity_measured = true;
   r.graph.mean_transition_time_s = t_T;
+  r.tempo = tempo;
+  return r;
+}
+
+// A graph replay's run with its decisions: 10 edge, 30 inside-no-edge, 60 reach, 0 hold; the
+// distance set by joints 20 times, forces 70, time 10.
+RunResult replay(double v, double t_T, double tempo) {
+  RunResult r = run(v, t_T, tempo);
+  r.graph.present = true;
+  r.graph.decisions_per_branch = {10, 30, 60, 0};
+  r.graph.decisions_per_channel_kind = {20, 70, 10};
   return r;
 }
 
@@ -20,8 +31,11 @@ PaperResults results(bool measured) {
   PaperResults r;
   r.protocol = PaperProtocol::quick_version();
   for (const PaperReference& ref : paper_references())
-    r.conditions.push_back({ref.condition, ref.label, {run(8.0)}, {run(12.0, 0.047)}});
-  r.noise = {"rough,noise", "rough terrain + servo noise", {run(1.0)}, {run(1.5)}};
+    r.conditions.push_back(
+        {ref.condition, ref.label, {run(8.0)}, {replay(12.0, 0.047, 1.3)}, {run(10.0, 0, 1.3)}});
+  r.noise = {"rough,noise", "rough terrain + servo noise", {run(1.0)}, {run(1.5)}, {}};
+  r.graph_tempo = 1.3;
+  r.graph_tempo_measured = true;
   r.transition_time_measured = measured;
   r.transition_time_s = measured ? 0.0468 : kPaperTransitionTime;
   return r;
@@ -33,6 +47,24 @@ TEST(PaperReport, TableHasARowPerConditionWithTheRatio) {
             std::string::npos)
       << md;
   EXPECT_NE(md.find("rough terrain + servo noise (`rough,noise`"), std::string::npos);
+}
+
+TEST(PaperReport, ComparesTheGraphWithOpenLoopAtItsTempoAndSharesItsDecisions) {
+  const std::string md = paper_results_markdown(results(true));
+  EXPECT_NE(md.find("Tempo of the graph replay in identical conditions (t* advance per second): "
+                    "1.300."),
+            std::string::npos)
+      << md;
+  // 12 cm/s through the graph against 10 open-loop at tempo 1.3: 120 %.
+  EXPECT_NE(md.find("| identical conditions | 10.00 | 120 % |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| identical conditions | 10 % | 30 % | 60 % | 0 % | 20 % | 70 % | 10 % | "
+                    "1.30 |"),
+            std::string::npos)
+      << md;
+  const nlohmann::json j = paper_results_json(results(true));
+  EXPECT_DOUBLE_EQ(j["graph_tempo"].get<double>(), 1.3);
+  EXPECT_DOUBLE_EQ(j["conditions"][0]["open_loop_at_graph_tempo"][0]["tempo"].get<double>(), 1.3);
+  EXPECT_EQ(j["conditions"][0]["graph"][0]["graph"]["decisions"]["per_branch"]["reach"], 60);
 }
 
 TEST(PaperReport, SaysWhenTransitionTimeWasMeasured) {
