@@ -17,7 +17,8 @@ namespace sg {
 namespace {
 const std::vector<OptionSpec> kOptions = {
     sim_option::graph(),
-    sim_option::condition("environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], noise"),
+    sim_option::condition(
+        "environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], roughness=S, noise"),
     sim_option::duration("seconds to replay (default 240)"),
     sim_option::seed(),
     sim_option::noise(),

@@ -89,13 +89,21 @@ Condition Condition::parse(std::string_view spec, const std::string& label) {
               label, 0, "rough terrain seed must be a non-negative integer, got '" + value + "'");
         c.rough_seed = seed;
       }
+    } else if (key == "roughness") {
+      need_value();
+      c.rough = true;
+      c.rough_scale = parse_number(key, value, label);
+      if (c.rough_scale < 0 || c.rough_scale > 2)
+        throw InputError(label, 0, "roughness must be in [0, 2], got " + value);
     } else if (key == "noise") {
       no_value();
       c.servo_noise = true;
     } else {
-      throw InputError(label, 0,
-                       "unknown condition '" + key +
-                           "' (known: flat, friction=F, mass=M, slope=DEG, rough[:SEED], noise)");
+      throw InputError(
+          label, 0,
+          "unknown condition '" + key +
+              "' (known: flat, friction=F, mass=M, slope=DEG, rough[:SEED], roughness=S, "
+              "noise)");
     }
   }
   return c;
@@ -106,7 +114,9 @@ std::string Condition::to_string() const {
   if (friction_scale != 1.0) parts.push_back("friction=" + format_number(friction_scale));
   if (mass_scale != 1.0) parts.push_back("mass=" + format_number(mass_scale));
   if (slope_deg != 0.0) parts.push_back("slope=" + format_number(slope_deg));
-  if (rough) parts.push_back(rough_seed ? "rough:" + std::to_string(*rough_seed) : "rough");
+  if (rough && (rough_seed || rough_scale == 1.0))
+    parts.push_back(rough_seed ? "rough:" + std::to_string(*rough_seed) : "rough");
+  if (rough && rough_scale != 1.0) parts.push_back("roughness=" + format_number(rough_scale));
   if (servo_noise) parts.push_back("noise");
   if (parts.empty()) return "flat";
   std::string out = parts[0];

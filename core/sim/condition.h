@@ -1,5 +1,5 @@
 // The environment a run happens in (paper Sec. III-B): a small, combinable spec such as
-// "flat", "friction=0.1", "mass=0.5", "slope=20", "rough", "rough:7", "noise", or
+// "flat", "friction=0.1", "mass=0.5", "slope=20", "rough", "rough:7", "roughness=0.5", "noise", or
 // "friction=0.3,slope=10". Parsed once; the terrain and the simulation read the fields.
 #pragma once
 
@@ -16,7 +16,11 @@ struct Condition {
   double slope_deg = 0.0;                   // ascending along +x, the crawl direction
   bool rough = false;                       // the paper's tile field
   std::optional<std::uint64_t> rough_seed;  // fixed terrain; unset: the run's seed
-  bool servo_noise = false;                 // Gaussian noise eta(v) on servo targets (Sec. III-C)
+  // "roughness=S" (implies rough): the recipe's random amplitudes, its tiles' translations
+  // and tilts, times S; 0 lays the tiles on their grid, level (a flat floor 7 cm up), 1 is
+  // the paper's recipe. The severity curves of the robustness study (docs/robustness.md).
+  double rough_scale = 1.0;
+  bool servo_noise = false;  // Gaussian noise eta(v) on servo targets (Sec. III-C)
 
   // Throws InputError(label, 0, reason) on an unknown key or a value out of range.
   static Condition parse(std::string_view spec, const std::string& label = "--condition");

@@ -28,7 +28,8 @@ Terrain make_terrain(const Condition& condition, std::uint64_t run_seed,
 
   t.seed = condition.rough_seed.value_or(run_seed);
   std::mt19937_64 rng(t.seed);
-  const double tilt = r.max_tilt_deg * M_PI / 180.0;
+  const double tilt = condition.rough_scale * r.max_tilt_deg * M_PI / 180.0;
+  const double translation = condition.rough_scale * r.max_translation;
   const Eigen::Matrix3d slope_rotation = rotation_from_rpy(0, -t.slope_rad, 0);
   for (double x = r.x_min; x <= r.x_max + 1e-9; x += r.grid_spacing) {
     for (double y = r.y_min; y <= r.y_max + 1e-9; y += r.grid_spacing) {
@@ -36,8 +37,8 @@ Terrain make_terrain(const Condition& condition, std::uint64_t run_seed,
       // 3) moved by a uniform random X-Y translation, each component in [0, max];
       // 4) pitch and roll each uniform in [0, max_tilt].
       TerrainBox b;
-      const double dx = uniform(rng, 0, r.max_translation);
-      const double dy = uniform(rng, 0, r.max_translation);
+      const double dx = uniform(rng, 0, translation);
+      const double dy = uniform(rng, 0, translation);
       const double pitch = uniform(rng, 0, tilt);
       const double roll = uniform(rng, 0, tilt);
       b.center = slope_rotation * Eigen::Vector3d(x + dx, y + dy, 0);

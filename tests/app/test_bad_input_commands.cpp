@@ -268,7 +268,7 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
   const std::string play = "play --motion " + motion + " --json " + out + " ";
   expect_bad_input(run(dir, play + "--condition foo=1"), "--condition: ",
                    "unknown condition 'foo' (known: flat, friction=F, mass=M, slope=DEG, "
-                   "rough[:SEED], noise)");
+                   "rough[:SEED], roughness=S, noise)");
   expect_bad_input(run(dir, play + "--condition friction=nan"),
                    "--condition: ", "'friction' needs a number, got 'nan'");
   expect_bad_input(run(dir, play + "--condition slope=1e400"),

@@ -54,7 +54,7 @@ TEST(Condition, RejectsBadSpecs) {
 TEST(Condition, RejectsUnknownRepeatedAndNonFiniteItems) {
   expect_bad("foo=1",
              "unknown condition 'foo' (known: flat, friction=F, mass=M, slope=DEG, "
-             "rough[:SEED], noise)");
+             "rough[:SEED], roughness=S, noise)");
   expect_bad("friction=0.1,friction=0.5", "'friction' is given twice");
   expect_bad("rough,rough:3", "'rough' is given twice");
   expect_bad("noise=1", "takes no value");
@@ -115,6 +115,41 @@ TEST(RoughTerrain, SeedFixesTheField) {
   EXPECT_NE(a.tiles[10].center, c.tiles[10].center);
   EXPECT_EQ(c.tiles[10].center, d.tiles[10].center);
   EXPECT_TRUE(make_terrain(Condition::parse("flat"), 1).tiles.empty());
+}
+
+TEST(RoughTerrain, RoughnessScalesTheRecipesAmplitudes) {
+  // roughness=S: the same random draws, translations and tilts times S. 0 is level tiles on
+  // their grid points; 1 is the recipe itself.
+  const Condition half = Condition::parse("roughness=0.5,rough:5");
+  EXPECT_TRUE(half.rough);
+  EXPECT_DOUBLE_EQ(half.rough_scale, 0.5);
+  EXPECT_EQ(half.to_string(), "rough:5,roughness=0.5");
+  EXPECT_EQ(Condition::parse("roughness=0.25").to_string(), "roughness=0.25");
+  EXPECT_EQ(Condition::parse(Condition::parse("roughness=0.25").to_string()),
+            Condition::parse("roughness=0.25"));
+  EXPECT_EQ(Condition::parse("roughness=1"), Condition::parse("rough"));
+  EXPECT_THROW(Condition::parse("roughness=3"), InputError);
+  EXPECT_THROW(Condition::parse("roughness"), InputError);
+
+  const Terrain full = make_terrain(Condition::parse("rough:5"), 1);
+  const Terrain scaled = make_terrain(half, 1);
+  const Terrain level = make_terrain(Condition::parse("rough:5,roughness=0"), 1);
+  const RoughTerrainRecipe recipe;
+  ASSERT_EQ(full.tiles.size(), scaled.tiles.size());
+  for (std::size_t k = 0; k < full.tiles.size(); ++k) {
+    // Tiles are laid x-major over 13 grid rows in y (-3 .. 3 m every 0.5 m).
+    const Eigen::Vector2d grid(recipe.x_min + 0.5 * static_cast<double>(k / 13),
+                               recipe.y_min + 0.5 * static_cast<double>(k % 13));
+    const Eigen::Vector2d full_offset = full.tiles[k].center.head<2>() - grid;
+    const Eigen::Vector2d half_offset = scaled.tiles[k].center.head<2>() - grid;
+    EXPECT_NEAR((half_offset - 0.5 * full_offset).norm(), 0.0, 1e-12) << k;
+    EXPECT_NEAR((level.tiles[k].center.head<2>() - grid).norm(), 0.0, 1e-12) << k;
+    EXPECT_TRUE(level.tiles[k].rotation.isIdentity(1e-15)) << k;
+    // Half the pitch and roll: the up axis is tilted about half as far.
+    const double full_tilt = std::acos(full.tiles[k].rotation(2, 2));
+    const double half_tilt = std::acos(scaled.tiles[k].rotation(2, 2));
+    EXPECT_NEAR(half_tilt, 0.5 * full_tilt, 1e-3 * full_tilt + 1e-9) << k;
+  }
 }
 
 TEST(Slope, PlaneNormalIsTiltedAgainstTheCrawlDirection) {
