@@ -238,7 +238,9 @@ def conditions():
     bad = ["", ",", "friction", "friction=", "friction=abc", "friction=0", "friction=1e999",
            "slope=90", "rough:-1", "rough:1.5", "bogus", "flat=1", "noise:1", "mass=nan",
            "friction=0.1,,slope=2"]
-    for i, spec in enumerate(good + bad):
+    # Added after the first corpus, numbered after it: the rough recipe's amplitude scale.
+    later = ["roughness=0.5,rough:3", "roughness=0", "roughness=3", "roughness"]
+    for i, spec in enumerate(good + bad + later):
         write(d, "%02d" % i, spec)
 
 
