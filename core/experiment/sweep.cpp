@@ -29,13 +29,27 @@ std::string number_text(double v) {
   return buf;
 }
 
-// "servo.ki=0.5,state.Delta=3" over the axes that affect at least `level` (Robot: the open-loop
-// runs; Graph: the recording); "defaults" when none does.
-std::string settings_key(const SweepSpec& spec, const std::vector<double>& values,
-                         SweepAffects level) {
+// Which runs a parameter's value is part of.
+enum class RunKind { OpenLoop, Recording, Replay };
+
+bool part_of(SweepAffects a, RunKind run) {
+  switch (run) {
+    case RunKind::OpenLoop:
+      return a == SweepAffects::Robot || a == SweepAffects::OpenLoop;
+    case RunKind::Recording:
+      return a == SweepAffects::Robot || a == SweepAffects::Graph;
+    case RunKind::Replay:
+      return a != SweepAffects::OpenLoop;
+  }
+  return true;
+}
+
+// "servo.ki=0.5,state.Delta=3" over the axes that are part of that kind of run; "defaults"
+// when none is.
+std::string settings_key(const SweepSpec& spec, const std::vector<double>& values, RunKind run) {
   std::string key;
   for (std::size_t a = 0; a < spec.axes.size(); ++a) {
-    if (find_sweep_parameter(spec.axes[a].name)->affects > level) continue;
+    if (!part_of(find_sweep_parameter(spec.axes[a].name)->affects, run)) continue;
     if (!key.empty()) key += ',';
     key += spec.axes[a].name + "=" + number_text(values[a]);
   }
@@ -191,8 +205,8 @@ SweepResults run_sweep(const StudySettings& base, const Motion& motion, const Sw
   // The cells, and the recordings and open-loop runs they share.
   std::map<std::string, std::vector<double>> graph_keys, open_loop_keys;
   for (const auto& values : combos) {
-    graph_keys.emplace(settings_key(spec, values, SweepAffects::Graph), values);
-    open_loop_keys.emplace(settings_key(spec, values, SweepAffects::Robot), values);
+    graph_keys.emplace(settings_key(spec, values, RunKind::Recording), values);
+    open_loop_keys.emplace(settings_key(spec, values, RunKind::OpenLoop), values);
   }
   int done = 0, total = 0;
   std::mutex progress_mutex;
@@ -247,6 +261,7 @@ SweepResults run_sweep(const StudySettings& base, const Motion& motion, const Sw
           config.seed = seed;
           RunOptions o = run_options;
           o.noise_seed = seed;
+          o.tempo = s.open_loop_tempo;
           SweepRun r;
           try {
             r = sweep_run(run_open_loop(s.robot, motion, Condition::parse(condition), config, o));
@@ -273,8 +288,7 @@ SweepResults run_sweep(const StudySettings& base, const Motion& motion, const Sw
   for (const auto& values : combos)
     for (const std::string& condition : spec.conditions)
       for (const std::uint64_t seed : spec.seeds) {
-        const std::string k =
-            run_key(settings_key(spec, values, SweepAffects::Replay), condition, seed);
+        const std::string k = run_key(settings_key(spec, values, RunKind::Replay), condition, seed);
         const RunFile f{dir / "runs" / "graph" / file_name(k), k + "__" + duration};
         if (const auto r = read_run(f)) {
           graph_runs[k] = *r;
@@ -304,7 +318,7 @@ SweepResults run_sweep(const StudySettings& base, const Motion& motion, const Sw
   for (const GraphJob& g : replays) {
     jobs.push_back([&, g] {
       const StudySettings s = apply(base, spec, g.values);
-      const Recorded& rec = graphs.at(settings_key(spec, g.values, SweepAffects::Graph));
+      const Recorded& rec = graphs.at(settings_key(spec, g.values, RunKind::Recording));
       SweepRun r;
       if (!rec.graph) {
         r = failed(rec.error);
@@ -336,9 +350,9 @@ SweepResults run_sweep(const StudySettings& base, const Motion& motion, const Sw
       for (const std::uint64_t seed : spec.seeds) {
         SweepCell cell{values, condition, seed, {}, {}};
         cell.open_loop =
-            open_loop.at(run_key(settings_key(spec, values, SweepAffects::Robot), condition, seed));
-        cell.graph = graph_runs.at(
-            run_key(settings_key(spec, values, SweepAffects::Replay), condition, seed));
+            open_loop.at(run_key(settings_key(spec, values, RunKind::OpenLoop), condition, seed));
+        cell.graph =
+            graph_runs.at(run_key(settings_key(spec, values, RunKind::Replay), condition, seed));
         out.cells.push_back(std::move(cell));
       }
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

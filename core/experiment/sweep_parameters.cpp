@@ -91,6 +91,10 @@ std::vector<SweepParameter> make_parameters() {
                SweepAffects::Replay, 0, 1, true,
                [](const StudySettings& s) { return s.pruned ? 1.0 : 0.0; },
                [](StudySettings& s, double v) { s.pruned = v != 0.0; }});
+  p.push_back({"open_loop.tempo", "", "the open-loop baseline plays q(K t) (play --tempo)",
+               SweepAffects::OpenLoop, 0.05, 20, false,
+               [](const StudySettings& s) { return s.open_loop_tempo; },
+               [](StudySettings& s, double v) { s.open_loop_tempo = v; }});
   p.push_back({"sim.friction", "", "reference Coulomb friction robot/ground (conditions scale it)",
                SweepAffects::Robot, 1e-3, 100, false,
                [](const StudySettings& s) { return s.config.friction; },

@@ -20,14 +20,15 @@ struct StudySettings {
   SimConfig config;
   RecordOptions record;
   ReplayOptions replay;
-  bool pruned = true;  // replay the pruned graph (the paper's suggestion) or the full one
+  bool pruned = true;            // replay the pruned graph (the paper's suggestion) or the full one
+  double open_loop_tempo = 1.0;  // the open-loop baseline plays q(K t) (RunOptions::tempo)
 };
 
-// What a parameter changes, from the most to the least: the robot or the solver (so the
-// open-loop run, the recording and the replay), the recording (so the graph and the replay),
-// or only the replay. A sweep records one graph per combination of the first two kinds and
-// runs open-loop once per combination of the first.
-enum class SweepAffects { Robot, Graph, Replay };
+// What a parameter changes: the robot or the solver (every run: open-loop, the recording and
+// the replay), only the open-loop baseline, the recording (so the graph and its replays), or
+// only the replay. A sweep records one graph per combination of the Robot and Graph kinds and
+// runs open-loop once per combination of the Robot and OpenLoop kinds.
+enum class SweepAffects { Robot, OpenLoop, Graph, Replay };
 
 struct SweepParameter {
   std::string name;  // "servo.ki"

@@ -85,6 +85,21 @@ TEST(Sweep, RunsTheCrossProductSharingGraphsAndOpenLoopRuns) {
                        s0.at("open_loop_v_cm_s").at("mean").get<double>());
 }
 
+TEST(Sweep, AnOpenLoopParameterChangesOnlyTheOpenLoopRuns) {
+  TempDir dir;
+  SweepSpec spec = small_spec();
+  spec.axes = {{"open_loop.tempo", {1.0, 1.3}}};
+  spec.seeds = {1};
+  const SweepResults r = run_sweep(small_settings(), test::crawl_motion(), spec, dir.path);
+  ASSERT_EQ(r.cells.size(), 2u);
+  EXPECT_EQ(files_in(dir.path / "graphs"), 1u);
+  EXPECT_EQ(files_in(dir.path / "runs" / "open-loop"), 2u);
+  EXPECT_EQ(files_in(dir.path / "runs" / "graph"), 1u);  // one replay serves both cells
+  EXPECT_EQ(r.cells[0].graph.mean_velocity_cm_s, r.cells[1].graph.mean_velocity_cm_s);
+  EXPECT_DOUBLE_EQ(r.cells[1].open_loop.tempo, 1.3);
+  EXPECT_GT(r.cells[1].open_loop.forward_progress_m, r.cells[0].open_loop.forward_progress_m);
+}
+
 TEST(Sweep, ARestartRunsOnlyWhatIsMissingAndGivesTheSameResults) {
   TempDir dir;
   SweepSpec spec = small_spec();
