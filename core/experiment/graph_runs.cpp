@@ -43,9 +43,11 @@ RecordResult GraphRecording::run() {
   GraphRecorder recorder(*graph_, RecorderOptions{options_.index, Origin::Offline});
   const int k = steps_per_sample(options_.sample_period, config_.dt);
   // One continuous run of many periods, or one run per execution (see graph_runs.h).
-  const int runs = motion_.loop ? 1 : options_.executions;
-  const double run_length =
-      motion_.loop ? options_.executions * motion_.period : motion_.duration();
+  const bool continuous = motion_.loop && options_.continuous_periodic;
+  const int runs = continuous ? 1 : options_.executions;
+  const double run_length = continuous     ? options_.executions * motion_.period
+                            : motion_.loop ? motion_.period
+                                           : motion_.duration();
   const long samples = std::max(1L, std::lround(run_length / options_.sample_period));
   GraphRecorderObserver observer(recorder, *graph_, motion_, k, options_.sample_period, samples);
   std::vector<RunObserver*> observers{&observer};

@@ -32,6 +32,10 @@ struct RecordOptions {
   // Multiplies the FSR sigma of the state normalisation (the robustness study's "sigma of the
   // force channels"; 1 is the sensors' own, the paper's 3 sigma rule).
   double fsr_sigma_scale = 1.0;
+  // A periodic motion is recorded as one run of `executions` periods, each execution starting
+  // where the previous one ended (true, interpretation (8)), or as `executions` runs of one
+  // period from rest, seeds config.seed + i (false: the robustness study's hypothesis c).
+  bool continuous_periodic = true;
   double sample_period = kSensorSamplePeriod;
   double settle_time = kSettleTime;
   IndexKind index = IndexKind::KdTree;
@@ -51,7 +55,8 @@ struct RecordResult {
 };
 
 // A periodic motion is recorded as one open-loop run from rest of `executions` periods (one
-// execution = one period, interpretation (8)); a motion that does not loop as `executions`
+// execution = one period, interpretation (8); or, with !continuous_periodic, one run per
+// period); a motion that does not loop as `executions`
 // separate runs from rest with seeds config.seed, config.seed + 1, ...: the run loop with
 // key-frames as the source and the GraphRecorder as an observer.
 class GraphRecording {

@@ -73,6 +73,11 @@ std::vector<SweepParameter> make_parameters() {
                10000, true,
                [](const StudySettings& s) { return static_cast<double>(s.record.executions); },
                [](StudySettings& s, double v) { s.record.executions = static_cast<int>(v); }});
+  p.push_back({"record.continuous", "0/1",
+               "record a periodic motion as one long run (1) or one run from rest per period (0)",
+               SweepAffects::Graph, 0, 1, true,
+               [](const StudySettings& s) { return s.record.continuous_periodic ? 1.0 : 0.0; },
+               [](StudySettings& s, double v) { s.record.continuous_periodic = v != 0.0; }});
   p.push_back({"player.T_C", "s", "duration of the commands issued outside Delta",
                SweepAffects::Replay, 1e-3, 10, false,
                [](const StudySettings& s) { return s.replay.player.T_C; },

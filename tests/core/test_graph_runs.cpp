@@ -6,6 +6,7 @@
 #include "core/experiment/paper_protocol.h"
 #include "core/experiment/paper_report.h"
 #include "core/experiment/parallel_runs.h"
+#include "core/graph/graph_file.h"
 #include "core/graph/graph_pruning.h"
 #include "keyframes/motion_file.h"
 #include "robot_fixture.h"
@@ -48,6 +49,26 @@ TEST(GraphRuns, RecordingTheCrawlGivesAPeriodicGraphWithoutSelfLoops) {
   size_t dead_ends = 0;
   for (const Node& n : g.nodes()) dead_ends += g.out_edges(n.id).empty();
   EXPECT_LE(dead_ends, 1u);
+}
+
+TEST(GraphRuns, APeriodicMotionCanBeRecordedAsOneRunFromRestPerPeriod) {
+  // Hypothesis c of the robustness study: fresh starts instead of one long crawl. Each period
+  // is its own execution, from rest, with its own seed.
+  RecordOptions o;
+  o.executions = 3;
+  o.continuous_periodic = false;
+  const RecordResult r = record_graph(test::humanoid(), crawl(), Condition{}, SimConfig{}, o);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.graph->metadata().executions, 3);
+  EXPECT_NEAR(r.simulated_s, 3 * crawl().period, 0.01);
+  int last_execution = -1;
+  for (const Node& n : r.graph->nodes()) last_execution = std::max(last_execution, n.execution);
+  EXPECT_EQ(last_execution, 2);
+  // Not the same recording as one run of three periods.
+  o.continuous_periodic = true;
+  const RecordResult one = record_graph(test::humanoid(), crawl(), Condition{}, SimConfig{}, o);
+  EXPECT_EQ(one.graph->metadata().executions, 3);
+  EXPECT_NE(graph_to_json(*one.graph), graph_to_json(*r.graph));
 }
 
 TEST(GraphRuns, ReplayInIdenticalConditionsKeepsCrawlingForward) {
