@@ -1,5 +1,5 @@
-// sensegraph figures: the paper's Figs. 2-4 and the velocity plots from files written by
-// `sensegraph paper` (or record / replay --trace).
+// sensegraph figures: the paper's Figs. 2-4, the velocity plots and the decision chart from
+// files written by `sensegraph paper` (or record / replay --trace).
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +11,7 @@
 #include "core/graph/graph_file.h"
 #include "core/robot/robot_loader.h"
 #include "keyframes/io/input_error.h"
+#include "render/decision_shares.h"
 #include "render/paper_figures.h"
 #include "render/posture_thumbnails.h"
 #include "render/velocity_results.h"
@@ -25,7 +26,8 @@ const std::vector<OptionSpec> kOptions = {
     {"graph", true, "GRAPH", "the offline graph (graph.json of sensegraph paper, or record's)"},
     {"replay", true, "TRACE",
      "a replay trace (trace_<condition>.json, or replay --trace); repeat for panels a-e", true},
-    {"results", true, "JSON", "results.json of sensegraph paper, for the velocity plots"},
+    {"results", true, "JSON",
+     "results.json of sensegraph paper, for the velocity plots and the decision chart"},
     {"path", true, "FROM:TO", "Fig. 3 shows the transition between these two nodes"},
     {"path-start", true, "N", "Fig. 3 follows the heaviest edges from node N (default 0)"},
     {"path-length", true, "K", "... for K steps (default 8)"},
@@ -80,8 +82,9 @@ int cmd_figures(const Arguments& argv) {
             "[--path FROM:TO | --path-start N --path-length K] --out DIR",
             "Draws the paper's figures: Fig. 2 (the graph, hue = motion time), Fig. 3 (part of\n"
             "the graph with posture sketches), Fig. 4 (one panel per replay trace, on the\n"
-            "graph's layout) and the velocity plots (bars per condition, v(t) per condition),\n"
-            "each as PNG and SVG. Inputs are checked before anything is written.",
+            "graph's layout), the velocity plots (bars per condition, v(t) per condition) and\n"
+            "the replay's decision shares per condition, each as PNG and SVG. Inputs are\n"
+            "checked before anything is written.",
             kOptions)
             .c_str());
     return 0;
@@ -105,7 +108,12 @@ int cmd_figures(const Arguments& argv) {
     }
   }
   std::optional<VelocityResults> results;
-  if (args.has("results")) results = load_velocity_results(args.get("results"));
+  std::optional<std::vector<DecisionShares>> decisions;
+  if (args.has("results")) {
+    const JsonDocument document = JsonDocument::load_file(args.get("results"));
+    results = velocity_results_from_json(document);
+    decisions = decision_shares_from_results(document);
+  }
   const Fig3Choice fig3 = fig3_choice(args);
   try {
     fig3_region(graph, fig3);
@@ -119,9 +127,9 @@ int cmd_figures(const Arguments& argv) {
   std::vector<ConditionTrace> traces;
   for (std::size_t i = 0; i < trace_graphs.size(); ++i)
     traces.push_back({condition_of_trace_file(trace_paths[i]), &trace_graphs[i]});
-  const std::vector<std::string> written =
-      write_paper_figures(out.string(), graph, traces, results ? &*results : nullptr, fig3,
-                          rendered_postures(graph, robot, posture_folder(out.string())));
+  const std::vector<std::string> written = write_paper_figures(
+      out.string(), graph, traces, results ? &*results : nullptr, decisions ? &*decisions : nullptr,
+      fig3, rendered_postures(graph, robot, posture_folder(out.string())));
   for (const std::string& f : written) std::printf("%s\n", f.c_str());
   return 0;
 }

@@ -15,6 +15,7 @@
 #include "keyframes/io/atomic_file.h"
 #include "keyframes/io/input_error.h"
 #include "keyframes/motion_file.h"
+#include "render/decision_shares.h"
 #include "render/paper_figures.h"
 #include "render/posture_thumbnails.h"
 #include "render/velocity_results.h"
@@ -79,8 +80,8 @@ int cmd_paper(const Arguments& argv) {
   if (bar) bar->finish();
   const std::string md = paper_results_markdown(results);
   write_file_atomically((out / "results.md").string(), md);
-  write_file_atomically((out / "results.json").string(),
-                        paper_results_json(results).dump(2) + "\n");
+  const nlohmann::json results_json = paper_results_json(results);
+  write_file_atomically((out / "results.json").string(), results_json.dump(2) + "\n");
   save_graph(*results.graph, (out / "graph.json").string());
   if (results.pruned) save_graph(*results.pruned, (out / "graph_pruned.json").string());
   for (size_t i = 0; i < results.traces.size() && i < results.conditions.size(); ++i)
@@ -95,10 +96,12 @@ int cmd_paper(const Arguments& argv) {
     for (size_t i = 0; i < results.traces.size() && i < results.conditions.size(); ++i)
       if (results.traces[i])
         traces.push_back({results.conditions[i].condition, results.traces[i].get()});
-    const VelocityResults velocities =
-        velocity_results_from_json(paper_results_json(results), (out / "results.json").string());
+    const std::string results_path = (out / "results.json").string();
+    const VelocityResults velocities = velocity_results_from_json(results_json, results_path);
+    const std::vector<DecisionShares> decisions =
+        decision_shares_from_results(results_json, results_path);
     const std::vector<std::string> figures =
-        write_paper_figures(out.string(), *results.graph, traces, &velocities, {},
+        write_paper_figures(out.string(), *results.graph, traces, &velocities, &decisions, {},
                             rendered_postures(*results.graph, robot, posture_folder(out.string())));
     std::printf("figures (%zu files):", figures.size());
     for (const std::string& f : figures)

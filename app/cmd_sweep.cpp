@@ -16,6 +16,7 @@
 #include "core/sim/condition.h"
 #include "keyframes/io/atomic_file.h"
 #include "keyframes/io/input_error.h"
+#include "render/sweep_figure.h"
 
 namespace sg {
 
@@ -123,7 +124,8 @@ int cmd_sweep(const Arguments& argv) {
             "an open-loop run and a replay through the graph recorded with those values.\n"
             "Each run's result is its own file under DIR, written atomically: a restart skips\n"
             "what is done. Writes DIR/sweep.csv and DIR/sweep.json (means, spreads and the\n"
-            "graph/open-loop ratios per cell).",
+            "graph/open-loop ratios per cell), then per parameter DIR/sweep_<NAME>.png and .svg\n"
+            "(the velocity ratio against its values, a line per condition).",
             kOptions)
             .c_str());
     return 0;
@@ -178,6 +180,17 @@ int cmd_sweep(const Arguments& argv) {
                 s.at("open_loop_forward_m").at("mean").get<double>(),
                 s.at("graph_forward_m").at("mean").get<double>());
   }
+  // The figures come after sweep.csv and sweep.json: the numbers are safe on disk if drawing
+  // fails. Parameter names are sweep_parameters() names ("servo.kp"), safe in a file name.
+  std::printf("figures:");
+  for (const SweepPlotData& plot : sweep_plots_from_json(j, (in.out / "sweep.json").string())) {
+    const PlotImage image = sweep_ratio_plot(plot);
+    const std::string stem = "sweep_" + plot.parameter;
+    write_file_atomically((in.out / (stem + ".png")).string(), image.png);
+    write_file_atomically((in.out / (stem + ".svg")).string(), image.svg);
+    std::printf(" %s.png %s.svg", stem.c_str(), stem.c_str());
+  }
+  std::fputs(spec.axes.empty() ? " none (no --param)\n" : "\n", stdout);
   std::printf("%d runs done, %d reused, %.0f s; written to %s\n", results.runs_done,
               results.runs_reused, results.wall_time_s, in.out.string().c_str());
   return 0;

@@ -54,6 +54,8 @@ add_library(sensegraph_render STATIC
   tile_mesh.cpp
   # the paper's figures: Graphviz graphs, cairo plots
   cairo_output.cpp
+  decision_figure.cpp
+  decision_shares.cpp
   figure_legend.cpp
   figure_region.cpp
   graph_figure_render.cpp
@@ -66,6 +68,8 @@ add_library(sensegraph_render STATIC
   path_figure.cpp
   plot_axes.cpp
   posture_sketch.cpp
+  sweep_figure.cpp
+  sweep_plot_data.cpp
   velocity_bars.cpp
   velocity_results.cpp
   velocity_series.cpp

@@ -28,6 +28,18 @@ void draw_on(cairo_surface_t* surface, int width, int height, const CairoDrawing
 
 }  // namespace
 
+void cairo_measure(const std::function<void(cairo_t* cr)>& measure) {
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  try {
+    check(cairo_surface_status(surface), "image surface");
+    draw_on(surface, 1, 1, [&](cairo_t* cr, double, double) { measure(cr); });
+  } catch (...) {
+    cairo_surface_destroy(surface);
+    throw;
+  }
+  cairo_surface_destroy(surface);
+}
+
 std::string cairo_png(int width, int height, const CairoDrawing& draw) {
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
   std::string out;

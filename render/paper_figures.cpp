@@ -6,6 +6,7 @@
 
 #include "core/experiment/paper_protocol.h"
 #include "keyframes/io/atomic_file.h"
+#include "render/decision_figure.h"
 #include "render/figure_region.h"
 #include "render/graph_layout.h"
 #include "render/path_figure.h"
@@ -104,11 +105,10 @@ GraphRegion fig3_region(const MotionGraph& graph, const Fig3Choice& choice) {
   return heaviest_walk(graph, choice.start, choice.steps);
 }
 
-std::vector<std::string> write_paper_figures(const std::string& out_dir, const MotionGraph& graph,
-                                             const std::vector<ConditionTrace>& traces,
-                                             const VelocityResults* results, const Fig3Choice& fig3,
-                                             const PostureProvider& postures,
-                                             const FigureStyle& style) {
+std::vector<std::string> write_paper_figures(
+    const std::string& out_dir, const MotionGraph& graph, const std::vector<ConditionTrace>& traces,
+    const VelocityResults* results, const std::vector<DecisionShares>* decisions,
+    const Fig3Choice& fig3, const PostureProvider& postures, const FigureStyle& style) {
   const fs::path dir(out_dir);
   for (const ConditionTrace& t : traces) check_trace_matches(graph, *t.trace);
   const GraphRegion fig3_part = fig3_region(graph, fig3);
@@ -139,6 +139,10 @@ std::vector<std::string> write_paper_figures(const std::string& out_dir, const M
       add_pair(files, dir, "velocity_" + figure_file_stem(c.condition), std::move(p.png),
                std::move(p.svg));
     }
+  }
+  if (decisions) {
+    PlotImage chart = decision_shares_chart(*decisions);
+    add_pair(files, dir, "decisions", std::move(chart.png), std::move(chart.svg));
   }
   std::vector<std::string> written;
   for (const PendingFile& f : files) {

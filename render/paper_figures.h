@@ -6,6 +6,7 @@
 //   fig4_<condition>.{png,svg}      each replay trace on the offline layout (Fig. 4 a-e)
 //   velocity_bars.{png,svg}         mean velocity per condition, ours and the paper's
 //   velocity_<condition>.{png,svg}  v(t) of the runs of each condition
+//   decisions.{png,svg}             the replay's decision shares per condition
 //
 // Everything is rendered in memory first and then written file by file atomically, so a
 // failure while drawing leaves no figure half-written (the posture pictures are written
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "core/graph/motion_graph.h"
+#include "render/decision_shares.h"
 #include "render/figure_region.h"
 #include "render/graph_figures.h"
 #include "render/posture_provider.h"
@@ -57,14 +59,13 @@ GraphRegion fig3_region(const MotionGraph& graph, const Fig3Choice& choice);
 std::string posture_folder(const std::string& out_dir);
 
 // Writes the figures listed above into out_dir (which must exist) and returns the paths
-// written, in that order. traces may be empty (no Fig. 4), results null (no plots), postures
-// empty (Fig. 3 without pictures). Throws std::invalid_argument for a trace that does not
-// match graph or a bad Fig3Choice (nothing written then), std::runtime_error when a file
-// cannot be written.
-std::vector<std::string> write_paper_figures(const std::string& out_dir, const MotionGraph& graph,
-                                             const std::vector<ConditionTrace>& traces,
-                                             const VelocityResults* results, const Fig3Choice& fig3,
-                                             const PostureProvider& postures,
-                                             const FigureStyle& style = {});
+// written, in that order. traces may be empty (no Fig. 4), results null (no velocity plots),
+// decisions null (no decision chart), postures empty (Fig. 3 without pictures). Throws
+// std::invalid_argument for a trace that does not match graph or a bad Fig3Choice (nothing written
+// then), std::runtime_error when a file cannot be written.
+std::vector<std::string> write_paper_figures(
+    const std::string& out_dir, const MotionGraph& graph, const std::vector<ConditionTrace>& traces,
+    const VelocityResults* results, const std::vector<DecisionShares>* decisions,
+    const Fig3Choice& fig3, const PostureProvider& postures, const FigureStyle& style = {});
 
 }  // namespace sg

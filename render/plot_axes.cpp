@@ -1,7 +1,9 @@
 #include "render/plot_axes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace sg {
 
@@ -20,6 +22,17 @@ std::string tick_label(double v, double step) {
   const int decimals = step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
   std::snprintf(buf, sizeof buf, "%.*f", decimals, std::abs(v) < step * 1e-6 ? 0.0 : v);
   return buf;
+}
+
+// "10³", "10⁻²" for exponents 3 and -2 (rounded to whole numbers).
+std::string power_of_ten(double exponent) {
+  static const char* const digits[] = {"\u2070", "\u00b9", "\u00b2", "\u00b3", "\u2074",
+                                       "\u2075", "\u2076", "\u2077", "\u2078", "\u2079"};
+  const long k = std::lround(exponent);
+  std::string out = "10";
+  if (k < 0) out += "\u207b";
+  for (const char c : std::to_string(std::labs(k))) out += digits[c - '0'];
+  return out;
 }
 
 }  // namespace
@@ -51,6 +64,49 @@ double text_width(cairo_t* cr, const std::string& text, double size, bool bold) 
   cairo_text_extents_t e;
   cairo_text_extents(cr, text.c_str(), &e);
   return e.x_advance;
+}
+
+std::string fitted_text(cairo_t* cr, const std::string& text, double size, double max_width,
+                        bool bold) {
+  if (text_width(cr, text, size, bold) <= max_width) return text;
+  const std::string ellipsis = "\u2026";
+  std::string s = text;
+  while (!s.empty()) {
+    while (!s.empty() && (static_cast<unsigned char>(s.back()) & 0xc0) == 0x80) s.pop_back();
+    if (!s.empty()) s.pop_back();  // the lead byte of the last character, or an ASCII one
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    if (text_width(cr, s + ellipsis, size, bold) <= max_width) return s + ellipsis;
+  }
+  return ellipsis;
+}
+
+std::vector<std::string> wrapped_text(cairo_t* cr, const std::string& text, double size,
+                                      double max_width, int max_lines,
+                                      const std::string& separator) {
+  std::vector<std::string> pieces;
+  for (std::size_t begin = 0;;) {
+    const std::size_t end = separator.empty() ? std::string::npos : text.find(separator, begin);
+    pieces.push_back(text.substr(begin, end == std::string::npos ? end : end - begin));
+    if (end == std::string::npos) break;
+    begin = end + separator.size();
+  }
+  std::string line_end = separator;
+  while (!line_end.empty() && line_end.back() == ' ') line_end.pop_back();
+  std::vector<std::string> lines;
+  std::string line = pieces[0];
+  for (std::size_t i = 1; i < pieces.size(); ++i) {
+    const std::string longer = line + separator + pieces[i];
+    const std::string after = i + 1 < pieces.size() ? line_end : "";
+    if (text_width(cr, longer + after, size) <= max_width ||
+        static_cast<int>(lines.size()) + 1 >= max_lines) {
+      line = longer;  // fits, or the last line: it takes the rest, shortened below
+      continue;
+    }
+    lines.push_back(fitted_text(cr, line + line_end, size, max_width));
+    line = pieces[i];
+  }
+  lines.push_back(fitted_text(cr, line, size, max_width));
+  return lines;
 }
 
 void draw_text(cairo_t* cr, double x, double y, const std::string& text, double size, Align align,
@@ -96,9 +152,14 @@ void draw_y_axis(cairo_t* cr, const PlotArea& a, const std::string& title) {
   cairo_restore(cr);
 }
 
-void draw_x_axis(cairo_t* cr, const PlotArea& a, const std::string& title) {
-  const std::vector<double> ticks = nice_ticks(a.x_min, a.x_max, 10);
+void draw_x_axis(cairo_t* cr, const PlotArea& a, const std::string& title, bool log10_axis) {
+  // About ten ticks; on a log axis at whole decades (every one up to ten decades, then every
+  // other or fifth), since 10^0.5 is no value anyone reads off an axis.
+  const int target =
+      log10_axis ? std::clamp(static_cast<int>(std::ceil(a.x_max - a.x_min)), 1, 10) : 10;
+  const std::vector<double> ticks = nice_ticks(a.x_min, a.x_max, target);
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
+  auto label = [&](double v) { return log10_axis ? power_of_ten(v) : tick_label(v, step); };
   set_colour(cr, 0x000000);
   cairo_set_line_width(cr, 1);
   for (double v : ticks) {
@@ -106,7 +167,7 @@ void draw_x_axis(cairo_t* cr, const PlotArea& a, const std::string& title) {
     cairo_move_to(cr, x, a.bottom);
     cairo_line_to(cr, x, a.bottom + 5);
     cairo_stroke(cr);
-    draw_text(cr, x, a.bottom + 19, tick_label(v, step), 12, Align::Centre);
+    draw_text(cr, x, a.bottom + 19, label(v), 12, Align::Centre);
   }
   draw_text(cr, (a.left + a.right) / 2, a.bottom + 40, title, 13, Align::Centre);
 }

@@ -10,6 +10,10 @@ sg_add_test(test_graph_figures test_graph_figures.cpp LIBS sensegraph_render Pkg
 sg_add_test(test_figure_region test_figure_region.cpp LIBS sensegraph_render)
 sg_add_test(test_plots test_plots.cpp LIBS sensegraph_render PkgConfig::TINYXML2
   ENVIRONMENT ${SG_RENDER_TEST_ENV})
+sg_add_test(test_decision_figure test_decision_figure.cpp LIBS sensegraph_render PkgConfig::TINYXML2
+  ENVIRONMENT ${SG_RENDER_TEST_ENV})
+sg_add_test(test_sweep_figure test_sweep_figure.cpp LIBS sensegraph_render PkgConfig::TINYXML2
+  ENVIRONMENT ${SG_RENDER_TEST_ENV})
 sg_add_test(test_paper_figures test_paper_figures.cpp LIBS sensegraph_render
   ENVIRONMENT ${SG_RENDER_TEST_ENV})
 # Runs the sensegraph executable itself (which inherits the environment).
@@ -17,6 +21,11 @@ sg_add_test(test_figures_command test_figures_command.cpp LIBS sensegraph_render
   ENVIRONMENT ${SG_RENDER_TEST_ENV})
 target_compile_definitions(test_figures_command PRIVATE SG_SENSEGRAPH="$<TARGET_FILE:sensegraph>")
 add_dependencies(test_figures_command sensegraph)
+# Runs the sensegraph executable itself: a tiny sweep, a few seconds.
+sg_add_test(test_sweep_command test_sweep_command.cpp LIBS sensegraph_render
+  ENVIRONMENT ${SG_RENDER_TEST_ENV})
+target_compile_definitions(test_sweep_command PRIVATE SG_SENSEGRAPH="$<TARGET_FILE:sensegraph>")
+add_dependencies(test_sweep_command sensegraph)
 sg_add_test(test_osmesa_context test_osmesa_context.cpp LIBS sensegraph_render)
 sg_add_test(test_render_geometry test_render_geometry.cpp LIBS sensegraph_render)
 sg_add_test(test_shadow_region test_shadow_region.cpp LIBS sensegraph_render)

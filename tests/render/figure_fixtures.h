@@ -100,6 +100,11 @@ inline std::array<std::uint8_t, 4> pixel(const Image& im, double x, double y) {
   return im.at(static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)));
 }
 
+// The cairo plots put bars and markers on whole pixels: tests find them by exact colour.
+inline bool has_colour(const std::array<std::uint8_t, 4>& px, unsigned rgb) {
+  return px[0] == ((rgb >> 16) & 0xff) && px[1] == ((rgb >> 8) & 0xff) && px[2] == (rgb & 0xff);
+}
+
 // A fresh folder under the system temp dir, removed by the destructor.
 class TempDir {
  public:

@@ -1,5 +1,6 @@
-// `sensegraph figures` end to end, run as a program: the figures it lists exist, and bad
-// inputs end with exit code 2, a "file:line: reason" message and no figure written.
+// `sensegraph figures` end to end, run as a program: the figures it lists exist (the decision
+// chart drawn from results.json), and bad inputs end with exit code 2, a "file:line: reason"
+// message and no figure written.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -8,6 +9,8 @@
 
 #include "core/graph/graph_file.h"
 #include "figure_fixtures.h"
+#include "render/decision_figure.h"
+#include "render/png_io.h"
 
 namespace sg {
 namespace {
@@ -73,6 +76,52 @@ TEST_F(FiguresCommand, WritesAndListsTheFigures) {
     EXPECT_NE(o.out.find(name), std::string::npos) << name << " not listed";
   }
   EXPECT_NE(read(dir_.path() / "out" / "fig4_flat.svg").find("Fig. 4(a)"), std::string::npos);
+}
+
+// A results.json as sensegraph paper writes it, cut to one condition with one graph run whose
+// replay decided edge 100 times and reach 300 (reach_count) times.
+void write_results(const fs::path& path, const std::string& reach_count) {
+  std::ofstream(path) << R"({"conditions": [{"condition": "flat", "label": "identical",
+    "paper": {"open_loop_cm_s": 5.25, "graph_cm_s": 7.86}, "open_loop": [],
+    "graph": [{"mode": "graph", "seed": 1, "ok": true, "duration_s": 10,
+      "mean_velocity_cm_s": 3, "sample_period_s": 0.5, "velocity_cm_s": [3, 3],
+      "graph": {"decisions": {
+        "per_branch": {"edge": 100, "inside-no-edge": 0, "reach": )"
+                      << reach_count << R"(, "hold": 0},
+        "per_channel_kind": {"joint": 400, "force": 0, "time": 0}}}}]}]}
+)";
+}
+
+TEST_F(FiguresCommand, DrawsTheDecisionChartFromTheResults) {
+  write_results(dir_.path() / "results.json", "300");
+  const Outcome o = run_figures(dir_, "--graph " + in("graph.json") + " --results " +
+                                          in("results.json") + " --out " + in("out"));
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(o.out.find("decisions.png"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("decisions.svg"), std::string::npos) << o.out;
+  const Image im = decode_png(read(dir_.path() / "out" / "decisions.png"), "decisions.png");
+  // The branch bar: reach three times as long as edge, along any row through it.
+  int reach = 0, edge = 0;
+  for (int y = 0; y < im.height; ++y) {
+    int r = 0, e = 0;
+    for (int x = 0; x < im.width; ++x) {
+      r += test::has_colour(im.at(x, y), kBranchColours[2]);
+      e += test::has_colour(im.at(x, y), kBranchColours[0]);
+    }
+    if (r > reach) reach = r, edge = e;
+  }
+  EXPECT_GT(reach, 300);
+  EXPECT_NEAR(reach, 3 * edge, 4);
+}
+
+TEST_F(FiguresCommand, ABadDecisionCountIsAnInputError) {
+  write_results(dir_.path() / "results.json", "\"many\"");
+  const Outcome o = run_figures(dir_, "--graph " + in("graph.json") + " --results " +
+                                          in("results.json") + " --out " + in("out"));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("results.json:6: "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("\"reach\""), std::string::npos) << o.err;
+  EXPECT_TRUE(figures().empty());
 }
 
 TEST_F(FiguresCommand, ABrokenTraceFileIsAnInputError) {

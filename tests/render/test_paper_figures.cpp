@@ -44,8 +44,9 @@ TEST(PaperFigures, WritesEveryFigureAsPngAndSvg) {
   const MotionGraph g = test::ring();
   const MotionGraph trace = test::trace_of_ring(g);
   const VelocityResults v = results();
+  const std::vector<DecisionShares> decisions = {{"flat", {5, 1, 3, 1}, {8, 1, 1}}};
   const std::vector<std::string> written = write_paper_figures(
-      dir.path().string(), g, {{"friction=0.1", &trace}}, &v, {},
+      dir.path().string(), g, {{"friction=0.1", &trace}}, &v, &decisions, {},
       joint_angle_postures(g.metadata().joint_names, posture_folder(dir.path().string())));
   std::vector<std::string> names;
   for (const std::string& w : written) names.push_back(fs::path(w).filename().string());
@@ -53,7 +54,8 @@ TEST(PaperFigures, WritesEveryFigureAsPngAndSvg) {
                        "fig2_graph.png", "fig2_graph.svg", "fig3_postures.png", "fig3_postures.svg",
                        "fig4_friction_0.1.png", "fig4_friction_0.1.svg", "velocity_bars.png",
                        "velocity_bars.svg", "velocity_flat.png", "velocity_flat.svg",
-                       "velocity_rough_noise.png", "velocity_rough_noise.svg"}));
+                       "velocity_rough_noise.png", "velocity_rough_noise.svg", "decisions.png",
+                       "decisions.svg"}));
   for (const std::string& w : written) {
     if (w.ends_with(".png")) {
       EXPECT_GT(decode_png(read(w), w).width, 100) << w;
@@ -78,8 +80,9 @@ TEST(PaperFigures, AMismatchedTraceWritesNothing) {
   MotionGraph smaller(test::ring_metadata());
   smaller.add_node(test::state(0, 0, 0), 0, 0, Origin::Offline);
   const MotionGraph foreign = make_trace_graph(smaller);
-  EXPECT_THROW(write_paper_figures(dir.path().string(), g, {{"flat", &foreign}}, nullptr, {}, {}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      write_paper_figures(dir.path().string(), g, {{"flat", &foreign}}, nullptr, nullptr, {}, {}),
+      std::invalid_argument);
   EXPECT_TRUE(fs::is_empty(dir.path()));
   EXPECT_THROW(check_trace_matches(g, foreign), std::invalid_argument);
   EXPECT_NO_THROW(check_trace_matches(g, test::trace_of_ring(g)));
