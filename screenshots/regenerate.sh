@@ -22,7 +22,7 @@ trap 'rm -rf "$work"' EXIT
 "$bin" gui --headless --script screenshots/gui_tour.txt >/dev/null
 
 "$bin" paper --quick --out "$work/paper" >/dev/null
-for f in fig2_graph fig3_postures fig4_flat fig4_mass_0.5 velocity_bars velocity_flat; do
+for f in fig2_graph fig3_postures fig4_flat fig4_mass_0.5 velocity_bars velocity_flat decisions; do
   cp "$work/paper/$f.png" "$out/$f.png"
 done
 cp "$work/paper/results.md" "$out/results_quick.md"
