@@ -183,14 +183,19 @@ int cmd_sweep(const Arguments& argv) {
   // The figures come after sweep.csv and sweep.json: the numbers are safe on disk if drawing
   // fails. Parameter names are sweep_parameters() names ("servo.kp"), safe in a file name.
   std::printf("figures:");
-  for (const SweepPlotData& plot : sweep_plots_from_json(j, (in.out / "sweep.json").string())) {
+  std::vector<SweepPlotData> plots = sweep_plots_from_json(j, (in.out / "sweep.json").string());
+  const bool severity = plots.empty();
+  if (severity) plots = severity_plots_from_json(j, (in.out / "sweep.json").string());
+  for (const SweepPlotData& plot : plots) {
     const PlotImage image = sweep_ratio_plot(plot);
-    const std::string stem = "sweep_" + plot.parameter;
+    const std::string stem = severity ? "sweep_severity" : "sweep_" + plot.parameter;
     write_file_atomically((in.out / (stem + ".png")).string(), image.png);
     write_file_atomically((in.out / (stem + ".svg")).string(), image.svg);
     std::printf(" %s.png %s.svg", stem.c_str(), stem.c_str());
   }
-  std::fputs(spec.axes.empty() ? " none (no --param)\n" : "\n", stdout);
+  std::fputs(
+      plots.empty() ? " none (no --param, and no flat condition for severity curves)\n" : "\n",
+      stdout);
   std::printf("%d runs done, %d reused, %.0f s; written to %s\n", results.runs_done,
               results.runs_reused, results.wall_time_s, in.out.string().c_str());
   return 0;

@@ -1,8 +1,10 @@
 #include "render/sweep_plot_data.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "core/experiment/sweep_parameters.h"
@@ -123,6 +125,53 @@ std::vector<SweepPlotData> sweep_plots_from_json(const nlohmann::json& sweep,
   for (std::size_t a = 0; a < axes.size(); ++a)
     plots.push_back(plot_along(a, axes, conditions, entries));
   return plots;
+}
+
+std::vector<SweepPlotData> severity_plots_from_json(const nlohmann::json& sweep,
+                                                    const std::string& file_label) {
+  std::vector<SweepPlotData> out;
+  // Shape and values are checked by the reader of the parameter plots first.
+  sweep_plots_from_json(sweep, file_label);
+  if (!sweep.at("axes").empty()) return out;
+  struct Point {
+    double open_loop = 0, ratio = 0;
+  };
+  std::map<std::string, Point> by_condition;
+  for (const nlohmann::json& e : sweep.at("summary")) {
+    const nlohmann::json& r = e.at("v_ratio");
+    by_condition[e.at("condition").get<std::string>()] = {
+        e.at("open_loop_v_cm_s").at("mean").get<double>(),
+        r.is_null() ? std::numeric_limits<double>::quiet_NaN() : 100.0 * r.get<double>()};
+  }
+  const auto flat = by_condition.find("flat");
+  if (flat == by_condition.end() || !(flat->second.open_loop > 0)) return out;
+  const auto loss = [&](const Point& p) {
+    return 100.0 * (1.0 - p.open_loop / flat->second.open_loop);
+  };
+  std::map<std::string, std::vector<std::pair<double, double>>> families;  // (loss, ratio)
+  for (const auto& [condition, point] : by_condition) {
+    if (condition == "flat" || condition.find(',') != std::string::npos) continue;
+    std::string family = condition.substr(0, condition.find_first_of("=:"));
+    if (family == "rough") family = "roughness";
+    if (family == "noise") continue;
+    families[family].push_back({loss(point), point.ratio});
+  }
+  SweepPlotData plot;
+  plot.parameter = "the open-loop's own loss";
+  plot.unit = "% of its flat-ground speed";
+  for (auto& [family, points] : families) {
+    points.push_back({0.0, flat->second.ratio});
+    std::sort(points.begin(), points.end());
+    SweepLine line;
+    line.label = family;
+    for (const auto& [x, ratio] : points) {
+      line.x.push_back(x);
+      line.ratio_percent.push_back(ratio);
+    }
+    plot.lines.push_back(std::move(line));
+  }
+  if (!plot.lines.empty()) out.push_back(std::move(plot));
+  return out;
 }
 
 }  // namespace sg

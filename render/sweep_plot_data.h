@@ -34,4 +34,12 @@ struct SweepPlotData {
 std::vector<SweepPlotData> sweep_plots_from_json(const nlohmann::json& sweep,
                                                  const std::string& file_label = "sweep.json");
 
+// The severity curves of a sweep over conditions only (no axes) that includes "flat": per
+// perturbation family (friction=F, slope=DEG, mass=M, roughness=S with "rough" as S = 1), the
+// graph / open-loop ratio against the open-loop's own loss, 100 x (1 - v_open(c) / v_open(flat))
+// in percent, each line starting at flat's point (loss 0). Combined conditions ("a=1,b=2") are
+// left out. Empty when the sweep has axes or no flat condition; InputError as above.
+std::vector<SweepPlotData> severity_plots_from_json(const nlohmann::json& sweep,
+                                                    const std::string& file_label = "sweep.json");
+
 }  // namespace sg

@@ -258,6 +258,48 @@ TEST(SweepPlotData, MissingEntriesAreNanAndNoAxesGiveNoPlots) {
   EXPECT_TRUE(sweep_plots_from_json(flat).empty());
 }
 
+TEST(SweepPlotData, SeverityCurvesPlotTheRatioAgainstTheOpenLoopsOwnLoss) {
+  // Open-loop 10 cm/s on flat, 8 at friction 0.5 (20 % loss), 5 at 0.1 (50 %); 9 on a 10 deg
+  // slope (10 %); "rough" counts as roughness 1; a combined condition is left out.
+  nlohmann::json summary = nlohmann::json::array();
+  const auto entry = [&](const char* c, double open_loop, double ratio) {
+    summary.push_back({{"values", nlohmann::json::array()},
+                       {"condition", c},
+                       {"open_loop_v_cm_s", {{"mean", open_loop}}},
+                       {"v_ratio", ratio}});
+  };
+  entry("flat", 10, 1.3);
+  entry("friction=0.1", 5, 0.7);
+  entry("friction=0.5", 8, 1.5);
+  entry("slope=10", 9, 0.9);
+  entry("rough", 1, 0.8);
+  entry("friction=0.5,slope=10", 4, 2.0);
+  const nlohmann::json sweep = {
+      {"format", "sensegraph-sweep"},
+      {"version", 1},
+      {"axes", nlohmann::json::array()},
+      {"conditions",
+       {"flat", "friction=0.1", "friction=0.5", "slope=10", "rough", "friction=0.5,slope=10"}},
+      {"summary", summary}};
+  const std::vector<SweepPlotData> plots = severity_plots_from_json(sweep);
+  ASSERT_EQ(plots.size(), 1u);
+  ASSERT_EQ(plots[0].lines.size(), 3u);  // friction, roughness, slope
+  const SweepLine& friction = plots[0].lines[0];
+  EXPECT_EQ(friction.label, "friction");
+  ASSERT_EQ(friction.x.size(), 3u);
+  EXPECT_NEAR(friction.x[0], 0, 1e-9);
+  EXPECT_NEAR(friction.x[1], 20, 1e-9);
+  EXPECT_NEAR(friction.x[2], 50, 1e-9);
+  EXPECT_NEAR(friction.ratio_percent[0], 130, 1e-9);  // flat's point starts every line
+  EXPECT_NEAR(friction.ratio_percent[1], 150, 1e-9);
+  EXPECT_NEAR(friction.ratio_percent[2], 70, 1e-9);
+  EXPECT_EQ(plots[0].lines[1].label, "roughness");
+  EXPECT_NEAR(plots[0].lines[1].x[1], 90, 1e-9);
+  EXPECT_EQ(plots[0].lines[2].label, "slope");
+  // A sweep with axes has parameter plots instead.
+  EXPECT_TRUE(severity_plots_from_json(two_axis_sweep()).empty());
+}
+
 TEST(SweepPlotData, RejectsASummaryThatDoesNotMatchTheAxes) {
   nlohmann::json sweep = two_axis_sweep();
   sweep["summary"][2]["values"][1] = 0.15;
