@@ -20,5 +20,6 @@ target_sources(sensegraph_core PRIVATE
   sweep.cpp
   sweep_parameters.cpp
   servo_noise.cpp
+  sign_test.cpp
   timestep_study.cpp
 )

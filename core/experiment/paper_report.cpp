@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "core/experiment/sign_test.h"
+
 namespace sg {
 
 namespace {
@@ -62,6 +64,24 @@ nlohmann::json runs_json(const std::vector<RunResult>& runs) {
     a.push_back(std::move(j));
   }
   return a;
+}
+
+// The pairs (same seed, both runs completed) of one measure, open-loop then graph.
+SignTest sign_test_of(const ConditionRuns& c, double RunResult::*field) {
+  std::vector<double> a, b;
+  for (std::size_t i = 0; i < c.open_loop.size() && i < c.graph.size(); ++i) {
+    if (!c.open_loop[i].ok || !c.graph[i].ok) continue;
+    a.push_back(c.open_loop[i].*field);
+    b.push_back(c.graph[i].*field);
+  }
+  return paired_sign_test(a, b);
+}
+
+std::string sign_test_text(const SignTest& t) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%d of %d, p = %.3g", t.wins, t.wins + t.losses + t.ties,
+                t.p_two_sided);
+  return buf;
 }
 
 }  // namespace
@@ -140,6 +160,20 @@ std::string paper_results_markdown(const PaperResults& r) {
   };
   for (const ConditionRuns& c : r.conditions) progress_row(c);
   progress_row(r.noise);
+
+  // Paired by seed: how often the graph beat open-loop, and the two-sided sign test.
+  md +=
+      "\nGraph against open-loop paired by seed (sign test, two-sided; ties count as not "
+      "won):\n\n| condition | graph faster (v) | graph further (forward progress) |\n"
+      "|---|---|---|\n";
+  auto sign_row = [&](const ConditionRuns& c) {
+    std::snprintf(buf, sizeof buf, "| %s | %s | %s |\n", c.label.c_str(),
+                  sign_test_text(sign_test_of(c, &RunResult::mean_velocity_cm_s)).c_str(),
+                  sign_test_text(sign_test_of(c, &RunResult::forward_progress_m)).c_str());
+    md += buf;
+  };
+  for (const ConditionRuns& c : r.conditions) sign_row(c);
+  sign_row(r.noise);
 
   // Tempo: the graph replay's t* runs faster or slower than the key-frames' clock; open-loop
   // at that tempo is the baseline that tells tempo from correction.

@@ -219,7 +219,11 @@ SweepResults run_sweep(const StudySettings& base, const Motion& motion, const Sw
   std::map<std::string, Recorded> graphs;
   std::map<std::string, SweepRun> open_loop;
   std::vector<Job<int>> jobs;
-  for (const auto& [key, values] : graph_keys) {
+  // (Named copies of the keys and values: lambdas cannot capture structured bindings before
+  // C++20's P1091, which clang 14 lacks.)
+  for (const auto& entry : graph_keys) {
+    const std::string key = entry.first;
+    const std::vector<double> values = entry.second;
     const fs::path path = dir / "graphs" / file_name(key);
     const fs::path failure = dir / "graphs" / file_name(key + ".failed");
     graphs[key];
@@ -244,10 +248,11 @@ SweepResults run_sweep(const StudySettings& base, const Motion& motion, const Sw
     o.transition_time = kPaperTransitionTime;
     return o;
   }();
-  for (const auto& [key, values] : open_loop_keys)
+  for (const auto& entry : open_loop_keys)
     for (const std::string& condition : spec.conditions)
       for (const std::uint64_t seed : spec.seeds) {
-        const std::string k = run_key(key, condition, seed);
+        const std::vector<double>& values = entry.second;
+        const std::string k = run_key(entry.first, condition, seed);
         const RunFile f{dir / "runs" / "open-loop" / file_name(k), k + "__" + duration};
         if (const auto r = read_run(f)) {
           open_loop[k] = *r;

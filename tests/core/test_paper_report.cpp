@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/experiment/paper_report.h"
+#include "core/experiment/sign_test.h"
 
 namespace sg {
 namespace {
@@ -65,6 +66,33 @@ TEST(PaperReport, ComparesTheGraphWithOpenLoopAtItsTempoAndSharesItsDecisions) {
   EXPECT_DOUBLE_EQ(j["graph_tempo"].get<double>(), 1.3);
   EXPECT_DOUBLE_EQ(j["conditions"][0]["open_loop_at_graph_tempo"][0]["tempo"].get<double>(), 1.3);
   EXPECT_EQ(j["conditions"][0]["graph"][0]["graph"]["decisions"]["per_branch"]["reach"], 60);
+}
+
+TEST(PaperReport, EachRowHasAPairedSignTest) {
+  PaperResults r = results(true);
+  // Five seeds of identical conditions: the graph faster in 4, slower in 1.
+  r.conditions[0].open_loop = {run(8), run(8), run(8), run(8), run(8)};
+  r.conditions[0].graph = {run(9), run(9), run(9), run(7), run(9)};
+  const std::string md = paper_results_markdown(r);
+  // P(X <= 1) for Binomial(5, 1/2) = 6/32; two-sided 0.375.
+  EXPECT_NE(md.find("| identical conditions | 4 of 5, p = 0.375 |"), std::string::npos) << md;
+}
+
+TEST(SignTest, CountsWinsAndGivesTheExactTwoSidedBinomialP) {
+  const SignTest all = paired_sign_test({1, 2, 3, 4, 5}, {2, 3, 4, 5, 6});
+  EXPECT_EQ(all.wins, 5);
+  EXPECT_EQ(all.losses, 0);
+  EXPECT_DOUBLE_EQ(all.p_two_sided, 2.0 / 32.0);  // the smallest p five pairs can give
+  const SignTest half = paired_sign_test({1, 1, 1, 1}, {2, 2, 0, 0});
+  EXPECT_DOUBLE_EQ(half.p_two_sided, 1.0);
+  const SignTest ties = paired_sign_test({1, 1, 1}, {1, 2, 1});
+  EXPECT_EQ(ties.ties, 2);
+  EXPECT_DOUBLE_EQ(ties.p_two_sided, 1.0);  // one untied pair
+  // 10 of 10: 2 / 1024.
+  EXPECT_DOUBLE_EQ(
+      paired_sign_test(std::vector<double>(10, 0), std::vector<double>(10, 1)).p_two_sided,
+      2.0 / 1024.0);
+  EXPECT_THROW(paired_sign_test({1}, {1, 2}), std::invalid_argument);
 }
 
 TEST(PaperReport, SaysWhenTransitionTimeWasMeasured) {
