@@ -201,9 +201,12 @@ struct Converter {
       rj.parent_link = p.parent_link;
       rj.origin = p.origin;
       rj.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
-      if (!rj.axis.allFinite() || rj.axis.norm() < 1e-9)
+      // stableNorm: a finite axis such as (1e308, 1, 0) overflows the plain norm's squares
+      // and would normalise to zero (found by fuzz_robot_urdf).
+      const double axis_norm = rj.axis.allFinite() ? rj.axis.stableNorm() : 0.0;
+      if (!(axis_norm >= 1e-9) || !std::isfinite(axis_norm))
         throw InputError(file, line, "joint '" + j.name + "' has a zero or invalid axis");
-      rj.axis.normalize();
+      rj.axis /= axis_norm;
       rj.limited = j.type == urdf::Joint::REVOLUTE;
       if (j.limits) {
         rj.lower = j.limits->lower;

@@ -237,6 +237,17 @@ TEST(RobotLoader, RejectsNumbersThatAreNotFinite) {
                   "link 'base': <mass> value=\"-1\": a mass cannot be negative");
 }
 
+TEST(RobotLoader, AHugeButFiniteAxisComponentStillGivesAUnitAxis) {
+  // (1e308, 1, 0): the plain norm's squares overflow to infinity and would have normalised
+  // the axis to zero (found by fuzz_robot_urdf); the stable norm does not.
+  const RobotModel m =
+      parse_robot_urdf(with(R"(<axis xyz="0 1 0"/>)", R"(<axis xyz="1e308 1 0"/>)"), "arm.urdf");
+  EXPECT_NEAR(m.joints[0].axis.norm(), 1.0, 1e-12);
+  EXPECT_NEAR(m.joints[0].axis.x(), 1.0, 1e-12);
+  expect_rejected(with(R"(<axis xyz="0 1 0"/>)", R"(<axis xyz="1e-12 0 0"/>)"), 12,
+                  "zero or invalid axis");
+}
+
 TEST(RobotLoader, RejectsMalformedNumbersAtTheirLine) {
   expect_rejected(with(R"(<axis xyz="0 1 0"/>)", R"(<axis xyz="0 1"/>)"), 14,
                   "<axis> xyz=\"0 1\": needs 3 numbers, has 2");
