@@ -21,7 +21,7 @@ GraphRecorderObserver::GraphRecorderObserver(GraphRecorder& recorder, MotionGrap
       samples_per_run_(samples_per_run) {}
 
 void GraphRecorderObserver::begin(const Simulation& sim) {
-  recorder_.begin_execution(sense(sim, 0.0), clock_);
+  recorder_.begin_execution(sense(sim, 0.0), clock_, sim.servo_targets());
 }
 
 bool GraphRecorderObserver::after_step(const Simulation& sim, long steps_done) {
@@ -34,7 +34,7 @@ bool GraphRecorderObserver::after_step(const Simulation& sim, long steps_done) {
   if (motion_.loop && s < samples_per_run_ &&
       std::floor(t / motion_.period) > std::floor(t0 / motion_.period))
     graph_.count_execution();
-  recorder_.observe(sense(sim, t), clock_);
+  recorder_.observe(sense(sim, t), clock_, sim.servo_targets());
   simulated_s_ += sample_period_;
   return true;
 }

@@ -89,6 +89,10 @@ std::vector<SweepParameter> make_parameters() {
   p.push_back(flag("player.reach_from_targets",
                    "reach commands start from the last targets (1) or the sensed angles (0)",
                    &PlayerParams::reach_from_targets));
+  p.push_back(
+      flag("player.command_recorded_targets",
+           "commands go to the targets recorded with each node (1) or its encoder angles (0)",
+           &PlayerParams::command_recorded_targets));
   p.push_back(flag("player.advancing_state_time",
                    "the state's time is t* + time since the command (1) or t* frozen (0)",
                    &PlayerParams::advancing_state_time));

@@ -4,13 +4,17 @@
 // disagree with its own normalisation.
 //
 //   {
-//     "format": "sensegraph-graph", "version": 1,
+//     "format": "sensegraph-graph", "version": 2,
 //     "metadata": {motion, robot, joint_names, fsr_names, encoder_sigma, fsr_sigma,
 //                  time_scale, delta, period, sample_period, dwell_bin_width, executions,
 //                  pruned},
-//     "nodes": [{id, time, angles, forces, created_at, execution, origin, visits}, ...],
+//     "nodes": [{id, time, angles, [commanded,] forces, created_at, execution, origin, visits},
+//               ...],
 //     "edges": [{from, to, weight, origin, dwell: [[bin, count], ...]}, ...]
 //   }
+//
+// Version 2 added the nodes' optional "commanded" servo targets (Node::commanded); version 1
+// files are still read, their nodes without them.
 //
 // One node or edge per line, so that diffs and error lines point at one element. Writing is
 // deterministic and numbers round-trip exactly: save -> load -> save gives the same bytes.
@@ -25,7 +29,7 @@
 namespace sg {
 
 inline constexpr std::string_view kGraphFileFormat = "sensegraph-graph";
-inline constexpr int kGraphFileVersion = 1;
+inline constexpr int kGraphFileVersion = 2;
 
 std::string graph_to_json(const MotionGraph& graph);
 

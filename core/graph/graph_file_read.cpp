@@ -38,11 +38,17 @@ Origin origin(const JsonField& field) {
   field.fail(field.name() + " must be \"offline\" or \"online\", not " + json_quoted(s));
 }
 
-JsonObject read_header(const JsonInput& input) {
+struct Header {
+  JsonObject root;
+  std::int64_t version;
+};
+
+Header read_header(const JsonInput& input) {
   const JsonObject root = json_root_object(input, "graph");
-  check_json_format(root, "graph", kGraphFileFormat, kGraphFileVersion);
+  const std::int64_t version =
+      check_json_format(root, "graph", kGraphFileFormat, kGraphFileVersion);
   require_exactly(root, {"format", "version", "metadata", "nodes", "edges"});
-  return root;
+  return {root, version};
 }
 
 GraphMetadata read_metadata(const JsonObject& root) {
@@ -75,14 +81,18 @@ GraphMetadata read_metadata(const JsonObject& root) {
   return m;
 }
 
-void read_nodes(const JsonObject& root, MotionGraph& g) {
+// version: the file's; "commanded" (optional) came with version 2.
+void read_nodes(const JsonObject& root, std::int64_t version, MotionGraph& g) {
   const JsonArray list = root.get("nodes").array();
   const GraphMetadata& m = g.metadata();
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string what = "node " + std::to_string(i);
     const JsonObject p = list[i].named(what).object().with_prefix(what + ": ");
-    require_exactly(
-        p, {"id", "time", "angles", "forces", "created_at", "execution", "origin", "visits"});
+    std::vector<std::string> fields{"id",         "time",      "angles", "forces",
+                                    "created_at", "execution", "origin", "visits"};
+    for (const std::string& f : fields) p.get(f);
+    if (version >= 2) fields.push_back("commanded");
+    p.allow_only(fields);
     const JsonField id = p.get("id");
     if (static_cast<std::size_t>(id.integer(0)) != i) {
       id.fail("\"id\" is " + id.json().dump() +
@@ -99,7 +109,9 @@ void read_nodes(const JsonObject& root, MotionGraph& g) {
     const double created_at = p.get("created_at").number();
     const auto execution = p.get("execution").integer(0, INT_MAX);
     const Origin o = origin(p.get("origin"));
-    const NodeId added = g.add_node(s, created_at, static_cast<int>(execution), o);
+    Eigen::VectorXd commanded;
+    if (const auto c = p.find("commanded")) commanded = vector(*c, m.joint_names.size(), "joints");
+    const NodeId added = g.add_node(s, created_at, static_cast<int>(execution), o, commanded);
     g.node(added).visits = p.get("visits").integer(0);
   }
 }
@@ -176,7 +188,7 @@ struct RobotNames {
 // read to the end first.
 MotionGraph graph_from_document(const JsonDocument& doc, const RobotNames* robot = nullptr) {
   const JsonInput input(doc);
-  const JsonObject root = read_header(input);
+  const auto [root, version] = read_header(input);
   MotionGraph graph(read_metadata(root));
   if (robot) {
     if (const auto m = graph_robot_mismatch(graph.metadata(), robot->joints, robot->fsrs)) {
@@ -185,7 +197,7 @@ MotionGraph graph_from_document(const JsonDocument& doc, const RobotNames* robot
       doc.fail(at, m->reason);
     }
   }
-  read_nodes(root, graph);
+  read_nodes(root, version, graph);
   read_edges(root, graph);
   return graph;
 }

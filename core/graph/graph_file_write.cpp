@@ -43,6 +43,7 @@ ordered_json node_json(const Node& n) {
   j["id"] = n.id;
   j["time"] = n.time;
   j["angles"] = to_array(n.angles);
+  if (n.commanded.size() > 0) j["commanded"] = to_array(n.commanded);
   j["forces"] = to_array(n.forces);
   j["created_at"] = n.created_at;
   j["execution"] = n.execution;

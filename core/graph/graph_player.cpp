@@ -67,6 +67,10 @@ std::optional<NodeId> GraphPlayer::next_node_in_time(double t_star) const {
   return best;
 }
 
+const Eigen::VectorXd& GraphPlayer::command_angles(NodeId id) const {
+  return params_.command_recorded_targets ? graph_.commanded_or_sensed(id) : graph_.node(id).angles;
+}
+
 bool GraphPlayer::command_finished(double now) const {
   return now - command_.issued_at + kClockTolerance >= command_.duration;
 }
@@ -120,8 +124,8 @@ void GraphPlayer::decide(const SensoryState& sensed, double now) {
     cmd.kind = CommandKind::Edge;
     cmd.edge = h;
     cmd.target = edge.to;
-    cmd.from = graph_.node(edge.from).angles;
-    cmd.to = graph_.node(edge.to).angles;
+    cmd.from = command_angles(edge.from);
+    cmd.to = command_angles(edge.to);
     cmd.duration = std::max(edge.dwell.mode(), sample_period_);
     ++stats_.edge_commands;
   } else {
@@ -137,7 +141,7 @@ void GraphPlayer::decide(const SensoryState& sensed, double now) {
       cmd.kind = CommandKind::Reach;
       cmd.target = *d;
       cmd.from = params_.reach_from_targets ? targets_ : sensed.angles;
-      cmd.to = graph_.node(*d).angles;
+      cmd.to = command_angles(*d);
       ++stats_.reach_commands;
     } else {
       cmd.kind = CommandKind::Hold;

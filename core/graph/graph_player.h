@@ -63,8 +63,12 @@ struct PlayerParams {
   //    so that the error that was holding the load is not dropped at every decision;
   //  - the time component of the sensed state is t* plus the clock time since the current
   //    command was issued, instead of t* frozen at the command's issue.
+  //  - edge and reach commands go to the servo targets the recording commanded when each node
+  //    was made (Node::commanded) instead of the encoder angles it read; a node without them
+  //    (a version 1 file) falls back to its angles.
   bool reach_from_targets = false;
   bool advancing_state_time = false;
+  bool command_recorded_targets = false;
 };
 
 struct PlayerStats {
@@ -132,6 +136,8 @@ class GraphPlayer {
  private:
   void decide(const SensoryState& sensed, double now);
   bool command_finished(double now) const;
+  // The angles a command sends the robot towards node id (params_.command_recorded_targets).
+  const Eigen::VectorXd& command_angles(NodeId id) const;
   std::optional<NodeId> next_node_in_time(double t_star) const;
   std::size_t distance_axis(const Eigen::VectorXd& s, NodeId c) const;
   void note_decision(const MotorCommand& cmd, double t_star_before);

@@ -10,8 +10,8 @@ MotionGraph prune(const MotionGraph& graph) {
   metadata.pruned = true;
   MotionGraph out(std::move(metadata));
   for (const Node& n : graph.nodes()) {
-    const NodeId id =
-        out.add_node(SensoryState{n.angles, n.forces, n.time}, n.created_at, n.execution, n.origin);
+    const NodeId id = out.add_node(SensoryState{n.angles, n.forces, n.time}, n.created_at,
+                                   n.execution, n.origin, n.commanded);
     out.node(id).visits = n.visits;
   }
   // Walking edges in id order keeps the surviving edges in their original relative order.

@@ -10,13 +10,15 @@ namespace sg {
 GraphRecorder::GraphRecorder(MotionGraph& graph, RecorderOptions options)
     : graph_(graph), options_(options), index_(index_node_centres(graph, options.index)) {}
 
-NodeId GraphRecorder::make_node(const SensoryState& state, double now) {
-  const NodeId id = graph_.add_node(state, now, execution_, options_.origin);
+NodeId GraphRecorder::make_node(const SensoryState& state, double now,
+                                const Eigen::VectorXd& commanded) {
+  const NodeId id = graph_.add_node(state, now, execution_, options_.origin, commanded);
   index_->add(graph_.node(id).centre);
   return id;
 }
 
-Observation GraphRecorder::begin_execution(const SensoryState& state, double now) {
+Observation GraphRecorder::begin_execution(const SensoryState& state, double now,
+                                           const Eigen::VectorXd& commanded) {
   execution_ = graph_.metadata().executions;
   graph_.count_execution();
   const Eigen::VectorXd s = graph_.normaliser().normalise(state);
@@ -27,7 +29,7 @@ Observation GraphRecorder::begin_execution(const SensoryState& state, double now
     result.node = nearest->index;
   } else {
     result.kind = Observation::Kind::Created;
-    result.node = make_node(state, now);
+    result.node = make_node(state, now, commanded);
   }
   current_ = result.node;
   current_since_ = now;
@@ -35,7 +37,8 @@ Observation GraphRecorder::begin_execution(const SensoryState& state, double now
   return result;
 }
 
-Observation GraphRecorder::observe(const SensoryState& state, double now) {
+Observation GraphRecorder::observe(const SensoryState& state, double now,
+                                   const Eigen::VectorXd& commanded) {
   if (!current_) throw std::logic_error("GraphRecorder::observe before begin_execution");
   const Eigen::VectorXd s = graph_.normaliser().normalise(state);
   const StateMetric& metric = index_->metric();
@@ -55,7 +58,7 @@ Observation GraphRecorder::observe(const SensoryState& state, double now) {
     result.node = nearest->index;
   } else {
     result.kind = Observation::Kind::Created;
-    result.node = make_node(state, now);
+    result.node = make_node(state, now, commanded);
   }
   const std::optional<EdgeId> existing = graph_.find_edge(from, result.node);
   const EdgeId e = existing ? *existing : graph_.add_edge(from, result.node, options_.origin);

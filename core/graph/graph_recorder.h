@@ -58,10 +58,14 @@ class GraphRecorder {
   // graph consists of a single node n_0"). Otherwise n_* becomes the nearest node within Delta
   // of the state; if there is none, a new node is made without an edge -- a run that starts
   // elsewhere is not a transition from where the previous run ended. Counts one execution.
-  Observation begin_execution(const SensoryState& state, double now);
+  // commanded: the servo targets held at this sample (kept by a node made here, Node::commanded),
+  // or empty when the caller does not know them.
+  Observation begin_execution(const SensoryState& state, double now,
+                              const Eigen::VectorXd& commanded = Eigen::VectorXd());
 
   // One sample of the run. Throws std::logic_error before begin_execution.
-  Observation observe(const SensoryState& state, double now);
+  Observation observe(const SensoryState& state, double now,
+                      const Eigen::VectorXd& commanded = Eigen::VectorXd());
 
   bool recording() const { return current_.has_value(); }
   // n_*; only meaningful while recording().
@@ -69,7 +73,7 @@ class GraphRecorder {
   const MotionGraph& graph() const { return graph_; }
 
  private:
-  NodeId make_node(const SensoryState& state, double now);
+  NodeId make_node(const SensoryState& state, double now, const Eigen::VectorXd& commanded);
 
   MotionGraph& graph_;
   RecorderOptions options_;

@@ -36,12 +36,15 @@ MotionGraph::MotionGraph(GraphMetadata metadata)
                   metadata_.period) {}
 
 NodeId MotionGraph::add_node(const SensoryState& state, double created_at, int execution,
-                             Origin origin) {
+                             Origin origin, const Eigen::VectorXd& commanded) {
+  require(commanded.size() == 0 || commanded.size() == state.angles.size(),
+          "the commanded targets must be empty or one per joint");
   Node node;
   node.id = nodes_.size();
   node.centre = normaliser_.normalise(state);  // also checks the sizes
   node.angles = state.angles;
   node.forces = state.forces;
+  node.commanded = commanded;
   node.time = normaliser_.cycle_time(state.time);
   node.created_at = created_at;
   node.execution = execution;

@@ -26,9 +26,14 @@ using EdgeId = std::size_t;
 enum class Origin { Offline, Online };
 
 struct Node {
-  NodeId id = 0;            // also the creation order: nodes are numbered as they are made
-  Eigen::VectorXd centre;   // s_i, normalised; the hypercube centre, fixed at creation
-  Eigen::VectorXd angles;   // raw encoder angles at creation, radians (for motor commands)
+  NodeId id = 0;           // also the creation order: nodes are numbered as they are made
+  Eigen::VectorXd centre;  // s_i, normalised; the hypercube centre, fixed at creation
+  Eigen::VectorXd angles;  // raw encoder angles at creation, radians (for motor commands)
+  // Servo targets the recording held when the node was made, radians: what was commanded
+  // while the encoders read `angles`. Empty when not recorded (graph files of version 1).
+  // With the paper's PID servos the two agree at rest; with ours the load's error is between
+  // them (docs/robustness.md, 3e).
+  Eigen::VectorXd commanded;
   Eigen::VectorXd forces;   // raw FSR forces at creation, newtons
   double time = 0.0;        // n_i^t, motion time within the cycle, seconds
   double created_at = 0.0;  // recorder clock when the node was made, seconds
@@ -86,7 +91,15 @@ class MotionGraph {
   const std::vector<Edge>& edges() const { return edges_; }
 
   // Adds a node centred at the state; its time is the state's time wrapped into the cycle.
-  NodeId add_node(const SensoryState& state, double created_at, int execution, Origin origin);
+  // commanded: the servo targets held at that sample, or empty when unknown; any other size
+  // than one per joint throws std::invalid_argument.
+  NodeId add_node(const SensoryState& state, double created_at, int execution, Origin origin,
+                  const Eigen::VectorXd& commanded = Eigen::VectorXd());
+  // The node's commanded targets where they were recorded, its encoder angles otherwise.
+  const Eigen::VectorXd& commanded_or_sensed(NodeId id) const {
+    const Node& n = nodes_.at(id);
+    return n.commanded.size() > 0 ? n.commanded : n.angles;
+  }
   // Adds an edge with weight 0 and an empty histogram. Throws std::invalid_argument for a self
   // loop, a missing node or an edge that already exists.
   EdgeId add_edge(NodeId from, NodeId to, Origin origin);

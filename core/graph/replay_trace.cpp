@@ -11,7 +11,8 @@ MotionGraph make_trace_graph(const MotionGraph& offline) {
   metadata.pruned = false;
   MotionGraph trace(std::move(metadata));
   for (const Node& n : offline.nodes()) {
-    trace.add_node(SensoryState{n.angles, n.forces, n.time}, n.created_at, n.execution, n.origin);
+    trace.add_node(SensoryState{n.angles, n.forces, n.time}, n.created_at, n.execution, n.origin,
+                   n.commanded);
   }
   for (const Edge& e : offline.edges()) trace.add_edge(e.from, e.to, e.origin);
   return trace;

@@ -49,6 +49,17 @@ TEST(GraphRuns, RecordingTheCrawlGivesAPeriodicGraphWithoutSelfLoops) {
   size_t dead_ends = 0;
   for (const Node& n : g.nodes()) dead_ends += g.out_edges(n.id).empty();
   EXPECT_LE(dead_ends, 1u);
+  // Every node keeps what the servos were commanded when it was made. The P servos hold
+  // their loads with a standing error, so the encoders read a little less than commanded:
+  // visibly (mean over nodes and joints above 0.5 mrad) but far from a whole posture off.
+  double error_sum = 0.0;
+  for (const Node& n : g.nodes()) {
+    ASSERT_EQ(n.commanded.size(), n.angles.size());
+    error_sum += (n.commanded - n.angles).cwiseAbs().mean();
+  }
+  const double mean_error = error_sum / static_cast<double>(g.node_count());
+  EXPECT_GT(mean_error, 5e-4);
+  EXPECT_LT(mean_error, 0.1);
 }
 
 TEST(GraphRuns, APeriodicMotionCanBeRecordedAsOneRunFromRestPerPeriod) {

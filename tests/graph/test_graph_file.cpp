@@ -74,7 +74,7 @@ void expect_rejected(const std::string& text, int line, const std::string& reaso
 
 TEST(GraphFile, HasTheDocumentedLayout) {
   const std::string text = graph_to_json(small_graph());
-  EXPECT_EQ(text.substr(0, 48), "{\n  \"format\": \"sensegraph-graph\",\n  \"version\": 1");
+  EXPECT_EQ(text.substr(0, 48), "{\n  \"format\": \"sensegraph-graph\",\n  \"version\": 2");
   EXPECT_NE(
       text.find("\n    {\"id\":1,\"time\":0.25,\"angles\":[0.2],\"forces\":[1.5],"
                 "\"created_at\":0.002,\"execution\":0,\"origin\":\"offline\",\"visits\":0},\n"),
@@ -105,7 +105,9 @@ MotionGraph recorded_graph() {
       s.angles += 0.01 * Eigen::Vector2d(n(rng), n(rng));
       s.forces = Eigen::Vector3d(std::fabs(n(rng)), 0.0, 1.0 / 3.0 * k);
       s.time = 0.002 * k;
-      rec.observe(s, s.time);
+      // Half the runs know their servo targets (Node::commanded), half do not.
+      const Eigen::Vector2d commanded = s.angles + Eigen::Vector2d(0.03, -0.02);
+      rec.observe(s, s.time, run % 2 == 0 ? Eigen::VectorXd(commanded) : Eigen::VectorXd());
     }
   }
   return g;
@@ -118,6 +120,7 @@ void expect_same_graph(const MotionGraph& a, const MotionGraph& b) {
     EXPECT_EQ(a.node(i).centre, b.node(i).centre);
     EXPECT_EQ(a.node(i).angles, b.node(i).angles);
     EXPECT_EQ(a.node(i).forces, b.node(i).forces);
+    EXPECT_EQ(a.node(i).commanded, b.node(i).commanded);
     EXPECT_EQ(a.node(i).time, b.node(i).time);
     EXPECT_EQ(a.node(i).visits, b.node(i).visits);
     EXPECT_EQ(a.node(i).origin, b.node(i).origin);
@@ -144,6 +147,8 @@ TEST(GraphFile, SaveLoadSaveGivesIdenticalBytes) {
   ASSERT_GT(original.node_count(), 20u);
   for (const MotionGraph* g : {&original}) {
     const MotionGraph pruned = prune(*g);
+    for (NodeId i = 0; i < g->node_count(); ++i)
+      EXPECT_EQ(pruned.node(i).commanded, g->node(i).commanded);  // pruning keeps the nodes
     for (const MotionGraph* graph : {g, &pruned}) {
       const std::string path = (dir / "graph.json").string();
       save_graph(*graph, path);
@@ -159,6 +164,33 @@ TEST(GraphFile, SaveLoadSaveGivesIdenticalBytes) {
   // The atomic save leaves nothing but the file itself behind.
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1);
   std::filesystem::remove_all(dir);
+}
+
+TEST(GraphFile, KeepsTheCommandedTargetsOfVersion2AndStillReadsVersion1) {
+  MotionGraph g = small_graph();
+  g.node(1).commanded = Eigen::VectorXd::Constant(1, 0.25);
+  const std::string text = graph_to_json(g);
+  // Only the node that has them carries them, right after its angles.
+  EXPECT_NE(text.find("{\"id\":1,\"time\":0.25,\"angles\":[0.2],\"commanded\":[0.25],"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("\"commanded\"", text.find("{\"id\":2")), std::string::npos);
+  const MotionGraph loaded = graph_from_json(text, "g.json");
+  EXPECT_EQ(loaded.node(1).commanded, g.node(1).commanded);
+  EXPECT_EQ(loaded.node(0).commanded.size(), 0);
+  EXPECT_EQ(loaded.commanded_or_sensed(1)[0], 0.25);
+  EXPECT_EQ(loaded.commanded_or_sensed(0)[0], 0.1);  // falls back to the encoder angles
+
+  // A version 1 file (before the field existed) reads, its nodes without commanded targets;
+  // the field itself is unknown to version 1.
+  const std::string v1 = replaced(graph_to_json(small_graph()), "\"version\": 2", "\"version\": 1");
+  const MotionGraph old = graph_from_json(v1, "old.json");
+  EXPECT_EQ(old.node_count(), 3u);
+  for (const Node& n : old.nodes()) EXPECT_EQ(n.commanded.size(), 0);
+  expect_rejected(replaced(text, "\"version\": 2", "\"version\": 1"), 22, "commanded");
+  // One target per joint, like the angles.
+  expect_rejected(replaced(text, "\"commanded\":[0.25]", "\"commanded\":[0.25,0.3]"), 22,
+                  "the graph has 1 joints");
 }
 
 TEST(GraphFile, AMissingFileIsAnInputErrorOfTheWholeFile) {
@@ -188,12 +220,12 @@ TEST(GraphFile, RejectsOtherFormatsAndNewerVersions) {
   expect_rejected(replaced(good, "sensegraph-graph", "sensegraph-motion"), 2,
                   "not a sensegraph graph file: \"format\" is \"sensegraph-motion\", expected "
                   "\"sensegraph-graph\"");
-  expect_rejected(replaced(good, "\"version\": 1", "\"version\": 2"), 3,
-                  "format version 2 is newer than this sensegraph reads (version 1); update "
+  expect_rejected(replaced(good, "\"version\": 2", "\"version\": 3"), 3,
+                  "format version 3 is newer than this sensegraph reads (version 2); update "
                   "sensegraph to read this file");
-  expect_rejected(replaced(good, "\"version\": 1", "\"version\": \"1\""), 3, "must be an integer");
-  expect_rejected(replaced(good, "\"version\": 1", "\"version\": 0"), 3,
-                  "unsupported format version 0 (this sensegraph reads version 1)");
+  expect_rejected(replaced(good, "\"version\": 2", "\"version\": \"2\""), 3, "must be an integer");
+  expect_rejected(replaced(good, "\"version\": 2", "\"version\": 0"), 3,
+                  "unsupported format version 0 (this sensegraph reads version 2)");
 }
 
 TEST(GraphFile, RejectsMissingWrongAndUnknownFields) {

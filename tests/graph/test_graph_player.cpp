@@ -106,6 +106,47 @@ TEST(GraphPlayer, InsideDeltaTakesTheHeaviestEdgeLinearlyOverItsMode) {
   EXPECT_NEAR(player.stats().mean_transition_time(), 0.04, 1e-12);
 }
 
+TEST(GraphPlayer, CommandsGoToTheRecordedTargetsWhenAsked) {
+  // Two nodes whose recording commanded 0.3 rad more than the encoders read (a load the servo
+  // held with a standing error). With command_recorded_targets, an edge goes from the tail's
+  // commanded targets to the head's, and a reach to the target node's; without, to the angles.
+  MotionGraph g(metadata());
+  const NodeId n0 = g.add_node({q(0.0), kNoForce, 0.0}, 0.0, 0, Origin::Offline, q(0.3));
+  const NodeId n1 = g.add_node({q(1.0), kNoForce, 0.08}, 0.0, 0, Origin::Offline, q(1.3));
+  const NodeId far = g.add_node({q(-5.0), kNoForce, 0.5}, 0.0, 0, Origin::Offline, q(-4.7));
+  edge(g, n0, n1, 2, 2);
+  for (const bool recorded : {false, true}) {
+    const double offset = recorded ? 0.3 : 0.0;
+    PlayerParams params{.index = IndexKind::LinearScan};
+    params.command_recorded_targets = recorded;
+    GraphPlayer player(g, params);
+    player.begin(q(0.0), kNoForce, 0.0);
+    player.step(q(0.0), kNoForce, 0.0);
+    EXPECT_EQ(player.command().kind, CommandKind::Edge);
+    EXPECT_DOUBLE_EQ(player.command().from[0], 0.0 + offset) << recorded;
+    EXPECT_DOUBLE_EQ(player.command().to[0], 1.0 + offset) << recorded;
+    // Far from both after the edge (t* = 0.08): the only later node is `far`, reached from
+    // the sensed angle.
+    player.step(q(0.0), kNoForce, 0.01);
+    player.step(q(-3.0), kNoForce, 0.02);
+    EXPECT_EQ(player.command().kind, CommandKind::Reach);
+    EXPECT_EQ(player.command().target, far);
+    EXPECT_DOUBLE_EQ(player.command().from[0], -3.0);
+    EXPECT_DOUBLE_EQ(player.command().to[0], -5.0 + offset) << recorded;
+  }
+  // A node without recorded targets (a version 1 file) is commanded to its angles.
+  MotionGraph old(metadata());
+  node(old, 0.0, 0.0);
+  node(old, 1.0, 0.08);
+  edge(old, 0, 1, 2, 2);
+  PlayerParams params{.index = IndexKind::LinearScan};
+  params.command_recorded_targets = true;
+  GraphPlayer player(old, params);
+  player.begin(q(0.0), kNoForce, 0.0);
+  player.step(q(0.0), kNoForce, 0.0);
+  EXPECT_DOUBLE_EQ(player.command().to[0], 1.0);
+}
+
 TEST(GraphPlayer, OutsideDeltaSkipsNearerNodesThatAreNotAfterTheVirtualTime) {
   MotionGraph g(metadata());
   node(g, 0.0, 0.0);

@@ -136,6 +136,22 @@ TEST(GraphRecorder, LaterExecutionsStartAtTheNearestNodeOrANewOneWithoutAnEdge) 
   EXPECT_EQ(g.metadata().executions, 3);
 }
 
+TEST(GraphRecorder, ANewNodeKeepsTheTargetsCommandedAtItsSample) {
+  MotionGraph g(one_joint());
+  GraphRecorder rec(g);
+  const auto target = [](double a) { return Eigen::VectorXd::Constant(1, a); };
+  rec.begin_execution(at(0.0, 0.0), 0.0, target(0.4));
+  rec.observe(at(1.0, 0.1), 0.1, target(1.5));  // stays in n0: n0 keeps its own targets
+  rec.observe(at(2.5, 0.2), 0.2, target(2.9));  // makes n1
+  rec.observe(at(5.0, 0.4), 0.4);               // makes n2, targets unknown
+  ASSERT_EQ(g.node_count(), 3u);
+  EXPECT_EQ(g.node(0).commanded, target(0.4));
+  EXPECT_EQ(g.node(1).commanded, target(2.9));
+  EXPECT_EQ(g.node(2).commanded.size(), 0);
+  EXPECT_EQ(g.commanded_or_sensed(2), target(5.0));
+  EXPECT_THROW(rec.observe(at(9.0, 0.6), 0.6, Eigen::VectorXd::Zero(2)), std::invalid_argument);
+}
+
 TEST(GraphRecorder, ObserveBeforeBeginIsAnError) {
   MotionGraph g(one_joint());
   GraphRecorder rec(g);
