@@ -40,8 +40,8 @@ void record_stage(const RobotModel& robot, const Motion& motion, const PaperProt
   out.pruned = std::make_unique<MotionGraph>(prune(*out.graph));
 }
 
-// 2. Open-loop vs graph replay in each condition, seeds 1..S (Sec. III-A, III-B); the trace
-// of seed 1's replay is kept for Fig. 4.
+// 2. Open-loop vs graph replay in each condition, seeds protocol.seed(0..S-1) (Sec. III-A,
+// III-B); the trace of the first seed's replay is kept for Fig. 4.
 void conditions_stage(const RobotModel& robot, const Motion& motion, const PaperProtocol& protocol,
                       int threads, const Progress& progress, PaperResults& out) {
   const MotionGraph& pruned = *out.pruned;
@@ -54,15 +54,15 @@ void conditions_stage(const RobotModel& robot, const Motion& motion, const Paper
   std::vector<Job<Replay>> jobs;
   for (const PaperReference& ref : paper_references()) {
     const Condition c = Condition::parse(ref.condition);
-    for (int s = 1; s <= protocol.seeds; ++s) {
+    for (int s = 0; s < protocol.seeds; ++s) {
       SimConfig config;
-      config.seed = static_cast<std::uint64_t>(s);
+      config.seed = protocol.seed(s);
       jobs.push_back([&, c, config] {
         return Replay{run_open_loop(robot, motion, c, config, run), nullptr};
       });
       jobs.push_back([&, c, config, s] {
         ReplayOptions o;
-        o.keep_trace = s == 1;
+        o.keep_trace = s == 0;
         ReplayResult r = replay_graph(robot, pruned, c, config, run, o);
         return Replay{std::move(r.run), std::shared_ptr<MotionGraph>(std::move(r.trace))};
       });
@@ -74,11 +74,11 @@ void conditions_stage(const RobotModel& robot, const Motion& motion, const Paper
   size_t k = 0;
   for (const PaperReference& ref : paper_references()) {
     ConditionRuns cr{ref.condition, ref.label, {}, {}, {}};
-    for (int s = 1; s <= protocol.seeds; ++s) {
+    for (int s = 0; s < protocol.seeds; ++s) {
       cr.open_loop.push_back(done[k++].run);
       const Replay& g = done[k++];
       cr.graph.push_back(g.run);
-      if (s == 1 && g.trace) out.traces.push_back(std::make_unique<MotionGraph>(*g.trace));
+      if (s == 0 && g.trace) out.traces.push_back(std::make_unique<MotionGraph>(*g.trace));
     }
     out.conditions.push_back(std::move(cr));
   }
@@ -112,9 +112,9 @@ void tempo_stage(const RobotModel& robot, const Motion& motion, const PaperProto
   std::vector<Job<RunResult>> jobs;
   for (const ConditionRuns& cr : out.conditions) {
     const Condition c = Condition::parse(cr.condition);
-    for (int s = 1; s <= protocol.seeds; ++s) {
+    for (int s = 0; s < protocol.seeds; ++s) {
       SimConfig config;
-      config.seed = static_cast<std::uint64_t>(s);
+      config.seed = protocol.seed(s);
       jobs.push_back([&, c, config] { return run_open_loop(robot, motion, c, config, run); });
     }
   }
@@ -123,7 +123,7 @@ void tempo_stage(const RobotModel& robot, const Motion& motion, const PaperProto
   });
   std::size_t k = 0;
   for (ConditionRuns& cr : out.conditions)
-    for (int s = 1; s <= protocol.seeds; ++s) cr.open_loop_at_graph_tempo.push_back(done[k++]);
+    for (int s = 0; s < protocol.seeds; ++s) cr.open_loop_at_graph_tempo.push_back(done[k++]);
 }
 
 // 5. Servo noise on rough terrain, noise_runs each way (Sec. III-C); each run its own tiles.

@@ -5,6 +5,7 @@
 // (Markdown table, JSON) is written by paper_report.h.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -19,13 +20,20 @@ struct PaperProtocol {
   int record_executions = 100;  // the paper: 100
   double Delta = 2.0;           // the paper: 2
   double duration = 240;        // s per run (the paper: 4 minutes)
-  int seeds = 3;                // runs per condition and mode (the paper: one; we show spread)
+  int seeds = 5;                // runs per condition and mode (the paper: one; we show spread)
   int noise_runs = 30;          // the paper: 30 each way
   bool quick = false;
+  // The condition runs use seeds first_seed, first_seed + 1, ...: 101 on, which the robustness
+  // study (docs/robustness.md) kept out of every choice it made on seeds 1-5, so the table
+  // reports on seeds nothing was chosen on.
+  int first_seed = 101;
 
   static PaperProtocol full() { return {}; }
-  // A smaller version for CI and a first look (37 s on 2 cores, docs/simulation.md).
+  // A smaller version for CI and a first look (docs/simulation.md).
   static PaperProtocol quick_version() { return {20, 2.0, 60, 1, 3, true}; }
+
+  // The seed of the i-th run (0-based) of each condition and mode.
+  std::uint64_t seed(int i) const { return static_cast<std::uint64_t>(first_seed + i); }
 };
 
 // The paper's numbers that are not rows of the condition list.
@@ -60,7 +68,7 @@ struct PaperResults {
   std::unique_ptr<MotionGraph> pruned;  // what the replays used
   std::vector<ConditionRuns> conditions;
   ConditionRuns noise;                               // rough terrain with servo noise
-  std::vector<std::unique_ptr<MotionGraph>> traces;  // seed-1 graph replay per condition (Fig. 4)
+  std::vector<std::unique_ptr<MotionGraph>> traces;  // first seed's graph replay per condition (Fig. 4)
   double transition_time_s = 0;           // t_T measured in the flat graph replays (or the paper's)
   bool transition_time_measured = false;  // false: no flat replay completed a transition
   // The tempo of the graph replays in identical conditions (mean over the seeds; t* advance

@@ -66,6 +66,12 @@ nlohmann::json runs_json(const std::vector<RunResult>& runs) {
   return a;
 }
 
+// "seeds 101-105", "seed 101": the condition runs' seeds, held out from the robustness study.
+std::string seed_range(const PaperProtocol& p) {
+  if (p.seeds <= 1) return "seed " + std::to_string(p.first_seed);
+  return "seeds " + std::to_string(p.first_seed) + "–" + std::to_string(p.first_seed + p.seeds - 1);
+}
+
 // The pairs (same seed, both runs completed) of one measure, open-loop then graph.
 SignTest sign_test_of(const ConditionRuns& c, double RunResult::*field) {
   std::vector<double> a, b;
@@ -94,12 +100,13 @@ std::string paper_results_markdown(const PaperResults& r) {
   std::snprintf(buf, sizeof buf,
                 "Protocol%s: graph from %d open-loop executions (periods) on flat ground, Delta = "
                 "%g; runs of "
-                "%.0f s; %d seed(s) per condition and mode; %d noise runs each way. Mean velocity "
+                "%.0f s; %d seed(s) per condition and mode (%s); %d noise runs each way. Mean "
+                "velocity "
                 "v (paper Sec. "
                 "III, T = 4 s), cm/s, mean ± sd over seeds. Wall time %.0f s on %d thread(s) "
                 "(record %.0f s, conditions %.0f s, tempo baseline %.0f s, noise %.0f s).\n\n",
                 p.quick ? " (--quick)" : "", p.record_executions, p.Delta, p.duration, p.seeds,
-                p.noise_runs, r.wall_time_s, r.threads, r.record_wall_s, r.conditions_wall_s,
+                seed_range(p).c_str(), p.noise_runs, r.wall_time_s, r.threads, r.record_wall_s, r.conditions_wall_s,
                 r.tempo_wall_s, r.noise_wall_s);
   md += buf;
   if (!r.record_ok) return md + "Recording failed: " + r.record_error + "\n";
@@ -238,6 +245,7 @@ nlohmann::json paper_results_json(const PaperResults& r) {
                    {"delta", p.Delta},
                    {"duration_s", p.duration},
                    {"seeds", p.seeds},
+                   {"first_seed", p.first_seed},
                    {"noise_runs", p.noise_runs},
                    {"quick", p.quick},
                    {"sample_period_s", kSensorSamplePeriod},
