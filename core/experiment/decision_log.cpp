@@ -1,22 +1,14 @@
 #include "core/experiment/decision_log.h"
 
-#include <cmath>
 #include <cstdio>
+
+#include "core/graph/virtual_time_rule.h"
 
 namespace sg {
 
-namespace {
-
-// Forward advance of t* around the cycle (the player's own rule, without its horizon).
-double advance(double before, double after, double period) {
-  double d = after - before;
-  if (period > 0.0) d = std::fmod(std::fmod(d, period) + period, period);
-  return d;
-}
-
-}  // namespace
-
 std::string decisions_csv(const std::vector<Decision>& decisions, const GraphMetadata& metadata) {
+  // The forward advance of t* around the cycle, as the player measures its tempo.
+  const VirtualTimeRule rule(metadata);
   std::string out =
       "clock_s,branch,nearest,distance,channel_kind,channel,target,t_star_before_s,"
       "t_star_after_s,t_star_advance_s,duration_s\n";
@@ -30,7 +22,7 @@ std::string decisions_csv(const std::vector<Decision>& decisions, const GraphMet
     out += c.name;
     std::snprintf(buf, sizeof buf, ",%s,%.4f,%.4f,%.4f,%.4f\n", target.c_str(), d.t_star_before,
                   d.t_star_after,
-                  d.target ? advance(d.t_star_before, d.t_star_after, metadata.period) : 0.0,
+                  d.target ? rule.time_ahead(d.t_star_after, d.t_star_before) : 0.0,
                   d.duration);
     out += buf;
   }
