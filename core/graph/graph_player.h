@@ -57,18 +57,24 @@ struct PlayerParams {
   IndexKind index = IndexKind::KdTree;
   bool record_trace = true;       // keep the Fig. 4 bookkeeping (one more search per sample)
   bool record_decisions = false;  // keep every Decision (decisions()); the counts are always kept
-  // Readings the robustness study compares (docs/robustness.md; the defaults are the paper
-  // read literally, docs/interpretation.md (2) and (9)):
-  //  - reach commands start from the last commanded targets instead of the sensed angles,
-  //    so that the error that was holding the load is not dropped at every decision;
-  //  - the time component of the sensed state is t* plus the clock time since the current
-  //    command was issued, instead of t* frozen at the command's issue.
-  //  - edge and reach commands go to the servo targets the recording commanded when each node
-  //    was made (Node::commanded) instead of the encoder angles it read; a node without them
-  //    (a version 1 file) falls back to its angles.
+  // Readings the robustness study compared (docs/robustness.md, docs/interpretation.md
+  // "The robustness study"). The defaults are what it chose on its training seeds:
+  //  - command_recorded_targets (on): edge and reach commands go to the servo targets the
+  //    recording commanded when each node was made (Node::commanded), not to the encoder
+  //    angles it read. "Each edge represents a motor command": with the paper's PID servos
+  //    the two agree at rest, with our P servos the load's standing error lies between them,
+  //    and commanding the readings drops that error. A node without them (a version 1 file)
+  //    falls back to its angles. Off: the angles, the paper's text read literally.
+  //  - advancing_state_time (off): the time component of the sensed state is t* plus the clock
+  //    time since the current command was issued, instead of t* frozen at the command's
+  //    issue. It helped friction and rough terrain on the training seeds but fails the
+  //    sit-down motion's physics test (MoreMotions.SittingDown...: the replay runs ahead of
+  //    a motion that does not repeat), so it is not the default.
+  //  - reach_from_targets (off): reach commands start from the last commanded targets instead
+  //    of the sensed angles (the paper's "current angles").
   bool reach_from_targets = false;
   bool advancing_state_time = false;
-  bool command_recorded_targets = false;
+  bool command_recorded_targets = true;
 };
 
 struct PlayerStats {

@@ -16,7 +16,12 @@
 namespace sg::test {
 
 inline std::string asset(const std::string& relative) {
-  return std::string(SG_SOURCE_DIR) + "/" + relative;
+  // Appended rather than std::string(SG_SOURCE_DIR) + "/" + relative: for that temporary,
+  // GCC 12 at -O1 issues a false -Warray-bounds inside char_traits (test_determinism.cpp).
+  std::string path = SG_SOURCE_DIR;
+  path += '/';
+  path += relative;
+  return path;
 }
 
 inline const RobotModel& humanoid() {
