@@ -21,8 +21,7 @@ std::string decisions_csv(const std::vector<Decision>& decisions, const GraphMet
     out += buf;
     out += c.name;
     std::snprintf(buf, sizeof buf, ",%s,%.4f,%.4f,%.4f,%.4f\n", target.c_str(), d.t_star_before,
-                  d.t_star_after,
-                  d.target ? rule.time_ahead(d.t_star_after, d.t_star_before) : 0.0,
+                  d.t_star_after, d.target ? rule.time_ahead(d.t_star_after, d.t_star_before) : 0.0,
                   d.duration);
     out += buf;
   }

@@ -67,8 +67,9 @@ struct PaperResults {
   std::unique_ptr<MotionGraph> graph;   // as recorded
   std::unique_ptr<MotionGraph> pruned;  // what the replays used
   std::vector<ConditionRuns> conditions;
-  ConditionRuns noise;                               // rough terrain with servo noise
-  std::vector<std::unique_ptr<MotionGraph>> traces;  // first seed's graph replay per condition (Fig. 4)
+  ConditionRuns noise;  // rough terrain with servo noise
+  std::vector<std::unique_ptr<MotionGraph>>
+      traces;                             // first seed's graph replay per condition (Fig. 4)
   double transition_time_s = 0;           // t_T measured in the flat graph replays (or the paper's)
   bool transition_time_measured = false;  // false: no flat replay completed a transition
   // The tempo of the graph replays in identical conditions (mean over the seeds; t* advance

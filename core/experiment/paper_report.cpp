@@ -106,8 +106,8 @@ std::string paper_results_markdown(const PaperResults& r) {
                 "III, T = 4 s), cm/s, mean ± sd over seeds. Wall time %.0f s on %d thread(s) "
                 "(record %.0f s, conditions %.0f s, tempo baseline %.0f s, noise %.0f s).\n\n",
                 p.quick ? " (--quick)" : "", p.record_executions, p.Delta, p.duration, p.seeds,
-                seed_range(p).c_str(), p.noise_runs, r.wall_time_s, r.threads, r.record_wall_s, r.conditions_wall_s,
-                r.tempo_wall_s, r.noise_wall_s);
+                seed_range(p).c_str(), p.noise_runs, r.wall_time_s, r.threads, r.record_wall_s,
+                r.conditions_wall_s, r.tempo_wall_s, r.noise_wall_s);
   md += buf;
   if (!r.record_ok) return md + "Recording failed: " + r.record_error + "\n";
   std::snprintf(buf, sizeof buf, "Graph: **%zu nodes, %zu edges** (paper: %d nodes, %d edges).\n\n",
