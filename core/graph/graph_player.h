@@ -10,6 +10,11 @@
 //     targets go linearly from the sensed angles to s_d's angles over T_C; t* <- n_d^t
 //     (no such d: the next node in motion time; none at all: hold the last targets for T_C)
 //
+// "Angles" of a node above are, by default, the servo targets the recording commanded when
+// the node was made (Node::commanded, PlayerParams::command_recorded_targets): each edge
+// "represents a motor command", and with the paper's PID servos the commanded and the sensed
+// angles agree at rest, with ours they differ by the load's standing error.
+//
 // Decisions in this implementation (docs/interpretation.md):
 //  - the time component of the sensed state is the virtual time t*: during replay the motion
 //    has no other clock, and t* is "the current time" by the paper's own definition;
