@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "core/experiment/sign_test.h"
 
@@ -90,6 +91,17 @@ std::string sign_test_text(const SignTest& t) {
   return buf;
 }
 
+// "| label | a | b |" for every condition and then the noise row; cells(c) gives a and b.
+template <class Cells>
+void append_two_cell_rows(std::string& md, const PaperResults& r, Cells cells) {
+  auto row = [&](const ConditionRuns& c) {
+    const auto [a, b] = cells(c);
+    md += "| " + c.label + " | " + a + " | " + b + " |\n";
+  };
+  for (const ConditionRuns& c : r.conditions) row(c);
+  row(r.noise);
+}
+
 }  // namespace
 
 std::string paper_results_markdown(const PaperResults& r) {
@@ -159,28 +171,20 @@ std::string paper_results_markdown(const PaperResults& r) {
       "\nForward progress (COM displacement along the crawl direction, m) — v is a norm, so "
       "sliding back "
       "counts as speed:\n\n| condition | open-loop | graph |\n|---|---|---|\n";
-  auto progress_row = [&](const ConditionRuns& c) {
-    std::snprintf(buf, sizeof buf, "| %s | %s | %s |\n", c.label.c_str(),
-                  fmt(stats_of(c.open_loop, &RunResult::forward_progress_m)).c_str(),
-                  fmt(stats_of(c.graph, &RunResult::forward_progress_m)).c_str());
-    md += buf;
-  };
-  for (const ConditionRuns& c : r.conditions) progress_row(c);
-  progress_row(r.noise);
+  append_two_cell_rows(md, r, [](const ConditionRuns& c) {
+    return std::pair{fmt(stats_of(c.open_loop, &RunResult::forward_progress_m)),
+                     fmt(stats_of(c.graph, &RunResult::forward_progress_m))};
+  });
 
   // Paired by seed: how often the graph beat open-loop, and the two-sided sign test.
   md +=
       "\nGraph against open-loop paired by seed (sign test, two-sided; ties count as not "
       "won):\n\n| condition | graph faster (v) | graph further (forward progress) |\n"
       "|---|---|---|\n";
-  auto sign_row = [&](const ConditionRuns& c) {
-    std::snprintf(buf, sizeof buf, "| %s | %s | %s |\n", c.label.c_str(),
-                  sign_test_text(sign_test_of(c, &RunResult::mean_velocity_cm_s)).c_str(),
-                  sign_test_text(sign_test_of(c, &RunResult::forward_progress_m)).c_str());
-    md += buf;
-  };
-  for (const ConditionRuns& c : r.conditions) sign_row(c);
-  sign_row(r.noise);
+  append_two_cell_rows(md, r, [](const ConditionRuns& c) {
+    return std::pair{sign_test_text(sign_test_of(c, &RunResult::mean_velocity_cm_s)),
+                     sign_test_text(sign_test_of(c, &RunResult::forward_progress_m))};
+  });
 
   // Tempo: the graph replay's t* runs faster or slower than the key-frames' clock; open-loop
   // at that tempo is the baseline that tells tempo from correction.
