@@ -28,7 +28,7 @@ enum class Origin { Offline, Online };
 struct Node {
   NodeId id = 0;           // also the creation order: nodes are numbered as they are made
   Eigen::VectorXd centre;  // s_i, normalised; the hypercube centre, fixed at creation
-  Eigen::VectorXd angles;  // raw encoder angles at creation, radians (for motor commands)
+  Eigen::VectorXd angles;  // raw encoder angles at creation, radians (in the distance)
   // Servo targets the recording held when the node was made, radians: what was commanded
   // while the encoders read `angles`. Empty when not recorded (graph files of version 1).
   // With the paper's PID servos the two agree at rest; with ours the load's error is between
