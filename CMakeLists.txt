@@ -51,6 +51,23 @@ if(SENSEGRAPH_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# A build from scratch without ccache (a CI machine, a fresh clone) compiles faster as a unity
+# build: each library's files are compiled eight to a translation unit, so the heavy headers
+# (Eigen, nlohmann/json, ODE, ImGui, the standard library) are parsed once per eight files
+# (issue 12: the ASan build 622 -> about 450 s). With ccache, a rebuild after a small change is
+# mostly cache hits and a unity batch would recompile eight files for one, so it is off there.
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache" AND NOT "$ENV{CCACHE_DISABLE}")
+  set(SENSEGRAPH_FROM_SCRATCH_DEFAULT OFF)
+else()
+  set(SENSEGRAPH_FROM_SCRATCH_DEFAULT ON)
+endif()
+option(SENSEGRAPH_UNITY_BUILD "Compile each target's sources in batches (unity build)"
+       ${SENSEGRAPH_FROM_SCRATCH_DEFAULT})
+if(SENSEGRAPH_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
+
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)

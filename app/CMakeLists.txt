@@ -17,5 +17,8 @@ add_executable(sensegraph
   sim_options.cpp
   study_options.cpp
 )
+# Not a unity build: every subcommand's file names its own option table kOptions and its
+# command kCommand, the convention that makes the files read alike.
+set_target_properties(sensegraph PROPERTIES UNITY_BUILD OFF)
 target_include_directories(sensegraph PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sensegraph PRIVATE sensegraph_gui sensegraph_render sensegraph_core sensegraph_keyframes)

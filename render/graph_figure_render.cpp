@@ -11,12 +11,6 @@ namespace sg {
 
 namespace {
 
-std::string number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", x);
-  return buf;
-}
-
 std::uint32_t big_endian_u32(const std::string& bytes, std::size_t at) {
   std::uint32_t v = 0;
   for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
@@ -28,19 +22,19 @@ std::uint32_t big_endian_u32(const std::string& bytes, std::size_t at) {
 void prepare_figure_graph(GraphvizSession& gv, const FigureStyle& style) {
   Agraph_t* g = gv.graph();
   set_attribute(g, "bgcolor", "white");
-  set_attribute(g, "pad", number(style.pad_in));
+  set_attribute(g, "pad", attribute_number(style.pad_in));
   set_attribute(g, "fontname", "Helvetica");
   set_attribute(g, "labelloc", "t");
   set_attribute(g, "outputorder", "edgesfirst");  // nodes cover the edges that reach them
   set_default_attribute(g, AGNODE, "fontname", "Helvetica");
-  set_default_attribute(g, AGNODE, "fontsize", number(style.font_size));
+  set_default_attribute(g, AGNODE, "fontsize", attribute_number(style.font_size));
   set_default_attribute(g, AGEDGE, "fontname", "Helvetica");
-  set_default_attribute(g, AGEDGE, "fontsize", number(0.8 * style.font_size));
+  set_default_attribute(g, AGEDGE, "fontsize", attribute_number(0.8 * style.font_size));
   set_default_attribute(g, AGEDGE, "arrowsize", "0.5");
 }
 
 std::string pinned_position(LayoutPoint p) {
-  return number(p.x) + "," + number(p.y) + "!";
+  return attribute_number(p.x) + "," + attribute_number(p.y) + "!";
 }
 
 GraphFigure finish_graph_figure(GraphvizSession& gv,

@@ -16,18 +16,12 @@ namespace {
 
 constexpr double kPointsPerInch = 72.0;
 
-std::string number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", x);
-  return buf;
-}
-
 // A node at its place in the layout, with the layout's size (so overlap-free stays so).
 Agnode_t* placed_node(GraphvizSession& gv, const NodePlacement& p) {
   Agnode_t* n = gv.node(std::to_string(p.id));
   set_attribute(n, "pos", pinned_position(p.centre));
-  set_attribute(n, "width", number(p.width / kPointsPerInch));
-  set_attribute(n, "height", number(p.height / kPointsPerInch));
+  set_attribute(n, "width", attribute_number(p.width / kPointsPerInch));
+  set_attribute(n, "height", attribute_number(p.height / kPointsPerInch));
   return n;
 }
 
@@ -41,7 +35,7 @@ void fill_node(Agnode_t* n, double hue, double saturation) {
 // Edge width grows with the number of times the transition was taken.
 std::string pen_width(std::int64_t weight, std::int64_t max_weight, double thinnest) {
   const double f = max_weight > 0 ? static_cast<double>(weight) / max_weight : 0.0;
-  return number(thinnest + 2.0 * f);
+  return attribute_number(thinnest + 2.0 * f);
 }
 
 void prepare_node_defaults(GraphvizSession& gv) {

@@ -1,5 +1,6 @@
 #include "render/graphviz_session.h"
 
+#include <cstdio>
 #include <stdexcept>
 
 namespace sg {
@@ -38,6 +39,12 @@ GVC_t* shared_context() {
 void set_attribute(void* object, const char* name, const std::string& value) {
   static char empty[] = "";
   agsafeset(object, const_cast<char*>(name), mutable_c_str(value), empty);
+}
+
+std::string attribute_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", x);
+  return buf;
 }
 
 void set_html_attribute(void* object, const char* name, const std::string& html) {

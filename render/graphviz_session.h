@@ -59,6 +59,9 @@ class GraphvizSession {
 void set_attribute(void* object, const char* name, const std::string& value);
 // An HTML-like label (html without the outer <> that DOT text would put around it).
 void set_html_attribute(void* object, const char* name, const std::string& html);
+// A number as an attribute value: three decimals, the precision of Graphviz's own output in
+// points and inches.
+std::string attribute_number(double x);
 // The default of an attribute for every node (kind AGNODE), edge (AGEDGE) or the graph (AGRAPH).
 void set_default_attribute(Agraph_t* graph, int kind, const char* name, const std::string& value);
 

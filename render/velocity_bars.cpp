@@ -11,7 +11,7 @@ namespace sg {
 
 namespace {
 
-constexpr int kWidth = 1200, kHeight = 640;
+constexpr int kBarsWidth = 1200, kBarsHeight = 640;
 
 std::string one_decimal(double v) {
   char buf[32];
@@ -139,7 +139,8 @@ void draw_bars(cairo_t* cr, double w, double h, const VelocityResults& results) 
 
 PlotImage velocity_bar_chart(const VelocityResults& results) {
   const CairoDrawing draw = [&](cairo_t* cr, double w, double h) { draw_bars(cr, w, h, results); };
-  return {cairo_png(kWidth, kHeight, draw), cairo_svg(kWidth, kHeight, draw), kWidth, kHeight};
+  return {cairo_png(kBarsWidth, kBarsHeight, draw), cairo_svg(kBarsWidth, kBarsHeight, draw),
+          kBarsWidth, kBarsHeight};
 }
 
 }  // namespace sg

@@ -11,7 +11,7 @@ namespace sg {
 
 namespace {
 
-constexpr int kWidth = 1200, kHeight = 520;
+constexpr int kSeriesWidth = 1200, kSeriesHeight = 520;
 
 // The run's v(t) as a polyline with at most two points (the extremes) per pixel column: a
 // 4-minute run has 24,000 samples, which would make the SVG tens of megabytes for no visible
@@ -148,7 +148,8 @@ PlotImage velocity_time_plot(const ConditionVelocities& condition) {
   const CairoDrawing draw = [&](cairo_t* cr, double w, double h) {
     draw_series(cr, w, h, condition);
   };
-  return {cairo_png(kWidth, kHeight, draw), cairo_svg(kWidth, kHeight, draw), kWidth, kHeight};
+  return {cairo_png(kSeriesWidth, kSeriesHeight, draw),
+          cairo_svg(kSeriesWidth, kSeriesHeight, draw), kSeriesWidth, kSeriesHeight};
 }
 
 }  // namespace sg

@@ -12,13 +12,9 @@ endfunction()
 # library), built once and reused by every test executable: parsing gtest and Eigen is about
 # a third of a test file's compile (issue 12). Only where ccache is not in the way: ccache 4.7
 # does not cache compiles that use a PCH without extra sloppiness settings, and with ccache a
-# rebuild is mostly cache hits anyway. SENSEGRAPH_TEST_PCH=ON/OFF overrides.
-if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache" AND NOT "$ENV{CCACHE_DISABLE}")
-  set(sg_test_pch_default OFF)
-else()
-  set(sg_test_pch_default ON)
-endif()
-option(SENSEGRAPH_TEST_PCH "Precompile the tests' common headers" ${sg_test_pch_default})
+# rebuild is mostly cache hits anyway (the same rule as SENSEGRAPH_UNITY_BUILD, top-level
+# CMakeLists.txt). SENSEGRAPH_TEST_PCH=ON/OFF overrides.
+option(SENSEGRAPH_TEST_PCH "Precompile the tests' common headers" ${SENSEGRAPH_FROM_SCRATCH_DEFAULT})
 if(SENSEGRAPH_TEST_PCH)
   add_library(sg_test_pch OBJECT pch_anchor.cpp)
   target_link_libraries(sg_test_pch PRIVATE GTest::gtest Eigen3::Eigen)
