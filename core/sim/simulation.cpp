@@ -30,17 +30,19 @@ constexpr int kMaxContactsPerPair = 4;
 constexpr size_t kMinContacts = 1024;
 constexpr size_t kContactsPerShape = 4 * kMaxContactsPerPair;
 
-// A contact joint this step, with the feedback ODE fills during the step.
-struct ActiveContact {
-  int fsr;
-  int link;
-  Eigen::Vector3d position;
-  Eigen::Vector3d normal;  // from the environment into the robot
-};
-
 }  // namespace
 
 struct Simulation::Impl {
+  // A contact joint this step, with the feedback ODE fills during the step. (Not in the
+  // anonymous namespace: a member of a type with linkage may not use one; GCC says so when the
+  // file is compiled inside a unity build.)
+  struct ActiveContact {
+    int fsr;
+    int link;
+    Eigen::Vector3d position;
+    Eigen::Vector3d normal;  // from the environment into the robot
+  };
+
   const RobotModel& robot;
   Condition condition;
   SimConfig config;
