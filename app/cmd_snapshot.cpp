@@ -122,7 +122,7 @@ int cmd_snapshot(const Arguments& argv) {
   const OrbitCamera camera =
       camera_on_robot(preset, robot, scene.link_poses, sim.center_of_mass(), width, height);
   OsMesaContext context(width, height);
-  RobotRenderer renderer(RendererOptions{kStillImageSamples});
+  RobotRenderer renderer(still_image_options());
   renderer.draw(scene, camera, width, height);
   write_png(context.read_pixels(), out, 6);
   std::printf("wrote %s (%dx%d, %s, %s, t = %g s)\n", out.c_str(), width, height,

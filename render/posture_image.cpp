@@ -24,7 +24,7 @@ std::vector<Eigen::Isometry3d> grounded_posture(const RobotModel& robot, const E
 
 struct PostureRenderer::Impl {
   OsMesaContext context{64, 64};
-  RobotRenderer renderer{RendererOptions{kStillImageSamples}};
+  RobotRenderer renderer{still_image_options()};
   Terrain flat_ground;  // where the shadow falls
 };
 

@@ -72,15 +72,30 @@ Eigen::Matrix4d clip_to_texture() {
 
 }  // namespace
 
+// Whether the bound draw framebuffer (`destination`) has a depth buffer of at least 24 bits (the
+// renderer's own target's), so that a frame without multisampling can be drawn into it directly. On
+// llvmpipe the copy from the renderer's target is a full-screen draw, a sixth of a frame.
+bool destination_has_depth(GLint destination) {
+  const GLenum attachment = destination == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT;
+  GLint type = GL_NONE;
+  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment,
+                                        GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+  if (type == GL_NONE) return false;
+  GLint bits = 0;
+  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment,
+                                        GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
+  return bits >= 24;
+}
+
 Eigen::Vector3d sun_direction() {
   return Eigen::Vector3d(0.35, -0.45, 1.0).normalized();
 }
 
 struct RobotRenderer::Impl {
   // What the robot's shadow can fall on, and the rest (shadow_footprint.h).
-  ShaderProgram lit_shadowed{shaders::kLitVertex, shaders::lit_fragment_source(true).c_str(),
-                             "lit (shadowed)"};
-  ShaderProgram lit_plain{shaders::kLitVertex, shaders::lit_fragment_source(false).c_str(), "lit"};
+  ShaderProgram lit_shadowed;
+  ShaderProgram lit_plain{shaders::lit_vertex_source(false, 0).c_str(),
+                          shaders::lit_fragment_source(false, 0).c_str(), "lit"};
   ShaderProgram flat{shaders::kFlatVertex, shaders::kFlatFragment, "flat"};
   ShaderProgram depth{shaders::kDepthVertex, shaders::kDepthFragment, "depth"};
   GpuMesh box{make_unit_box()};
@@ -94,14 +109,24 @@ struct RobotRenderer::Impl {
   // This frame's shadow: none, or where it can fall (the casters' corners, the footprint, the
   // tiles it may reach); where it can be seen: a rectangle of pixels and the rest of the
   // viewport around it, or no rectangle for everywhere.
-  std::vector<Eigen::Vector3d> caster_points;
   std::optional<ShadowFootprint> footprint;
   std::vector<char> tile_shadowed;
   std::optional<PixelRect> shadow_rect;
   std::vector<PixelRect> around_shadow;
 
   explicit Impl(const RendererOptions& options)
-      : target(options.msaa_samples), shadow_map(options.shadow_map_size) {}
+      : lit_shadowed(shaders::lit_vertex_source(true, shadow_taps(options)).c_str(),
+                     shaders::lit_fragment_source(true, shadow_taps(options)).c_str(),
+                     "lit (shadowed)"),
+        target(options.msaa_samples),
+        shadow_map(options.shadow_map_size) {}
+
+  static int shadow_taps(const RendererOptions& options) {
+    if (options.shadow_taps != 1 && options.shadow_taps != 4)
+      throw std::invalid_argument("RendererOptions: shadow_taps must be 1 or 4, not " +
+                                  std::to_string(options.shadow_taps));
+    return options.shadow_taps;
+  }
 
   const GpuMesh& mesh_of(const CollisionShape& s) const {
     switch (s.kind) {
@@ -145,8 +170,7 @@ struct RobotRenderer::Impl {
   // The robot's depth as the sun sees it. Sets the shadowed lit shader's shadow uniforms and
   // this frame's footprint.
   void draw_shadow_casters(const Scene& scene) {
-    caster_points = shape_corner_points(*scene.robot, scene.link_poses);
-    const std::vector<Eigen::Vector3d>& points = caster_points;
+    const std::vector<Eigen::Vector3d> points = shape_corner_points(*scene.robot, scene.link_poses);
     Eigen::AlignedBox3d box;
     for (const Eigen::Vector3d& p : points) box.extend(p);
     const Eigen::Vector3d center = box.center();
@@ -157,10 +181,11 @@ struct RobotRenderer::Impl {
     shadow_map.begin_casters();
     depth.use();
     depth.set("u_view_projection", Eigen::Matrix4f(sun.cast<float>()));
-    // Slope-scaled bias against shadow acne; both faces cast, so thin plates shadow too.
+    // Slope-scaled bias against shadow acne. Front faces only (culling is on): every unit mesh
+    // is closed (box, sphere, capped cylinder), so the surface nearest the sun is a front face
+    // and the map holds the same depths as with both faces, for half the rasterising.
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(2.0f, 4.0f);
-    glDisable(GL_CULL_FACE);
     const RobotModel& robot = *scene.robot;
     for (size_t i = 0; i < robot.links.size(); ++i) {
       for (const CollisionShape& s : robot.links[i].shapes) {
@@ -171,7 +196,6 @@ struct RobotRenderer::Impl {
       }
     }
     glDisable(GL_POLYGON_OFFSET_FILL);
-    glEnable(GL_CULL_FACE);
     lit_shadowed.use();
     lit_shadowed.set("u_shadow_matrix", Eigen::Matrix4f((clip_to_texture() * sun).cast<float>()));
     lit_shadowed.set("u_shadow_texel", 1.0f / static_cast<float>(shadow_map.size()));
@@ -196,24 +220,27 @@ struct RobotRenderer::Impl {
       tile_shadowed[i] = footprint && footprint->may_shadow(tiles.mesh().corners[i].data(), 8);
   }
 
-  // The pixels where the shadow can be seen: the screen rectangle around its prism
-  // (shadow_footprint.h) down to the lowest receiver. Where that cannot be bounded — the
-  // prism reaches behind the camera or past the far plane — every pixel counts.
+  // The pixels of the ground where the shadow can be seen: the screen rectangle around the part
+  // of the shadow's prism (shadow_footprint.h) between the lowest and the highest ground
+  // receiver — the plane and the tiles the shadow may reach. The robot shadows itself anywhere
+  // and is shaded with the lookups whole (draw_robot). Where the rectangle cannot be bounded —
+  // the slab reaches behind the camera or past the far plane — every pixel counts.
   void find_shadow_region(const Scene& scene, const Eigen::Matrix4d& view_projection, int width,
                           int height) {
     shadow_rect.reset();
-    const Eigen::Vector3d n =
-        scene.terrain ? scene.terrain->plane_normal.normalized() : Eigen::Vector3d::UnitZ();
-    double lowest = std::numeric_limits<double>::infinity();
-    for (const Eigen::Vector3d& p : caster_points) lowest = std::min(lowest, n.dot(p));
-    if (scene.terrain) lowest = std::min(lowest, 0.0);  // the plane, drawn or a shadow catcher
+    if (!scene.terrain) return;
+    const Eigen::Vector3d n = scene.terrain->plane_normal.normalized();
+    double low = 0, high = 0;  // the plane, drawn or a shadow catcher
     for (size_t i = 0; i < tile_shadowed.size(); ++i)
       if (tile_shadowed[i])
-        for (const Eigen::Vector3d& p : tiles.mesh().corners[i])
-          lowest = std::min(lowest, n.dot(p));
-    const auto prism = footprint->prism(n, lowest - 0.01);  // a centimetre more for rounding
-    if (!prism) return;
-    shadow_rect = screen_rect({prism->begin(), prism->end()}, view_projection, width, height);
+        for (const Eigen::Vector3d& p : tiles.mesh().corners[i]) {
+          low = std::min(low, n.dot(p));
+          high = std::max(high, n.dot(p));
+        }
+    // A centimetre more each way for rounding.
+    const auto slab = footprint->slab(n, low - 0.01, high + 0.01);
+    if (!slab) return;
+    shadow_rect = screen_rect({slab->begin(), slab->end()}, view_projection, width, height);
     if (shadow_rect) around_shadow = rects_around(*shadow_rect, width, height);
   }
 
@@ -357,6 +384,10 @@ void RobotRenderer::draw(const Scene& scene, const OrbitCamera& camera, int widt
   Impl& r = *impl_;
   GLint destination = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &destination);
+  // Without multisampling, into the destination itself when it has a depth buffer; else into
+  // the renderer's target, copied (resolved) over the destination at the end. (Asked before
+  // the shadow pass binds the shadow map's framebuffer.)
+  const bool direct = r.target.samples() == 0 && destination_has_depth(destination);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
@@ -372,11 +403,18 @@ void RobotRenderer::draw(const Scene& scene, const OrbitCamera& camera, int widt
 
   if (scene.terrain) r.classify_tiles(*scene.terrain);
 
-  r.target.bind(width, height);
+  if (direct)
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(destination));
+  else
+    r.target.bind(width, height);
   glViewport(0, 0, width, height);
   glClearColor(scene.background[0], scene.background[1], scene.background[2], scene.background[3]);
   glClearDepth(1.0);
+  // Only this frame's rectangle of the destination, as the copy would cover.
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, 0, width, height);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
   const Eigen::Matrix4d view_projection_d = camera.view_projection(width, height);
   const Eigen::Matrix4f view_projection = view_projection_d.cast<float>();
   if (r.footprint) r.find_shadow_region(scene, view_projection_d, width, height);
@@ -399,7 +437,7 @@ void RobotRenderer::draw(const Scene& scene, const OrbitCamera& camera, int widt
   glDisable(GL_BLEND);
   if (scene.com_trail.size() >= 2) r.draw_trail(scene, camera);
 
-  r.target.resolve_into(static_cast<unsigned>(destination));
+  if (!direct) r.target.resolve_into(static_cast<unsigned>(destination));
 }
 
 }  // namespace sg

@@ -39,8 +39,8 @@ bool ShadowFootprint::may_shadow(const Eigen::Vector3d* points, size_t count) co
   return box.intersects(rect_);
 }
 
-std::optional<std::array<Eigen::Vector3d, 8>> ShadowFootprint::prism(
-    const Eigen::Vector3d& plane_normal, double lowest) const {
+std::optional<std::array<Eigen::Vector3d, 8>> ShadowFootprint::slab(
+    const Eigen::Vector3d& plane_normal, double low, double high) const {
   if (rect_.isEmpty()) return std::nullopt;
   const Eigen::Vector3d n = plane_normal.normalized();
   std::array<Eigen::Vector3d, 8> corners;
@@ -52,9 +52,10 @@ std::optional<std::array<Eigen::Vector3d, 8>> ShadowFootprint::prism(
     const Eigen::Vector3d d = project(sun_inverse_, Eigen::Vector3d(x, y, 1)) - a;
     const double along = n.dot(d);
     if (std::abs(along) < 1e-9 * d.norm()) return std::nullopt;
-    const double t = std::max(0.0, (lowest - n.dot(a)) / along);
-    corners[static_cast<size_t>(k)] = a;
-    corners[static_cast<size_t>(k + 4)] = a + t * d;
+    // Where the ray crosses n.p = h, not before its start.
+    const auto crossing = [&](double h) { return a + std::max(0.0, (h - n.dot(a)) / along) * d; };
+    corners[static_cast<size_t>(k)] = crossing(high);
+    corners[static_cast<size_t>(k + 4)] = crossing(low);
   }
   return corners;
 }

@@ -8,7 +8,9 @@
 // extent plus a margin for the lookup's offset along the normal and its filter taps. The sun's
 // projection is orthographic, so a receiver is outside the footprint exactly when its points
 // project outside the rectangle, whatever their depth; and every shadowed point lies in the
-// prism of sun rays through the rectangle, from the casters down to the lowest receiver.
+// prism of sun rays through the rectangle, from the casters on away from the sun. The ground's
+// shadow is where that prism crosses the slab of heights the ground's receivers span: on flat
+// ground a thin slice, much less of the screen than the whole prism down to the ground.
 // Plain math, no GL.
 #pragma once
 
@@ -29,12 +31,13 @@ class ShadowFootprint {
   // False when no point of the convex hull of these points can be in the shadow.
   bool may_shadow(const Eigen::Vector3d* points, size_t count) const;
 
-  // The prism where the shadow can fall, as 8 world corners (bit 0: x, bit 1: y of the
-  // rectangle, bit 2: the far end): from the casters' sunward end along the sun's rays to the
-  // plane n.p = lowest (n = plane_normal, unit), which must lie below every receiver. None when
-  // the rays run (nearly) parallel to that plane.
-  std::optional<std::array<Eigen::Vector3d, 8>> prism(const Eigen::Vector3d& plane_normal,
-                                                      double lowest) const;
+  // The part of the prism where the shadow can fall that lies between the planes n.p = low
+  // and n.p = high (n = plane_normal, unit; low <= high), as 8 world corners (bit 0: x, bit 1:
+  // y of the rectangle, bit 2: the low end): every shadowed point of a receiver between those
+  // planes is in their convex hull. Where a plane lies sunwards of the casters, the casters'
+  // sunward end stands in for it. None when the rays run (nearly) parallel to the planes.
+  std::optional<std::array<Eigen::Vector3d, 8>> slab(const Eigen::Vector3d& plane_normal,
+                                                     double low, double high) const;
 
   // The rectangle in the sun's clip space, clipped to the shadow map ([-1, 1]^2).
   const Eigen::AlignedBox2d& rect() const { return rect_; }

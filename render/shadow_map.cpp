@@ -29,8 +29,11 @@ Eigen::Matrix4d sun_view_projection(const Eigen::Vector3d& to_sun, const Eigen::
 ShadowMap::ShadowMap(int size) : size_(size) {
   glGenTextures(1, &depth_texture_);
   glBindTexture(GL_TEXTURE_2D, depth_texture_);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, size, size, 0, GL_DEPTH_COMPONENT,
-               GL_UNSIGNED_INT, nullptr);
+  // 32-bit float depth: llvmpipe compares it without unpacking, which made the shadowed frame
+  // about a quarter cheaper than 24-bit normalised depth (docs/rendering.md), at no less
+  // precision (the sun's projection is orthographic, so depth is linear in [0, 1]).
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, size, size, 0, GL_DEPTH_COMPONENT, GL_FLOAT,
+               nullptr);
   // Linear filtering of a comparison gives 2x2 percentage-closer filtering for free.
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);

@@ -9,6 +9,7 @@ namespace sg {
 ViewportTexture::~ViewportTexture() {
   if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
   if (texture_) glDeleteTextures(1, &texture_);
+  if (depth_) glDeleteRenderbuffers(1, &depth_);
 }
 
 void ViewportTexture::bind(int width, int height) {
@@ -16,6 +17,7 @@ void ViewportTexture::bind(int width, int height) {
   if (!framebuffer_) {
     glGenFramebuffers(1, &framebuffer_);
     glGenTextures(1, &texture_);
+    glGenRenderbuffers(1, &depth_);
   }
   if (width != width_ || height != height_) {
     width_ = width;
@@ -28,8 +30,14 @@ void ViewportTexture::bind(int width, int height) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     glBindTexture(GL_TEXTURE_2D, 0);
+    // A depth buffer, so that RobotRenderer draws a frame without multisampling straight into
+    // the texture instead of copying it from a target of its own.
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("viewport framebuffer incomplete");
   }

@@ -1,6 +1,7 @@
-// The 3D viewport's picture: a colour texture behind a framebuffer that RobotRenderer draws
-// into (it resolves its own multisampled frame into whatever is bound), shown in the UI with
-// ImGui::Image. Needs the app's context current for its whole life.
+// The 3D viewport's picture: a colour texture and a depth buffer behind a framebuffer that
+// RobotRenderer draws into (directly without multisampling; else it resolves its own
+// multisampled frame into it), shown in the UI with ImGui::Image. Needs the app's context current
+// for its whole life.
 #pragma once
 
 #include <cstdint>
@@ -24,7 +25,7 @@ class ViewportTexture {
   int height() const { return height_; }
 
  private:
-  unsigned framebuffer_ = 0, texture_ = 0;
+  unsigned framebuffer_ = 0, texture_ = 0, depth_ = 0;
   int width_ = 0, height_ = 0;
 };
 

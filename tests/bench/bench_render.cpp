@@ -80,7 +80,8 @@ void render_frames(benchmark::State& state, int msaa_samples) {
     glFinish();
   }
   state.counters["samples"] = renderer.msaa_samples();
-  state.counters["tiles"] = static_cast<double>(s.scene.terrain->tiles.size());
+  state.counters["tiles"] =
+      s.scene.terrain ? static_cast<double>(s.scene.terrain->tiles.size()) : 0;
 }
 
 // The renderer's default: no multisampling (what an interactive view on llvmpipe uses).
@@ -112,6 +113,25 @@ void BM_FrameFlatMsaa4(benchmark::State& state) {
   flat_frames(state, sg::kStillImageSamples);
 }
 BENCHMARK(BM_FrameFlatMsaa4)->Apply(repeated);
+
+// Where the default frame's time goes: the same rough frame without the robot's shadow (no
+// caster pass, no lookups), and a frame with nothing in it (clear, resolve, glFinish: what
+// any frame costs on llvmpipe at this size).
+void BM_FrameRoughNoShadow(benchmark::State& state) {
+  Setup& s = setup();
+  s.scene.draw_shadow = false;
+  render_frames(state, 0);
+  s.scene.draw_shadow = true;
+}
+BENCHMARK(BM_FrameRoughNoShadow)->Apply(repeated);
+void BM_FrameEmpty(benchmark::State& state) {
+  Setup& s = setup();
+  const sg::Scene full = s.scene;
+  s.scene = sg::Scene{};
+  render_frames(state, 0);
+  s.scene = full;
+}
+BENCHMARK(BM_FrameEmpty)->Apply(repeated);
 
 // The first frame of a new renderer: shaders compiled and meshes uploaded, then one frame.
 void BM_FirstFrame(benchmark::State& state) {

@@ -1,8 +1,11 @@
 // Headless pixel checks of the 3D renderer through the offscreen (OSMesa) context: the robot is
 // drawn where the camera projects it, a changed posture changes the image where the moved
 // links are and nowhere else, FSR colouring reddens a loaded shape, terrain kinds differ,
-// posture thumbnails stand on the ground. No display, no GPU. Set SG_TEST_IMAGE_DIR to keep
+// posture thumbnails stand on the ground, a frame drawn straight into a framebuffer with depth
+// is the one copied from the renderer's own target, and one shadow lookup per fragment casts
+// the shadow of four. No display, no GPU. Set SG_TEST_IMAGE_DIR to keep
 // the images for a look.
+#include <glad/gl.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -233,6 +236,86 @@ TEST_F(RobotRender, GridAndShadowAreDrawnOnTheGround) {
   }
   EXPECT_GT(grid_pixels, 500);
   EXPECT_GT(darker_with_shadow, 300);
+}
+
+// A frame drawn into a framebuffer of our own, with a colour texture and, if asked, a depth
+// buffer like the renderer's own target's (24 bits and stencil).
+Image render_into_framebuffer(RobotRenderer& renderer, const Scene& scene,
+                              const OrbitCamera& camera, bool with_depth) {
+  GLuint texture = 0, depth = 0, framebuffer = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kWidth, kHeight, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glGenFramebuffers(1, &framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+  if (with_depth) {
+    glGenRenderbuffers(1, &depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, kWidth, kHeight);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
+  }
+  EXPECT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), static_cast<GLenum>(GL_FRAMEBUFFER_COMPLETE));
+  renderer.draw(scene, camera, kWidth, kHeight);
+  Image image(kWidth, kHeight);
+  glReadPixels(0, 0, kWidth, kHeight, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  image.flip_rows();  // glReadPixels rows run bottom-up
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &framebuffer);
+  if (depth) glDeleteRenderbuffers(1, &depth);
+  glDeleteTextures(1, &texture);
+  return image;
+}
+
+// Without multisampling the renderer draws straight into a destination that has a depth
+// buffer; into one without (an ImGui texture may have none) it draws into its own target and
+// copies the frame over. Both must give the same picture, pixel for pixel.
+TEST_F(RobotRender, DrawingStraightIntoTheDestinationGivesTheCopiedFrame) {
+  Terrain rough = make_terrain(Condition::parse("rough:3"), 1);
+  const Scene scene = standing(zero_posture(), &rough);
+  const OrbitCamera camera = camera_for(scene);
+  context_->make_current();
+  const Image direct = render_into_framebuffer(*renderer_, scene, camera, true);
+  const Image copied = render_into_framebuffer(*renderer_, scene, camera, false);
+  keep(direct, "direct");
+  int different = 0, robot = 0;
+  Scene ground_only = scene;
+  ground_only.robot = nullptr;
+  const Image ground = render(ground_only, camera);
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      different += copied.at(x, y) != direct.at(x, y);
+      robot += channel_difference(direct.at(x, y), ground.at(x, y)) > 30;
+    }
+  EXPECT_EQ(different, 0);
+  EXPECT_GT(robot, 1000);  // the robot is in the picture, in front of the tiles
+}
+
+// The interactive frame looks the shadow map up once per fragment (a 2x2 filter), still images
+// four times: the same shadow, only its edge a little sharper.
+TEST_F(RobotRender, OneShadowLookupCastsTheShadowOfFour) {
+  RendererOptions four;
+  four.shadow_taps = kStillImageShadowTaps;
+  RobotRenderer still(four);
+  const Scene scene = standing(zero_posture(), &flat_);
+  Scene unshadowed = scene;
+  unshadowed.draw_shadow = false;
+  const OrbitCamera camera = camera_for(scene);
+  const Image one = render(scene, camera), none = render(unshadowed, camera);
+  context_->make_current();
+  still.draw(scene, camera, kWidth, kHeight);
+  const Image four_taps = context_->read_pixels();
+  int shadowed_one = 0, shadowed_four = 0, apart = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      shadowed_one += one.at(x, y)[1] + 20 < none.at(x, y)[1];
+      shadowed_four += four_taps.at(x, y)[1] + 20 < none.at(x, y)[1];
+      apart += channel_difference(one.at(x, y), four_taps.at(x, y)) > 30;
+    }
+  EXPECT_GT(shadowed_four, 300);
+  EXPECT_NEAR(shadowed_one, shadowed_four, 0.1 * shadowed_four);
+  EXPECT_LT(apart, 0.1 * shadowed_four);  // the edge only
+  EXPECT_THROW(RobotRenderer(RendererOptions{0, 1024, 2}), std::invalid_argument);
 }
 
 TEST_F(RobotRender, TrailIsDrawnInItsColour) {

@@ -1,7 +1,8 @@
 // Where the renderer spends the shadow lookups (shadow_footprint.h, screen_rect.h) and the tiles
 // it uploads once (tile_mesh.h): plain math, no GL. A receiver outside the footprint must really
-// be unreachable by the shadow, the prism must hold every shadowed point down to the ground, and
-// the scissor rectangles must split the viewport into pieces that cover it exactly once.
+// be unreachable by the shadow, the slab must hold every shadowed point between the receivers'
+// heights, and the scissor rectangles must split the viewport into pieces that cover it exactly
+// once.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,18 +42,31 @@ TEST(ShadowFootprint, ReachesTheGroundBelowTheCastersAlongTheSunOnly) {
   EXPECT_TRUE(footprint.may_shadow(box, 2));
 }
 
-TEST(ShadowFootprint, PrismHoldsTheShadowDownToTheLowestReceiver) {
+TEST(ShadowFootprint, SlabHoldsTheShadowBetweenTheReceiversHeights) {
   const Casters c;
   const ShadowFootprint footprint(c.sun, c.points, 0.01);
-  const auto prism = footprint.prism(Eigen::Vector3d::UnitZ(), -0.05);
-  ASSERT_TRUE(prism.has_value());
-  for (int k = 4; k < 8; ++k) EXPECT_NEAR((*prism)[static_cast<size_t>(k)].z(), -0.05, 1e-9);
-  // The far end is the near end moved along the sun's rays, away from the sun.
-  const Eigen::Vector3d along = ((*prism)[4] - (*prism)[0]).normalized();
+  const auto slab = footprint.slab(Eigen::Vector3d::UnitZ(), -0.05, 0.02);
+  ASSERT_TRUE(slab.has_value());
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR((*slab)[static_cast<size_t>(k)].z(), 0.02, 1e-9);
+  for (int k = 4; k < 8; ++k) EXPECT_NEAR((*slab)[static_cast<size_t>(k)].z(), -0.05, 1e-9);
+  // The low end is the high end moved along the sun's rays, away from the sun.
+  const Eigen::Vector3d along = ((*slab)[4] - (*slab)[0]).normalized();
   EXPECT_NEAR(along.dot(-sun_direction()), 1.0, 1e-9);
-  // Parallel to the sun, the rays never reach the plane.
+  // The shadow of the cube's centre on the ground (z = 0) is inside the slab's section there,
+  // and a point on the ground beside the shadow is not.
+  const Eigen::Vector3d d = sun_direction();
+  const Eigen::Vector3d shadow = Eigen::Vector3d(0, 0, 0.3) - (0.3 / d.z()) * d;
+  Eigen::AlignedBox3d hull;
+  for (const Eigen::Vector3d& p : *slab) hull.extend(p);
+  EXPECT_TRUE(hull.contains(shadow));
+  EXPECT_FALSE(hull.contains(shadow + Eigen::Vector3d(0.5, 0, 0)));
+  // A plane sunwards of the casters: the casters' sunward end stands in for it.
+  const auto high = footprint.slab(Eigen::Vector3d::UnitZ(), 0, 5);
+  ASSERT_TRUE(high.has_value());
+  for (int k = 0; k < 4; ++k) EXPECT_LT((*high)[static_cast<size_t>(k)].z(), 1.0);
+  // Parallel to the sun, the rays never reach the planes.
   const Eigen::Vector3d side = sun_direction().cross(Eigen::Vector3d::UnitX()).normalized();
-  EXPECT_FALSE(footprint.prism(side, -1).has_value());
+  EXPECT_FALSE(footprint.slab(side, -1, 0).has_value());
 }
 
 TEST(ScreenRect, BoundsTheProjectedPointsAndTheRestCoversTheViewportOnce) {
