@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -70,8 +69,6 @@ Eigen::Matrix4d clip_to_texture() {
   return m;
 }
 
-}  // namespace
-
 // Whether the bound draw framebuffer (`destination`) has a depth buffer of at least 24 bits (the
 // renderer's own target's), so that a frame without multisampling can be drawn into it directly. On
 // llvmpipe the copy from the renderer's target is a full-screen draw, a sixth of a frame.
@@ -86,6 +83,8 @@ bool destination_has_depth(GLint destination) {
                                         GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
   return bits >= 24;
 }
+
+}  // namespace
 
 Eigen::Vector3d sun_direction() {
   return Eigen::Vector3d(0.35, -0.45, 1.0).normalized();
@@ -106,9 +105,9 @@ struct RobotRenderer::Impl {
   TileBatch tiles;
   RenderTarget target;
   ShadowMap shadow_map;
-  // This frame's shadow: none, or where it can fall (the casters' corners, the footprint, the
-  // tiles it may reach); where it can be seen: a rectangle of pixels and the rest of the
-  // viewport around it, or no rectangle for everywhere.
+  // This frame's shadow: none, or where it can fall (the footprint, the tiles it may reach);
+  // where it can be seen on the ground: a rectangle of pixels and the rest of the viewport
+  // around it, or no rectangle for everywhere.
   std::optional<ShadowFootprint> footprint;
   std::vector<char> tile_shadowed;
   std::optional<PixelRect> shadow_rect;
