@@ -54,8 +54,9 @@ endif()
 # A build from scratch without ccache (a CI machine, a fresh clone) compiles faster as a unity
 # build: each library's files are compiled eight to a translation unit, so the heavy headers
 # (Eigen, nlohmann/json, ODE, ImGui, the standard library) are parsed once per eight files
-# (issue 12: the ASan build 622 -> about 450 s). With ccache, a rebuild after a small change is
-# mostly cache hits and a unity batch would recompile eight files for one, so it is off there.
+# (issue 12: a fresh clone's ASan build 622 -> 416 s). With ccache, a rebuild after a small
+# change is mostly cache hits and a unity batch would recompile eight files for one, so it is
+# off there.
 if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache" AND NOT "$ENV{CCACHE_DISABLE}")
   set(SENSEGRAPH_FROM_SCRATCH_DEFAULT OFF)
 else()
