@@ -43,6 +43,7 @@ add_library(sensegraph_render STATIC
   robot_camera.cpp
   robot_renderer.cpp
   scene_colors.cpp
+  scene_picture.cpp
   shader_program.cpp
   screen_rect.cpp
   shadow_footprint.cpp

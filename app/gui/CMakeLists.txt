@@ -49,6 +49,7 @@ add_library(sensegraph_gui STATIC
   script_runner.cpp
   viewport_texture.cpp
   # the app and its panels
+  canvas_layer.cpp
   dope_sheet_panel.cpp
   experiment_panel.cpp
   graph_panel.cpp

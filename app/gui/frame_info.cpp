@@ -19,6 +19,8 @@ std::string frame_info_json(const FrameInfo& info) {
   j["viewport"] = rect(info.viewport);
   j["graph"] = rect(info.graph);
   j["viewport_source"] = info.viewport_source;
+  j["viewport_drawn"] = info.viewport_drawn;
+  j["graph_canvas_drawn"] = info.graph_canvas_drawn;
   j["graph_nodes"] = info.graph_nodes;
   j["graph_edges"] = info.graph_edges;
   j["graph_trace"] = info.graph_trace;

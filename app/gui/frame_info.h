@@ -27,8 +27,14 @@ struct FrameInfo {
   PanelRect viewport;  // the 3D picture (empty when not shown)
   PanelRect graph;     // the graph canvas
   std::string viewport_source;
+  // Whether this frame drew the 3D picture (false: the last one still showed the scene, as
+  // render/scene_picture.h tells, and was shown again).
+  bool viewport_drawn = false;
   std::vector<DrawnNode> nodes;
   std::size_t graph_nodes = 0, graph_edges = 0;
+  // Whether this frame drew the graph canvas (false: its layer still showed the same graph,
+  // layout and view, canvas_layer.h, and was shown again).
+  bool graph_canvas_drawn = false;
   bool graph_trace = false;
   std::optional<NodeId> selected_node;
   std::string document;               // the window title's document part, "crawl.json*"

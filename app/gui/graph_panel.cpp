@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/gui/canvas_layer.h"
 #include "app/gui/graph_node_style.h"
 #include "app/gui/panels.h"
 #include "render/time_hue.h"
@@ -122,9 +123,10 @@ void draw_edges(ImDrawList* dl, const MotionGraph& graph, const GraphLayout& lay
   }
 }
 
-void draw_nodes(GuiApp& app, ImDrawList* dl, const MotionGraph& graph, const GraphLayout& layout,
-                bool trace) {
-  const GraphViewState& g = app.graph_view;
+// Draws the nodes and returns what it drew (frame_info's nodes, none marked current yet).
+std::vector<DrawnNode> draw_nodes(const GraphViewState& g, ImDrawList* dl, const MotionGraph& graph,
+                                  const GraphLayout& layout, bool trace) {
+  std::vector<DrawnNode> drawn;
   const ImVec2 clip_min = dl->GetClipRectMin(), clip_max = dl->GetClipRectMax();
   const TimeHue hue(graph);
   // Anti-aliased fills triple the triangles of a small circle, and tiny triangles are what a
@@ -132,10 +134,6 @@ void draw_nodes(GuiApp& app, ImDrawList* dl, const MotionGraph& graph, const Gra
   const ImDrawListFlags flags = dl->Flags;
   if (!layout.nodes.empty() && layout.nodes[0].width / 2 * g.view.zoom < 4)
     dl->Flags &= ~ImDrawListFlags_AntiAliasedFill;
-  // Plain values rather than an optional: GCC 12 warns falsely (maybe-uninitialized) on it.
-  const auto& now = app.experiment.view().current_node;
-  const bool has_current = trace && now.has_value();
-  const NodeId current = has_current ? *now : 0;
   for (const Node& n : graph.nodes()) {
     const NodePlacement* p = placement(layout, n.id);
     if (!p) continue;  // made after this layout: drawn once the next one arrives
@@ -157,11 +155,6 @@ void draw_nodes(GuiApp& app, ImDrawList* dl, const MotionGraph& graph, const Gra
       dl->AddCircleFilled(c, r, kPaper, segments);  // empty, hiding the edges behind it (Fig. 4)
     if (r >= 3 || !style.filled)
       dl->AddCircle(c, r, to_imgui(style.outline), segments, style.outline_px);
-    const bool is_current = has_current && current == n.id;
-    // The replay's current node: a thick black ring; the inspected node: a blue one.
-    if (is_current) dl->AddCircle(c, r + 4, IM_COL32(0, 0, 0, 255), 0, 3.0f);
-    if (g.selected && *g.selected == n.id)
-      dl->AddCircle(c, r + 4, IM_COL32(30, 110, 255, 255), 0, 3.0f);
     if (r >= 11) {
       char id[24];
       std::snprintf(id, sizeof id, "%zu", n.id);
@@ -170,9 +163,63 @@ void draw_nodes(GuiApp& app, ImDrawList* dl, const MotionGraph& graph, const Gra
       dl->AddText(ImVec2(c.x - ts.x / 2, c.y - ts.y / 2),
                   light ? IM_COL32(255, 255, 255, 255) : IM_COL32(20, 20, 20, 255), id);
     }
-    app.frame_info.nodes.push_back({n.id, c.x, c.y, r, style.state, h, n.time, is_current});
+    drawn.push_back({n.id, c.x, c.y, r, style.state, h, n.time, false});
   }
   dl->Flags = flags;
+  return drawn;
+}
+
+// Over the canvas's layer, what changes from frame to frame: the replay's current node as a
+// thick black ring, the inspected node as a blue one. Fills frame_info's nodes.
+void draw_node_rings(GuiApp& app, ImDrawList* dl, const std::vector<DrawnNode>& drawn, bool trace) {
+  const GraphViewState& g = app.graph_view;
+  // Plain values rather than an optional: GCC 12 warns falsely (maybe-uninitialized) on it.
+  const auto& now = app.experiment.view().current_node;
+  const bool has_current = trace && now.has_value();
+  const NodeId current = has_current ? *now : 0;
+  app.frame_info.nodes = drawn;
+  for (DrawnNode& n : app.frame_info.nodes) {
+    const ImVec2 c(n.x, n.y);
+    n.current = has_current && current == n.id;
+    if (n.current) dl->AddCircle(c, n.radius + 4, IM_COL32(0, 0, 0, 255), 0, 3.0f);
+    if (g.selected && *g.selected == n.id)
+      dl->AddCircle(c, n.radius + 4, IM_COL32(30, 110, 255, 255), 0, 3.0f);
+  }
+}
+
+}  // namespace
+
+bool GraphCanvasPicture::shows(const GraphCanvasPicture& o) const {
+  return graph == o.graph && layout == o.layout && trace == o.trace && centre.x == o.centre.x &&
+         centre.y == o.centre.y && zoom == o.zoom && canvas_min.x == o.canvas_min.x &&
+         canvas_min.y == o.canvas_min.y && canvas_size.x == o.canvas_size.x &&
+         canvas_size.y == o.canvas_size.y && framebuffer_scale.x == o.framebuffer_scale.x &&
+         framebuffer_scale.y == o.framebuffer_scale.y;
+}
+
+namespace {
+
+// The canvas: paper, edges and nodes on the graph's layer, drawn again only when the graph,
+// its layout, the trace or the view changed; then the rings over it.
+void draw_canvas(GuiApp& app, ImDrawList* dl, const DisplayedGraph& shown, ImVec2 p0, ImVec2 p1) {
+  GraphViewState& g = app.graph_view;
+  const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+  GraphCanvasPicture want{shown.graph,        g.layout,           shown.trace,
+                          g.view.centre,      g.view.zoom,        g.view.canvas_min,
+                          g.view.canvas_size, {scale.x, scale.y}, {}};
+  CanvasLayer& layer = app.graph_layer();
+  if (!g.canvas_picture || !g.canvas_picture->shows(want)) {
+    ImDrawList& canvas = layer.begin(p0, ImVec2(p1.x - p0.x, p1.y - p0.y));
+    canvas.AddRectFilled(p0, p1, kPaper);
+    draw_edges(&canvas, *shown.graph, *g.layout, g.view, shown.trace);
+    want.nodes = draw_nodes(g, &canvas, *shown.graph, *g.layout, shown.trace);
+    g.canvas_picture = std::move(want);
+    app.frame_info.graph_canvas_drawn = true;
+  }
+  layer.show(dl);
+  dl->PushClipRect(p0, p1, true);
+  draw_node_rings(app, dl, g.canvas_picture->nodes, shown.trace);
+  dl->PopClipRect();
 }
 
 }  // namespace
@@ -213,22 +260,20 @@ void draw_graph_panel(GuiApp& app) {
       g.view.canvas_size = {size.x, size.y};
       app.frame_info.graph = {p0.x, p0.y, size.x, size.y};
       ImDrawList* dl = ImGui::GetWindowDrawList();
-      dl->AddRectFilled(p0, p1, kPaper);
       if (layout_fits) {
         if (g.fit_now) {
           g.view.fit(g.layout->bounds);
           g.fit_now = false;
         }
         input(app, *g.layout);
-        dl->PushClipRect(p0, p1, true);
-        draw_edges(dl, *shown.graph, *g.layout, g.view, shown.trace);
-        draw_nodes(app, dl, *shown.graph, *g.layout, shown.trace);
-        dl->PopClipRect();
+        draw_canvas(app, dl, shown, p0, p1);
         app.frame_info.graph_nodes = shown.graph->node_count();
         app.frame_info.graph_edges = shown.graph->edge_count();
         app.frame_info.graph_trace = shown.trace;
-      } else if (shown.graph) {
-        dl->AddText(ImVec2(p0.x + 8, p0.y + 8), IM_COL32(90, 90, 90, 255), "laying out...");
+      } else {
+        dl->AddRectFilled(p0, p1, kPaper);
+        if (shown.graph)
+          dl->AddText(ImVec2(p0.x + 8, p0.y + 8), IM_COL32(90, 90, 90, 255), "laying out...");
       }
     }
   }

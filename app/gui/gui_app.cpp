@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/gui/canvas_layer.h"
 #include "app/gui/panels.h"
 #include "app/gui/viewport_scene.h"
 #include "app/gui/viewport_texture.h"
@@ -72,6 +73,7 @@ GuiApp::~GuiApp() {
   // GL objects go while the context is still current (the caller destroys the platform after).
   renderer_.reset();
   texture_.reset();
+  graph_layer_.reset();
 }
 
 const AppSettings& GuiApp::settings() const {
@@ -359,7 +361,13 @@ void GuiApp::frame(Platform& platform) {
   }
 }
 
+CanvasLayer& GuiApp::graph_layer() {
+  if (!graph_layer_) graph_layer_ = std::make_unique<CanvasLayer>();
+  return *graph_layer_;
+}
+
 void GuiApp::render_offscreen() {
+  if (graph_layer_) graph_layer_->render();
   if (viewport.width < 2 || viewport.height < 2) return;
   if (!renderer_) {
     // Multisampling costs 2-4x the frame on llvmpipe (docs/rendering.md): a window on a GPU
@@ -379,9 +387,15 @@ void GuiApp::render_offscreen() {
   } else if (viewport.follow) {
     viewport.camera.target = centre;
   }
+  if (viewport_picture_ && pictured_robot_ == robot &&
+      viewport_picture_->shows(scene, viewport.camera, w, h))
+    return;  // the texture still shows it
   texture_->bind(w, h);
   renderer_->draw(scene, viewport.camera, w, h);
   ViewportTexture::unbind();
+  viewport_picture_.emplace(scene, viewport.camera, w, h);
+  pictured_robot_ = robot;
+  frame_info.viewport_drawn = true;
 }
 
 std::uintptr_t GuiApp::viewport_texture() const {

@@ -1,7 +1,8 @@
 // The desktop app: one window of panels over an Editor (the key-frame document), an
 // Experiment (the simulation thread and the graph) and a graph layout thread. frame() builds
 // every window for one ImGui frame — after the frame's single sync with the simulation thread —
-// and render_offscreen() draws the 3D viewport's texture after ImGui::Render. The actions the
+// and render_offscreen() draws the 3D viewport's texture and the graph canvas's layer after
+// ImGui::Render. The actions the
 // menus, shortcuts and panels perform are public methods, and the headless script calls the
 // same ones (script_runner.h).
 #pragma once
@@ -25,15 +26,32 @@
 #include "app/gui/path_dialog.h"
 #include "app/gui/platform.h"
 #include "render/camera.h"
+#include "render/scene_picture.h"
 
 namespace sg {
 
+class CanvasLayer;
 class RobotRenderer;
 class ViewportTexture;
 struct Terrain;
 
 // What the 3D viewport shows.
 enum class ViewportSource { Editor, Simulation, GraphNode };
+
+// What the graph canvas's layer (canvas_layer.h) shows: it is drawn again when any of this
+// changes. Graphs and layouts are shared read-only (a new one is a new object), so holding
+// them tells a new one from the old even at the old one's address.
+struct GraphCanvasPicture {
+  std::shared_ptr<const MotionGraph> graph;
+  std::shared_ptr<const GraphLayout> layout;
+  bool trace = false;
+  LayoutPoint centre;
+  double zoom = 0;
+  ScreenPoint canvas_min, canvas_size, framebuffer_scale;
+  std::vector<DrawnNode> nodes;  // what it drew, for frame_info
+
+  bool shows(const GraphCanvasPicture& other) const;  // all but nodes equal
+};
 
 // The graph view's state between frames.
 struct GraphViewState {
@@ -46,6 +64,7 @@ struct GraphViewState {
   std::optional<NodeId> selected;
   std::optional<EdgeId> selected_edge;
   bool dragging = false;
+  std::optional<GraphCanvasPicture> canvas_picture;  // in the layer, or none yet
 };
 
 // The viewport's state between frames.
@@ -69,7 +88,8 @@ class GuiApp {
 
   // One frame, between ImGui::NewFrame and ImGui::Render.
   void frame(Platform& platform);
-  // After ImGui::Render: the viewport texture for the draw lists of this frame.
+  // After ImGui::Render: the viewport texture and the graph canvas's layer for the draw lists
+  // of this frame, each drawn only when what it shows changed.
   void render_offscreen();
 
   // --- actions (menus, shortcuts, panels and the script) -------------------------------
@@ -107,6 +127,8 @@ class GuiApp {
   void reset_layout() { relayout_windows_ = true; }
   // The viewport's texture for ImGui::Image (0 before the first render).
   std::uintptr_t viewport_texture() const;
+  // The layer the graph panel draws its canvas on (made on first use; GL context current).
+  CanvasLayer& graph_layer();
   void select_node(NodeId id);
   // Blocks until the layout thread is idle (the script's `wait`).
   bool wait_layout(double timeout_s);
@@ -167,6 +189,11 @@ class GuiApp {
   std::optional<std::string> recovery_offer_;
   std::unique_ptr<RobotRenderer> renderer_;
   std::unique_ptr<ViewportTexture> texture_;
+  std::unique_ptr<CanvasLayer> graph_layer_;
+  // What the texture shows, and the robot it was drawn with, held so that the picture's
+  // robot address stays its own (render/scene_picture.h).
+  std::optional<ScenePicture> viewport_picture_;
+  std::shared_ptr<const RobotModel> pictured_robot_;
   std::unique_ptr<Terrain> flat_ground_;
   ViewMode view_mode_ = ViewMode::Both;
   bool relayout_windows_ = false;

@@ -4,6 +4,7 @@
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -28,6 +29,9 @@ ImGuiSession::ImGuiSession(Platform& platform, const std::string& ini_path)
   ImGuiStyle& style = ImGui::GetStyle();
   style.WindowRounding = 2;
   style.FrameRounding = 2;
+  // Textured anti-aliased lines need a bilinear atlas, and the atlas is sampled nearest
+  // (sample_font_atlas_nearest): lines get their anti-aliasing from geometry instead.
+  style.AntiAliasedLinesUseTex = false;
   platform_.init_imgui();
   // GLSL 3.30 to match the 3.3 core context both platforms create.
   if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
@@ -45,7 +49,8 @@ ImGuiSession::~ImGuiSession() {
 }
 
 void ImGuiSession::begin_frame() {
-  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplOpenGL3_NewFrame();  // makes the font atlas's texture on the first frame
+  sample_font_atlas_nearest();
   platform_.new_frame();
   ImGui::NewFrame();
 }
@@ -68,6 +73,24 @@ void ImGuiSession::save_layout() {
       std::fprintf(stderr, "sensegraph gui: layout not saved: %s\n", e.what());
     layout_error_shown_ = true;
   }
+}
+
+// ImGui draws every glyph at whole pixels with one texel to a pixel, and every solid shape
+// with the atlas's white texel, so nearest sampling gives the pixels of bilinear sampling.
+// The backend asks for bilinear, and on llvmpipe (headless, CI) a bilinear lookup is most of
+// the cost of each of the UI's fragments: nearest took a fifth off the whole UI frame
+// (docs/app.md).
+void ImGuiSession::sample_font_atlas_nearest() {
+  const auto texture =
+      static_cast<GLuint>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
+  if (texture == 0 || texture == nearest_font_texture_) return;
+  GLint bound = 0;
+  glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(bound));
+  nearest_font_texture_ = texture;
 }
 
 void ImGuiSession::draw_frame() {

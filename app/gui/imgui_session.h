@@ -29,10 +29,12 @@ class ImGuiSession {
 
  private:
   void save_layout();
+  void sample_font_atlas_nearest();
 
   Platform& platform_;
   std::string ini_path_;
   bool layout_error_shown_ = false;
+  unsigned nearest_font_texture_ = 0;  // the atlas texture whose sampling is set, 0 = none yet
 };
 
 }  // namespace sg

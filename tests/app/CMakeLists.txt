@@ -27,3 +27,7 @@ sg_add_test(test_app_gui_crash_recovery test_gui_crash_recovery.cpp LIBS sensegr
 target_compile_definitions(test_app_gui_crash_recovery PRIVATE
   SG_SENSEGRAPH_EXE="$<TARGET_FILE:sensegraph>")
 add_dependencies(test_app_gui_crash_recovery sensegraph)
+# The viewport and the graph canvas are drawn only when what they show changed.
+sg_add_test(test_app_redraw_on_change test_redraw_on_change.cpp LIBS sensegraph_gui
+  ENVIRONMENT ${SG_APP_TEST_ENV})
+target_compile_definitions(test_app_redraw_on_change PRIVATE SG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

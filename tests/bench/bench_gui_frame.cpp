@@ -2,7 +2,8 @@
 // sheet, pose panel, experiment panel, the 3D viewport and the graph view — built and drawn at
 // 1280x800, with a 2,000-node graph in the graph view. The layout is computed before timing
 // (by the app's own layout thread, sfdp at this size); what is timed is one frame as the app
-// runs it: ImGui frame, panels, viewport render into its texture, ImGui draw, glFinish.
+// runs it: ImGui frame, panels, viewport render into its texture, ImGui draw, glFinish. The
+// robot moves every frame (the playhead advances) unless the benchmark's name says Still.
 //
 // The graph is ring-like with local cross-links, the shape a periodic motion records (a chain
 // through the cycle, skips where a transition jumped a node). Repeated, minimum reported beside
@@ -99,25 +100,51 @@ struct App {
   }
 };
 
-void run(benchmark::State& state, std::shared_ptr<const sg::MotionGraph> graph, sg::ViewMode mode) {
+// still: nothing changes between frames (an editor pose being looked at), so the viewport's
+// picture is shown again without drawing it (render/scene_picture.h). Otherwise the playhead
+// moves by a frame of 60 Hz before each frame: the robot moves, as while a motion plays or a
+// simulation runs, and the viewport is drawn every frame.
+// pan: the graph view moves by a pixel before each frame, so its canvas is drawn every frame
+// (a drag; the canvas is otherwise drawn again only when the graph changes, at most 10 times a
+// second during a recording or a replay).
+void run(benchmark::State& state, std::shared_ptr<const sg::MotionGraph> graph, sg::ViewMode mode,
+         bool still, bool pan = false) {
   App a(std::move(graph), mode);
-  for (auto _ : state) a.frame();
+  std::size_t drawn = 0, frames = 0;
+  for (auto _ : state) {
+    if (!still) a.app.editor.set_playhead(std::fmod(a.app.editor.playhead() + 1.0 / 60, 1.5));
+    if (pan) a.app.graph_view.view.pan(frames % 2 ? 1 : -1, 0);
+    a.frame();
+    drawn += a.app.frame_info.viewport_drawn ? 1 : 0;
+    ++frames;
+  }
   state.counters["nodes_drawn"] = static_cast<double>(a.app.frame_info.nodes.size());
   state.counters["vertices"] = static_cast<double>(ImGui::GetDrawData()->TotalVtxCount);
+  state.counters["viewport_drawn"] = static_cast<double>(drawn) / static_cast<double>(frames);
 }
 
 void BM_GuiFrameNoGraph(benchmark::State& state) {
-  run(state, nullptr, sg::ViewMode::Both);
+  run(state, nullptr, sg::ViewMode::Both, false);
 }
 BENCHMARK(BM_GuiFrameNoGraph)->Apply(repeated);
 
 void BM_GuiFrame2000NodeGraph(benchmark::State& state) {
-  run(state, ring_graph(2000), sg::ViewMode::Both);
+  run(state, ring_graph(2000), sg::ViewMode::Both, false);
 }
 BENCHMARK(BM_GuiFrame2000NodeGraph)->Apply(repeated);
 
+void BM_GuiFrame2000NodeGraphStill(benchmark::State& state) {
+  run(state, ring_graph(2000), sg::ViewMode::Both, true);
+}
+BENCHMARK(BM_GuiFrame2000NodeGraphStill)->Apply(repeated);
+
+void BM_GuiFrame2000NodeGraphPanning(benchmark::State& state) {
+  run(state, ring_graph(2000), sg::ViewMode::Both, false, true);
+}
+BENCHMARK(BM_GuiFrame2000NodeGraphPanning)->Apply(repeated);
+
 void BM_GuiFrame2000NodeGraphLarge(benchmark::State& state) {
-  run(state, ring_graph(2000), sg::ViewMode::Graph);
+  run(state, ring_graph(2000), sg::ViewMode::Graph, false);
 }
 BENCHMARK(BM_GuiFrame2000NodeGraphLarge)->Apply(repeated);
 

@@ -8,6 +8,7 @@ sg_add_test(test_online_placement test_online_placement.cpp LIBS sensegraph_rend
 sg_add_test(test_graph_figures test_graph_figures.cpp LIBS sensegraph_render PkgConfig::TINYXML2
   ENVIRONMENT ${SG_RENDER_TEST_ENV})
 sg_add_test(test_figure_region test_figure_region.cpp LIBS sensegraph_render)
+sg_add_test(test_scene_picture test_scene_picture.cpp LIBS sensegraph_render)
 sg_add_test(test_plots test_plots.cpp LIBS sensegraph_render PkgConfig::TINYXML2
   ENVIRONMENT ${SG_RENDER_TEST_ENV})
 sg_add_test(test_decision_figure test_decision_figure.cpp LIBS sensegraph_render PkgConfig::TINYXML2
