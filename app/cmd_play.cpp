@@ -21,7 +21,7 @@ const std::vector<OptionSpec> kOptions = {
         "random seed: ODE constraint order, rough terrain without its own seed (default 1)"),
     {"tempo", true, "K", "play q(K t): K > 1 faster, K < 1 slower than authored (default 1)"},
     {"json", true, "OUT", "write the result as JSON (written atomically)"},
-    {"series", false, "", "include the v(t) and COM series in the JSON"},
+    {"series", false, "", "include the v(t), COM, torso roll and heading series in the JSON"},
     sim_option::robot(),
 };
 

@@ -23,7 +23,7 @@ const std::vector<OptionSpec> kOptions = {
     sim_option::seed(),
     sim_option::noise(),
     {"json", true, "OUT", "write the result as JSON (written atomically)"},
-    {"series", false, "", "include the v(t) and COM series in the JSON"},
+    {"series", false, "", "include the v(t), COM, torso roll and heading series in the JSON"},
     {"decisions", true, "OUT.csv",
      "write every decision (branch, distance, the channel that set it, t*) as CSV (atomically)"},
     {"trace", true, "GRAPH",

@@ -12,9 +12,11 @@ namespace sg {
 class GraphRecorderObserver : public RunObserver {
  public:
   // samples_per_run: sensor samples in one run; a periodic motion counts an execution at
-  // every period boundary inside the run (interpretation (8)).
+  // every period boundary inside the run (interpretation (8)). warmup_samples: samples of each
+  // run the recorder does not see; its execution begins at the first sample after them.
   GraphRecorderObserver(GraphRecorder& recorder, MotionGraph& graph, const Motion& motion,
-                        int steps_per_sample, double sample_period, long samples_per_run);
+                        int steps_per_sample, double sample_period, long samples_per_run,
+                        long warmup_samples = 0);
 
   void begin(const Simulation& sim) override;  // a new execution
   bool after_step(const Simulation& sim, long steps_done) override;
@@ -28,6 +30,7 @@ class GraphRecorderObserver : public RunObserver {
   int steps_per_sample_;
   double sample_period_;
   long samples_per_run_;
+  long warmup_samples_;
   double clock_ = 0;
   double simulated_s_ = 0;
 };

@@ -48,8 +48,18 @@ RecordResult GraphRecording::run() {
   const double run_length = continuous     ? options_.executions * motion_.period
                             : motion_.loop ? motion_.period
                                            : motion_.duration();
-  const long samples = std::max(1L, std::lround(run_length / options_.sample_period));
-  GraphRecorderObserver observer(recorder, *graph_, motion_, k, options_.sample_period, samples);
+  const int warmup = continuous ? std::max(0, options_.warmup_periods) : 0;
+  // The recording begins at the first sample at or after the warm-up's last period boundary
+  // (the boundary itself is then no second execution).
+  const long warmup_samples =
+      static_cast<long>(std::ceil(warmup * motion_.period / options_.sample_period - 1e-9));
+  // The run ends where the last recorded period does (counted from the start, so that its
+  // end is a period boundary however the period divides into samples).
+  const long samples =
+      std::max(warmup_samples + 1,
+               std::lround((run_length + warmup * motion_.period) / options_.sample_period));
+  GraphRecorderObserver observer(recorder, *graph_, motion_, k, options_.sample_period, samples,
+                                 warmup_samples);
   std::vector<RunObserver*> observers{&observer};
   observers.insert(observers.end(), options_.observers.begin(), options_.observers.end());
   for (int run = 0; run < runs; ++run) {

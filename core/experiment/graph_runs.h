@@ -36,6 +36,11 @@ struct RecordOptions {
   // where the previous one ended (true, interpretation (8)), or as `executions` runs of one
   // period from rest, seeds config.seed + i (false: the robustness study's hypothesis c).
   bool continuous_periodic = true;
+  // Periods of a continuous periodic recording played before the recorder sees anything: the
+  // crawl from rest takes its first step, and the first execution's states become the graph's
+  // nodes (every later state falls within Delta of one). 0: the recording starts at rest, as
+  // the paper's does (interpretation (8)); the robustness study's warm-up hypothesis.
+  int warmup_periods = 0;
   double sample_period = kSensorSamplePeriod;
   double settle_time = kSettleTime;
   IndexKind index = IndexKind::KdTree;

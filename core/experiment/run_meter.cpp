@@ -33,11 +33,15 @@ void RunMeter::sample(const Simulation& sim, double t) {
   elevation_.add(sim.torso_elevation());
   height_.add(com.z());
   if (result_.fall_time_s < 0 && std::abs(r) > kRolledOver) result_.fall_time_s = t;
-  if (keep_trajectory_) result_.com_trajectory.push_back(com);
   // Unwrap: samples are 10 ms apart, far less than half a turn.
   const double h = sim.torso_heading();
   heading_turned_ += std::remainder(h - last_heading_, 2 * M_PI);
   last_heading_ = h;
+  if (keep_trajectory_) {
+    result_.com_trajectory.push_back(com);
+    result_.torso_roll_rad.push_back(r);
+    result_.torso_heading_rad.push_back(heading_turned_);
+  }
 }
 
 double RunMeter::velocity_cm_s() const {

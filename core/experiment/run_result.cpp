@@ -88,6 +88,8 @@ nlohmann::json RunResult::to_json(bool with_series) const {
     nlohmann::json traj = nlohmann::json::array();
     for (const Eigen::Vector3d& p : com_trajectory) traj.push_back({p.x(), p.y(), p.z()});
     j["com_trajectory_m"] = traj;
+    j["torso_roll_rad"] = torso_roll_rad;
+    j["torso_heading_rad"] = torso_heading_rad;
   }
   return j;
 }

@@ -68,6 +68,9 @@ struct RunResult {
   double sample_period_s = 0;         // spacing of the series below
   std::vector<double> velocity_cm_s;  // v(t) per metric sample from 2T on
   std::vector<Eigen::Vector3d> com_trajectory;  // per metric sample (when kept)
+  // Per metric sample with the trajectory: the torso's roll and its heading, unwrapped (the
+  // turn so far), radians. Where a replay tips over or turns away, against its decisions.
+  std::vector<double> torso_roll_rad, torso_heading_rad;
   double wall_time_s = 0;
   GraphReplayStats graph;
 

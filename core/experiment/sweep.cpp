@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -85,6 +86,7 @@ SweepRun sweep_run(const RunResult& r) {
   out.mean_velocity_cm_s = r.mean_velocity_cm_s;
   out.forward_progress_m = r.forward_progress_m;
   out.roll_variance_rad2 = r.roll_variance_rad2;
+  out.heading_change_rad = r.heading_change_rad;
   out.fell = r.fall_time_s >= 0;
   out.tempo = r.tempo;
   out.decisions_per_branch = r.graph.decisions_per_branch;
@@ -98,6 +100,7 @@ nlohmann::json run_json(const SweepRun& r) {
           {"mean_velocity_cm_s", r.mean_velocity_cm_s},
           {"forward_progress_m", r.forward_progress_m},
           {"roll_variance_rad2", r.roll_variance_rad2},
+          {"heading_change_rad", r.heading_change_rad},
           {"fell", r.fell},
           {"tempo", r.tempo},
           {"decisions_per_branch", r.decisions_per_branch},
@@ -111,6 +114,11 @@ SweepRun run_from_json(const nlohmann::json& j) {
   r.mean_velocity_cm_s = j.at("mean_velocity_cm_s").get<double>();
   r.forward_progress_m = j.at("forward_progress_m").get<double>();
   r.roll_variance_rad2 = j.at("roll_variance_rad2").get<double>();
+  // Absent from cells written before it was kept (null once written back): not known.
+  const auto heading = j.find("heading_change_rad");
+  r.heading_change_rad = heading != j.end() && heading->is_number()
+                             ? heading->get<double>()
+                             : std::numeric_limits<double>::quiet_NaN();
   r.fell = j.at("fell").get<bool>();
   r.tempo = j.at("tempo").get<double>();
   r.decisions_per_branch = j.at("decisions_per_branch").get<std::array<std::int64_t, 4>>();
@@ -369,7 +377,8 @@ std::string sweep_csv(const SweepResults& results) {
   for (const SweepAxis& a : results.spec.axes) csv << a.name << ',';
   csv << "condition,seed,open_loop_ok,open_loop_v_cm_s,open_loop_forward_m,open_loop_roll_var,"
          "open_loop_fell,graph_ok,graph_v_cm_s,graph_forward_m,graph_roll_var,graph_fell,"
-         "graph_tempo,edge,inside_no_edge,reach,hold,set_by_joint,set_by_force,set_by_time\n";
+         "graph_tempo,edge,inside_no_edge,reach,hold,set_by_joint,set_by_force,set_by_time,"
+         "open_loop_heading_rad,graph_heading_rad\n";
   for (const SweepCell& c : results.cells) {
     for (const double v : c.values) csv << number_text(v) << ',';
     const auto run = [&](const SweepRun& r) {
@@ -383,7 +392,8 @@ std::string sweep_csv(const SweepResults& results) {
     csv << number_text(c.graph.tempo);
     for (const auto n : c.graph.decisions_per_branch) csv << ',' << n;
     for (const auto n : c.graph.decisions_per_channel_kind) csv << ',' << n;
-    csv << '\n';
+    csv << ',' << number_text(c.open_loop.heading_change_rad) << ','
+        << number_text(c.graph.heading_change_rad) << '\n';
   }
   return csv.str();
 }

@@ -50,6 +50,7 @@ struct SweepRun {
   double mean_velocity_cm_s = 0;
   double forward_progress_m = 0;
   double roll_variance_rad2 = 0;
+  double heading_change_rad = 0;  // how far the crawl turned (left +)
   bool fell = false;
   double tempo = 1;
   // Graph replays: decisions per branch (DecisionBranch order) and per channel kind.

@@ -78,6 +78,11 @@ std::vector<SweepParameter> make_parameters() {
                SweepAffects::Graph, 0, 1, true,
                [](const StudySettings& s) { return s.record.continuous_periodic ? 1.0 : 0.0; },
                [](StudySettings& s, double v) { s.record.continuous_periodic = v != 0.0; }});
+  p.push_back({"record.warmup_periods", "",
+               "periods of a continuous recording played before the recorder sees them",
+               SweepAffects::Graph, 0, 100, true,
+               [](const StudySettings& s) { return static_cast<double>(s.record.warmup_periods); },
+               [](StudySettings& s, double v) { s.record.warmup_periods = static_cast<int>(v); }});
   p.push_back({"player.T_C", "s", "duration of the commands issued outside Delta",
                SweepAffects::Replay, 1e-3, 10, false,
                [](const StudySettings& s) { return s.replay.player.T_C; },

@@ -82,6 +82,28 @@ TEST(GraphRuns, APeriodicMotionCanBeRecordedAsOneRunFromRestPerPeriod) {
   EXPECT_NE(graph_to_json(*one.graph), graph_to_json(*r.graph));
 }
 
+TEST(GraphRuns, AWarmUpIsPlayedButNotRecorded) {
+  // The warm-up hypothesis of the robustness study: the recorder first sees the crawl one
+  // period after its start, in motion, not at rest before the first step.
+  RecordOptions o;
+  o.executions = 3;
+  const RecordResult cold = record_graph(test::humanoid(), crawl(), Condition{}, SimConfig{}, o);
+  o.warmup_periods = 1;
+  const RecordResult warm = record_graph(test::humanoid(), crawl(), Condition{}, SimConfig{}, o);
+  ASSERT_TRUE(cold.ok && warm.ok) << cold.error << warm.error;
+  EXPECT_EQ(warm.graph->metadata().executions, 3);  // the warm-up is no execution
+  EXPECT_NEAR(warm.simulated_s, cold.simulated_s, 0.01);
+  // The first node is the state a period into the crawl, at the cycle's start again (within a
+  // sample: the period is not a whole number of samples), and no longer the resting one.
+  const Node& first = warm.graph->node(0);
+  EXPECT_LT(std::min(first.time, crawl().period - first.time), 0.003);
+  EXPECT_GT((first.angles - cold.graph->node(0).angles).cwiseAbs().maxCoeff(), 0.01);
+  for (const Node& n : warm.graph->nodes()) {
+    EXPECT_GE(n.created_at, 0.0);
+    EXPECT_LT(n.created_at, 3 * crawl().period + 0.01);  // its clock starts with the recording
+  }
+}
+
 TEST(GraphRuns, ReplayInIdenticalConditionsKeepsCrawlingForward) {
   const MotionGraph pruned = prune(crawl_graph());
   RunOptions o;

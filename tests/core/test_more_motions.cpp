@@ -74,6 +74,23 @@ TEST(MoreMotions, CrawlTurningRightTurnsRightThroughItsGraph) {
   EXPECT_LT(b.graph.fall_time_s, 0.0);
 }
 
+// The series kept with the trajectory: one roll and one unwrapped heading per COM sample, the
+// heading ending at the run's turn; an upright crawl's roll stays small.
+TEST(MoreMotions, TheTrajectoryKeepsTheTorsosRollAndItsTurnSoFar) {
+  RunOptions run;
+  run.duration = 6;
+  run.keep_trajectory = true;
+  const RunResult r =
+      run_open_loop(test::humanoid(), motion("crawl_left"), Condition{}, SimConfig{}, run);
+  ASSERT_TRUE(r.ok);
+  ASSERT_GT(r.com_trajectory.size(), 100u);
+  EXPECT_EQ(r.torso_roll_rad.size(), r.com_trajectory.size());
+  ASSERT_EQ(r.torso_heading_rad.size(), r.com_trajectory.size());
+  EXPECT_DOUBLE_EQ(r.torso_heading_rad.back(), r.heading_change_rad);
+  EXPECT_GT(r.torso_heading_rad.back(), 10 * kDeg);  // it turns left
+  for (double roll : r.torso_roll_rad) EXPECT_LT(std::abs(roll), 30 * kDeg);
+}
+
 // Tolerance: final torso elevation within 10 degrees, COM within 2 cm of the open-loop run.
 TEST(MoreMotions, SittingDownEndsInTheSamePostureThroughItsGraph) {
   const Motion m = motion("sit_down");

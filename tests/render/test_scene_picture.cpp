@@ -19,8 +19,8 @@ Scene two_links_on(const Terrain* ground) {
 
 TEST(ScenePicture, AnyChangeTheRendererWouldShowIsANewPicture) {
   Terrain ground;
-  ground.tiles.push_back({Eigen::Vector3d(1, 0, -0.07), Eigen::Matrix3d::Identity(),
-                          Eigen::Vector3d(0.7, 0.7, 0.14)});
+  ground.tiles.push_back(
+      {Eigen::Vector3d(1, 0, -0.07), Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.7, 0.7, 0.14)});
   const Scene scene = two_links_on(&ground);
   const OrbitCamera camera;
   const ScenePicture picture(scene, camera, 640, 480);
