@@ -21,6 +21,7 @@ GraphMetadata graph_metadata_for(const RobotModel& robot, const Motion& motion,
   m.fsr_sigma = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(m.fsr_names.size()),
                                           robot.sensors.fsr_sigma * options.fsr_sigma_scale);
   m.Delta = options.Delta;
+  m.time_scale = options.time_scale;
   m.period = motion.loop ? motion.period : 0.0;
   m.sample_period = options.sample_period;
   m.dwell_bin_width = options.sample_period;

@@ -17,6 +17,7 @@
 #include "core/experiment/servo_noise.h"
 #include "core/graph/graph_player.h"
 #include "core/graph/motion_graph.h"
+#include "core/graph/normaliser.h"
 #include "core/robot/robot_model.h"
 #include "core/sim/condition.h"
 #include "core/sim/simulation.h"
@@ -32,6 +33,9 @@ struct RecordOptions {
   // Multiplies the FSR sigma of the state normalisation (the robustness study's "sigma of the
   // force channels"; 1 is the sensors' own, the paper's 3 sigma rule).
   double fsr_sigma_scale = 1.0;
+  // Seconds per normalised unit of the state's time (the paper's 50 ms): a node spans
+  // +-Delta * time_scale of motion time.
+  double time_scale = Normaliser::kPaperTimeScale;
   // A periodic motion is recorded as one run of `executions` periods, each execution starting
   // where the previous one ended (true, interpretation (8)), or as `executions` runs of one
   // period from rest, seeds config.seed + i (false: the robustness study's hypothesis c).

@@ -65,6 +65,12 @@ std::vector<SweepParameter> make_parameters() {
                SweepAffects::Graph, 1e-3, 1e9, false,
                [](const StudySettings& s) { return s.record.fsr_sigma_scale; },
                [](StudySettings& s, double v) { s.record.fsr_sigma_scale = v; }});
+  p.push_back({"state.time_scale", "s",
+               "seconds per normalised time unit (the paper's 50 ms): a node spans +-Delta "
+               "times it",
+               SweepAffects::Graph, 1e-4, 100, false,
+               [](const StudySettings& s) { return s.record.time_scale; },
+               [](StudySettings& s, double v) { s.record.time_scale = v; }});
   p.push_back({"state.sample_period", "s", "sensor sampling period (a whole number of steps)",
                SweepAffects::Graph, 1e-4, 1, false,
                [](const StudySettings& s) { return s.record.sample_period; },

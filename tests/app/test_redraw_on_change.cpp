@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -98,9 +99,14 @@ struct App {
 
   App()
       : app(std::make_shared<const RobotModel>(
-                load_robot(std::string(SG_SOURCE_DIR) + "/assets/robot/humanoid22.urdf")),
+                load_robot(source_file("assets/robot/humanoid22.urdf"))),
             AppSettings{}, true) {
-    app.open(std::string(SG_SOURCE_DIR) + "/assets/motions/crawl.json");
+    app.open(source_file("assets/motions/crawl.json"));
+  }
+  // A path as a filesystem path: GCC 12 warns falsely (-Warray-bounds) on std::string's
+  // operator+ with a literal once the test is compiled in a unity batch.
+  static std::string source_file(const char* relative) {
+    return (std::filesystem::path(SG_SOURCE_DIR) / relative).string();
   }
   void frame() {
     imgui.begin_frame();
