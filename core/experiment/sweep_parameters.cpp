@@ -104,6 +104,10 @@ std::vector<SweepParameter> make_parameters() {
       flag("player.command_recorded_targets",
            "commands go to the targets recorded with each node (1) or its encoder angles (0)",
            &PlayerParams::command_recorded_targets));
+  p.push_back(flag("player.reach_takes_time_ahead",
+                   "a reach lasts its target's time ahead of t* when shorter than T_C (1) or "
+                   "T_C always (0)",
+                   &PlayerParams::reach_takes_time_ahead));
   p.push_back(flag("player.advancing_state_time",
                    "the state's time is t* + time since the command (1) or t* frozen (0)",
                    &PlayerParams::advancing_state_time));

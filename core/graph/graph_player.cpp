@@ -150,6 +150,9 @@ void GraphPlayer::decide(const SensoryState& sensed, double now) {
       ++stats_.hold_commands;
     }
     cmd.duration = std::max(params_.T_C, sample_period_);
+    if (d && params_.reach_takes_time_ahead)
+      cmd.duration = std::clamp(time_rule_.time_ahead(graph_.node(*d).time, t_star), sample_period_,
+                                cmd.duration);
   }
   const double t_star_before = virtual_time_;
   if (cmd.target) {

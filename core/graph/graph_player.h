@@ -77,9 +77,14 @@ struct PlayerParams {
   //    a motion that does not repeat), so it is not the default.
   //  - reach_from_targets (off): reach commands start from the last commanded targets instead
   //    of the sensed angles (the paper's "current angles").
+  //  - reach_takes_time_ahead (off): a reach command lasts its target's time ahead of t*
+  //    when that is shorter than T_C, instead of T_C always. The paper's reach "spans over a
+  //    constant time T_C"; the robustness study tests whether reaches that move t* less than
+  //    their T_C are what slows one half of the cycle (docs/robustness.md f).
   bool reach_from_targets = false;
   bool advancing_state_time = false;
   bool command_recorded_targets = true;
+  bool reach_takes_time_ahead = false;
 };
 
 struct PlayerStats {

@@ -181,11 +181,14 @@ TEST(GuiRedraw, TheGraphCanvasIsDrawnWhenTheGraphOrItsViewChangesAndOnlyThen) {
   a.frame();
   EXPECT_FALSE(a.app.frame_info.graph_canvas_drawn);
 
-  a.app.experiment.set_graph(ring(12), "ring");  // another graph, drawn once it is laid out
+  // Another graph: drawn in the frame that takes its layout, which may be the frame that asks
+  // for it when the layout thread is quick.
+  a.app.experiment.set_graph(ring(12), "ring");
   a.frame();
+  const bool drawn_asking = a.app.frame_info.graph_canvas_drawn;
   ASSERT_TRUE(a.app.wait_layout(60));
   a.frame();
-  EXPECT_TRUE(a.app.frame_info.graph_canvas_drawn);
+  EXPECT_TRUE(drawn_asking || a.app.frame_info.graph_canvas_drawn);
   EXPECT_EQ(a.app.frame_info.nodes.size(), 12u);
 }
 

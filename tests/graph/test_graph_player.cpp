@@ -174,6 +174,28 @@ TEST(GraphPlayer, OutsideDeltaSkipsNearerNodesThatAreNotAfterTheVirtualTime) {
   EXPECT_EQ(player.stats().reach_commands, 1);
 }
 
+TEST(GraphPlayer, AReachCanLastItsTargetsTimeAheadWhenThatIsShorterThanT_C) {
+  // The robustness study's reach_takes_time_ahead: a target 20 ms ahead of t* is reached in
+  // 20 ms instead of T_C = 50 ms; one 300 ms ahead still takes T_C.
+  MotionGraph g(metadata());
+  node(g, 0.0, 0.0);
+  const NodeId near = node(g, 5.0, 0.42);
+  node(g, 9.0, 0.72);
+  PlayerParams params{.index = IndexKind::KdTree};
+  params.reach_takes_time_ahead = true;
+  GraphPlayer player(g, params);
+  player.begin(q(6.0), kNoForce, 0.0, 0.4);
+  player.step(q(6.0), kNoForce, 0.0);
+  EXPECT_EQ(player.command().kind, CommandKind::Reach);
+  EXPECT_EQ(player.command().target, near);
+  EXPECT_NEAR(player.command().duration, 0.02, 1e-12);
+  // Then far ahead: from 0.42 the next node is 300 ms on, so the reach takes T_C.
+  player.step(q(8.5), kNoForce, 0.02);
+  player.step(q(8.5), kNoForce, 0.03);
+  EXPECT_EQ(player.command().kind, CommandKind::Reach);
+  EXPECT_DOUBLE_EQ(player.command().duration, 0.05);
+}
+
 TEST(GraphPlayer, RestartsTheCycleThroughTheThetaRule) {
   // Period 1 s, so Theta = 0.9 s. Times 0, 0.3, 0.6, 0.95 (coordinates 0, 6, 12, 19 of 20).
   MotionGraph g(metadata(1.0));
