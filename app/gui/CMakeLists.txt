@@ -47,7 +47,7 @@ add_library(sensegraph_gui STATIC
   imgui_session.cpp
   key_press.cpp
   script_runner.cpp
-  viewport_texture.cpp
+  offscreen_texture.cpp
   # the app and its panels
   canvas_layer.cpp
   dope_sheet_panel.cpp

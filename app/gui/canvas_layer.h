@@ -15,12 +15,13 @@
 #include <cstdint>
 #include <memory>
 
+#include "app/gui/offscreen_texture.h"
+
 namespace sg {
 
 class CanvasLayer {
  public:
   CanvasLayer() = default;
-  ~CanvasLayer();
   CanvasLayer(const CanvasLayer&) = delete;
   CanvasLayer& operator=(const CanvasLayer&) = delete;
 
@@ -34,14 +35,14 @@ class CanvasLayer {
   // default framebuffer is bound again after).
   void render();
   // Whether a picture was begun (it shows once rendered).
-  bool has_picture() const { return texture_ != 0; }
+  bool has_picture() const { return target_.texture() != 0; }
 
  private:
   std::unique_ptr<ImDrawList> list_;
   ImVec2 origin_{0, 0}, size_{0, 0};
-  bool pending_ = false;  // begun, not yet rendered
-  unsigned framebuffer_ = 0, texture_ = 0;
-  int width_ = 0, height_ = 0;  // of the texture, in framebuffer pixels
+  bool pending_ = false;        // begun, not yet rendered
+  int width_ = 0, height_ = 0;  // of the picture begun, in framebuffer pixels
+  OffscreenTexture target_;
 };
 
 }  // namespace sg

@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "app/gui/canvas_layer.h"
+#include "app/gui/offscreen_texture.h"
 #include "app/gui/panels.h"
 #include "app/gui/viewport_scene.h"
-#include "app/gui/viewport_texture.h"
 #include "core/graph/graph_file.h"
 #include "core/sim/terrain.h"
 #include "keyframes/io/input_error.h"
@@ -373,7 +373,7 @@ void GuiApp::render_offscreen() {
     // Multisampling costs 2-4x the frame on llvmpipe (docs/rendering.md): a window on a GPU
     // gets it, the headless software path does not.
     renderer_ = std::make_unique<RobotRenderer>(RendererOptions{headless ? 0 : 4});
-    texture_ = std::make_unique<ViewportTexture>();
+    texture_ = std::make_unique<OffscreenTexture>();
   }
   const Scene scene = viewport_scene(*this, *flat_ground_);
   const int w = viewport.width, h = viewport.height;
@@ -392,7 +392,7 @@ void GuiApp::render_offscreen() {
     return;  // the texture still shows it
   texture_->bind(w, h);
   renderer_->draw(scene, viewport.camera, w, h);
-  ViewportTexture::unbind();
+  OffscreenTexture::unbind();
   viewport_picture_.emplace(scene, viewport.camera, w, h);
   pictured_robot_ = robot;
   frame_info.viewport_drawn = true;

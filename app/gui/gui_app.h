@@ -32,7 +32,7 @@ namespace sg {
 
 class CanvasLayer;
 class RobotRenderer;
-class ViewportTexture;
+class OffscreenTexture;
 struct Terrain;
 
 // What the 3D viewport shows.
@@ -188,7 +188,7 @@ class GuiApp {
   AppSettings settings_;
   std::optional<std::string> recovery_offer_;
   std::unique_ptr<RobotRenderer> renderer_;
-  std::unique_ptr<ViewportTexture> texture_;
+  std::unique_ptr<OffscreenTexture> texture_;
   std::unique_ptr<CanvasLayer> graph_layer_;
   // What the texture shows, and the robot it was drawn with, held so that the picture's
   // robot address stays its own (render/scene_picture.h).

@@ -5,17 +5,15 @@
 #include <imgui.h>
 
 #include <cstdlib>
-#include <filesystem>
 #include <memory>
 #include <string>
 
 #include "app/gui/canvas_layer.h"
-#include "app/gui/gui_app.h"
 #include "app/gui/headless_platform.h"
 #include "app/gui/imgui_session.h"
 #include "core/graph/motion_graph.h"
-#include "core/robot/robot_loader.h"
 #include "render/image.h"
+#include "tests/app/headless_app.h"
 
 namespace sg {
 namespace {
@@ -91,30 +89,8 @@ TEST(CanvasLayer, ShowsThePixelsTheListWouldHaveDrawnOnTheWindow) {
   EXPECT_EQ(p[2], 90);
 }
 
-// The app on the headless platform, one frame at a time, as the desktop loop runs it.
-struct App {
-  HeadlessPlatform platform{1280, 800};
-  ImGuiSession imgui{platform, ""};
-  GuiApp app;
-
-  App()
-      : app(std::make_shared<const RobotModel>(
-                load_robot(source_file("assets/robot/humanoid22.urdf"))),
-            AppSettings{}, true) {
-    app.open(source_file("assets/motions/crawl.json"));
-  }
-  // A path as a filesystem path: GCC 12 warns falsely (-Warray-bounds) on std::string's
-  // operator+ with a literal once the test is compiled in a unity batch.
-  static std::string source_file(const char* relative) {
-    return (std::filesystem::path(SG_SOURCE_DIR) / relative).string();
-  }
-  void frame() {
-    imgui.begin_frame();
-    app.frame(platform);
-    imgui.end_frame();
-    app.render_offscreen();
-    imgui.draw_frame();
-  }
+struct App : test::HeadlessApp {
+  App() : HeadlessApp(1280, 800) {}
 };
 
 TEST(GuiRedraw, TheViewportIsDrawnWhenItsPictureChangesAndOnlyThen) {

@@ -18,11 +18,8 @@
 #include <cmath>
 #include <memory>
 
-#include "app/gui/gui_app.h"
-#include "app/gui/headless_platform.h"
-#include "app/gui/imgui_session.h"
-#include "core/robot/robot_loader.h"
 #include "keyframes/motion_file.h"
+#include "tests/app/headless_app.h"
 
 namespace {
 
@@ -71,17 +68,10 @@ std::shared_ptr<const sg::MotionGraph> ring_graph(std::size_t nodes) {
   return g;
 }
 
-// The app on the headless platform, one frame at a time.
-struct App {
-  sg::HeadlessPlatform platform{kWidth, kHeight};
-  sg::ImGuiSession imgui{platform, ""};
-  sg::GuiApp app;
-
+// The app with the motion's fourth key selected and, when given, a laid-out graph.
+struct App : sg::test::HeadlessApp {
   explicit App(std::shared_ptr<const sg::MotionGraph> graph, sg::ViewMode mode)
-      : app(std::make_shared<const sg::RobotModel>(
-                sg::load_robot(std::string(SG_SOURCE_DIR) + "/assets/robot/humanoid22.urdf")),
-            sg::AppSettings{}, true) {
-    app.open(std::string(SG_SOURCE_DIR) + "/assets/motions/crawl.json");
+      : HeadlessApp(kWidth, kHeight) {
     app.editor.select_key(3);
     app.set_view_mode(mode);
     if (graph) app.experiment.set_graph(std::move(graph), "bench");
@@ -89,14 +79,6 @@ struct App {
     app.wait_layout(600);
     frame();  // takes it
     frame();
-  }
-  void frame() {
-    imgui.begin_frame();
-    app.frame(platform);
-    imgui.end_frame();
-    app.render_offscreen();
-    imgui.draw_frame();
-    platform.present();  // glFinish: the frame is really drawn
   }
 };
 

@@ -1,4 +1,4 @@
-#include "app/gui/viewport_texture.h"
+#include "app/gui/offscreen_texture.h"
 
 #include <glad/gl.h>
 
@@ -6,13 +6,13 @@
 
 namespace sg {
 
-ViewportTexture::~ViewportTexture() {
+OffscreenTexture::~OffscreenTexture() {
   if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
   if (texture_) glDeleteTextures(1, &texture_);
   if (depth_) glDeleteRenderbuffers(1, &depth_);
 }
 
-void ViewportTexture::bind(int width, int height) {
+void OffscreenTexture::bind(int width, int height) {
   if (width < 1 || height < 1) throw std::invalid_argument("viewport texture: empty size");
   if (!framebuffer_) {
     glGenFramebuffers(1, &framebuffer_);
@@ -46,7 +46,7 @@ void ViewportTexture::bind(int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
 }
 
-void ViewportTexture::unbind() {
+void OffscreenTexture::unbind() {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
