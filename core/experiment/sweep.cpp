@@ -79,6 +79,21 @@ StudySettings apply(const StudySettings& base, const SweepSpec& spec,
   return s;
 }
 
+// The graph a cell replays: one per combination of the recording's settings, and one per
+// condition too when the graph is recorded under the cell's condition.
+struct GraphToRecord {
+  std::vector<double> values;
+  std::string condition;  // "flat" unless record.under_condition
+};
+
+std::string graph_key(const SweepSpec& spec, const std::vector<double>& values,
+                      const std::string& condition) {
+  const std::string settings = settings_key(spec, values, RunKind::Recording);
+  return apply(StudySettings{}, spec, values).record_under_condition
+             ? settings + "__recorded_under__" + condition
+             : settings;
+}
+
 SweepRun sweep_run(const RunResult& r) {
   SweepRun out;
   out.ok = r.ok;
@@ -211,9 +226,15 @@ SweepResults run_sweep(const StudySettings& base, const Motion& motion, const Sw
   const auto combos = combinations(spec);
 
   // The cells, and the recordings and open-loop runs they share.
-  std::map<std::string, std::vector<double>> graph_keys, open_loop_keys;
+  std::map<std::string, GraphToRecord> graph_keys;
+  std::map<std::string, std::vector<double>> open_loop_keys;
   for (const auto& values : combos) {
-    graph_keys.emplace(settings_key(spec, values, RunKind::Recording), values);
+    for (const std::string& condition : spec.conditions)
+      graph_keys.emplace(
+          graph_key(spec, values, condition),
+          GraphToRecord{values, apply(StudySettings{}, spec, values).record_under_condition
+                                    ? condition
+                                    : std::string("flat")});
     open_loop_keys.emplace(settings_key(spec, values, RunKind::OpenLoop), values);
   }
   int done = 0, total = 0;
@@ -231,16 +252,18 @@ SweepResults run_sweep(const StudySettings& base, const Motion& motion, const Sw
   // C++20's P1091, which clang 14 lacks.)
   for (const auto& entry : graph_keys) {
     const std::string key = entry.first;
-    const std::vector<double> values = entry.second;
+    const std::vector<double> values = entry.second.values;
+    const std::string condition = entry.second.condition;
     const fs::path path = dir / "graphs" / file_name(key);
     const fs::path failure = dir / "graphs" / file_name(key + ".failed");
     graphs[key];
     if (fs::exists(path) || fs::exists(failure)) continue;
-    jobs.push_back([&, key, values, path, failure] {
+    jobs.push_back([&, key, values, condition, path, failure] {
       const StudySettings s = apply(base, spec, values);
       SimConfig config = s.config;
       config.seed = 1;
-      const RecordResult rec = record_graph(s.robot, motion, Condition{}, config, s.record);
+      const RecordResult rec =
+          record_graph(s.robot, motion, Condition::parse(condition), config, s.record);
       if (rec.ok)
         save_graph(*rec.graph, path.string());
       else
@@ -331,7 +354,7 @@ SweepResults run_sweep(const StudySettings& base, const Motion& motion, const Sw
   for (const GraphJob& g : replays) {
     jobs.push_back([&, g] {
       const StudySettings s = apply(base, spec, g.values);
-      const Recorded& rec = graphs.at(settings_key(spec, g.values, RunKind::Recording));
+      const Recorded& rec = graphs.at(graph_key(spec, g.values, g.condition));
       SweepRun r;
       if (!rec.graph) {
         r = failed(rec.error);

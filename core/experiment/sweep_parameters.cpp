@@ -89,6 +89,12 @@ std::vector<SweepParameter> make_parameters() {
                SweepAffects::Graph, 0, 100, true,
                [](const StudySettings& s) { return static_cast<double>(s.record.warmup_periods); },
                [](StudySettings& s, double v) { s.record.warmup_periods = static_cast<int>(v); }});
+  p.push_back({"record.under_condition", "0/1",
+               "record each condition's graph under that condition (1) or on flat ground (0, the "
+               "paper)",
+               SweepAffects::Graph, 0, 1, true,
+               [](const StudySettings& s) { return s.record_under_condition ? 1.0 : 0.0; },
+               [](StudySettings& s, double v) { s.record_under_condition = v != 0.0; }});
   p.push_back({"player.T_C", "s", "duration of the commands issued outside Delta",
                SweepAffects::Replay, 1e-3, 10, false,
                [](const StudySettings& s) { return s.replay.player.T_C; },
@@ -108,6 +114,10 @@ std::vector<SweepParameter> make_parameters() {
                    "a reach lasts its target's time ahead of t* when shorter than T_C (1) or "
                    "T_C always (0)",
                    &PlayerParams::reach_takes_time_ahead));
+  p.push_back(flag("player.edge_shape",
+                   "edge commands follow the recorded targets' shape (1) or a straight line "
+                   "between the nodes' targets (0)",
+                   &PlayerParams::edge_shape));
   p.push_back(flag("player.advancing_state_time",
                    "the state's time is t* + time since the command (1) or t* frozen (0)",
                    &PlayerParams::advancing_state_time));

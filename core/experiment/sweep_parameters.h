@@ -22,6 +22,9 @@ struct StudySettings {
   ReplayOptions replay;
   bool pruned = true;            // replay the pruned graph (the paper's suggestion) or the full one
   double open_loop_tempo = 1.0;  // the open-loop baseline plays q(K t) (RunOptions::tempo)
+  // Record each condition's graph under that condition (a diagnostic of the robustness study:
+  // is a row lost for want of knowledge of it?) instead of on flat ground, as the paper does.
+  bool record_under_condition = false;
 };
 
 // What a parameter changes: the robot or the solver (every run: open-loop, the recording and

@@ -10,6 +10,7 @@ target_sources(sensegraph_core PRIVATE
   graph_file_write.cpp
   graph_player.cpp
   graph_pruning.cpp
+  edge_shape.cpp
   graph_recorder.cpp
   kd_tree_index.cpp
   linear_scan_index.cpp

@@ -4,17 +4,20 @@
 // disagree with its own normalisation.
 //
 //   {
-//     "format": "sensegraph-graph", "version": 2,
+//     "format": "sensegraph-graph", "version": 3,
 //     "metadata": {motion, robot, joint_names, fsr_names, encoder_sigma, fsr_sigma,
 //                  time_scale, delta, period, sample_period, dwell_bin_width, executions,
 //                  pruned},
 //     "nodes": [{id, time, angles, [commanded,] forces, created_at, execution, origin, visits},
 //               ...],
-//     "edges": [{from, to, weight, origin, dwell: [[bin, count], ...]}, ...]
+//     "edges": [{from, to, weight, origin, dwell: [[bin, count], ...],
+//                [shape: {count, offsets: [[per joint], ...]}]}, ...]
 //   }
 //
-// Version 2 added the nodes' optional "commanded" servo targets (Node::commanded); version 1
-// files are still read, their nodes without them.
+// Version 2 added the nodes' optional "commanded" servo targets (Node::commanded); version 3
+// the edges' optional "shape" (Edge::shape: EdgeShape::kSegments - 1 interior offsets from the
+// straight line, one number per joint each, and the traversals averaged). Files of versions 1
+// and 2 are still read, without them.
 //
 // One node or edge per line, so that diffs and error lines point at one element. Writing is
 // deterministic and numbers round-trip exactly: save -> load -> save gives the same bytes.
@@ -29,7 +32,7 @@
 namespace sg {
 
 inline constexpr std::string_view kGraphFileFormat = "sensegraph-graph";
-inline constexpr int kGraphFileVersion = 2;
+inline constexpr int kGraphFileVersion = 3;
 
 std::string graph_to_json(const MotionGraph& graph);
 

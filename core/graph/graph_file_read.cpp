@@ -116,12 +116,33 @@ void read_nodes(const JsonObject& root, std::int64_t version, MotionGraph& g) {
   }
 }
 
-void read_edges(const JsonObject& root, MotionGraph& g) {
+// An edge's "shape" (version 3): the traversals averaged and the interior offsets, each one
+// number per joint.
+EdgeShape edge_shape(const JsonField& field, std::size_t joints) {
+  const JsonObject p = field.object();
+  require_exactly(p, {"count", "offsets"});
+  const std::int64_t count = p.get("count").integer(1);
+  const JsonArray list = p.get("offsets").array();
+  list.expect_size(EdgeShape::kSegments - 1,
+                   "a shape has " + std::to_string(EdgeShape::kSegments - 1) + " interior offsets");
+  Eigen::MatrixXd offsets(static_cast<Eigen::Index>(joints), EdgeShape::kSegments - 1);
+  for (std::size_t k = 0; k < list.size(); ++k)
+    offsets.col(static_cast<Eigen::Index>(k)) = vector(list[k], joints, "joints");
+  EdgeShape shape;
+  shape.set(std::move(offsets), count);
+  return shape;
+}
+
+// version: the file's; "shape" (optional) came with version 3.
+void read_edges(const JsonObject& root, std::int64_t version, MotionGraph& g) {
   const JsonArray list = root.get("edges").array();
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string what = "edge " + std::to_string(i);
     const JsonObject p = list[i].named(what).object().with_prefix(what + ": ");
-    require_exactly(p, {"from", "to", "weight", "origin", "dwell"});
+    std::vector<std::string> fields{"from", "to", "weight", "origin", "dwell"};
+    for (const std::string& f : fields) p.get(f);
+    if (version >= 3) fields.push_back("shape");
+    p.allow_only(fields);
     NodeId ends[2];
     const char* keys[2] = {"from", "to"};
     for (int k = 0; k < 2; ++k) {
@@ -175,6 +196,12 @@ void read_edges(const JsonObject& root, MotionGraph& g) {
       dwell.fail(std::to_string(dwell.size()) +
                  " dwell bins in a graph marked pruned (only the mode is kept)");
     }
+    if (const auto shape = p.find("shape")) {
+      edge.shape = edge_shape(*shape, g.metadata().joint_names.size());
+      if (edge.shape.count() > weight)
+        shape->fail("the shape averages " + std::to_string(edge.shape.count()) +
+                    " traversals but the weight is " + std::to_string(weight));
+    }
   }
 }
 
@@ -198,7 +225,7 @@ MotionGraph graph_from_document(const JsonDocument& doc, const RobotNames* robot
     }
   }
   read_nodes(root, version, graph);
-  read_edges(root, graph);
+  read_edges(root, version, graph);
   return graph;
 }
 

@@ -61,6 +61,12 @@ ordered_json edge_json(const Edge& e) {
   ordered_json bins = ordered_json::array();
   for (const auto& [bin, count] : e.dwell.bins()) bins.push_back({bin, count});
   j["dwell"] = bins;
+  if (!e.shape.empty()) {
+    ordered_json offsets = ordered_json::array();
+    for (Eigen::Index k = 0; k < e.shape.offsets().cols(); ++k)
+      offsets.push_back(to_array(e.shape.offsets().col(k)));
+    j["shape"] = {{"count", e.shape.count()}, {"offsets", offsets}};
+  }
   return j;
 }
 

@@ -127,6 +127,7 @@ void GraphPlayer::decide(const SensoryState& sensed, double now) {
     cmd.from = command_angles(edge.from);
     cmd.to = command_angles(edge.to);
     cmd.duration = std::max(edge.dwell.mode(), sample_period_);
+    if (params_.edge_shape) cmd.shape = edge.shape;
     ++stats_.edge_commands;
   } else {
     const double t_star = virtual_time_;

@@ -81,10 +81,15 @@ struct PlayerParams {
   //    when that is shorter than T_C, instead of T_C always. The paper's reach "spans over a
   //    constant time T_C"; the robustness study tests whether reaches that move t* less than
   //    their T_C are what slows one half of the cycle (docs/robustness.md f).
+  //  - edge_shape (off): an edge command follows the shape the recorded targets had while
+  //    the transition was taken (Edge::shape, EdgeShape) instead of the straight line between
+  //    the two nodes' targets, which Sec. II-A takes "for simplicity" when the sampling is
+  //    fast and Delta small. A graph without shapes (files before version 3) plays straight.
   bool reach_from_targets = false;
   bool advancing_state_time = false;
   bool command_recorded_targets = true;
   bool reach_takes_time_ahead = false;
+  bool edge_shape = false;
 };
 
 struct PlayerStats {

@@ -22,6 +22,7 @@ MotionGraph prune(const MotionGraph& graph) {
     const EdgeId kept = out.add_edge(edge.from, edge.to, edge.origin);
     out.edge(kept).weight = edge.weight;
     out.edge(kept).dwell.add(edge.dwell.mode_bin(), edge.weight);
+    out.edge(kept).shape = edge.shape;
   }
   return out;
 }

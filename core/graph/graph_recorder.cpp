@@ -34,7 +34,24 @@ Observation GraphRecorder::begin_execution(const SensoryState& state, double now
   current_ = result.node;
   current_since_ = now;
   ++graph_.node(result.node).visits;
+  begin_stay(commanded);
   return result;
+}
+
+void GraphRecorder::begin_stay(const Eigen::VectorXd& commanded) {
+  held_targets_.clear();
+  stay_has_targets_ = true;
+  hold_targets(commanded);
+}
+
+void GraphRecorder::hold_targets(const Eigen::VectorXd& commanded) {
+  if (!stay_has_targets_) return;
+  if (commanded.size() != static_cast<Eigen::Index>(graph_.metadata().joint_names.size())) {
+    stay_has_targets_ = false;  // what was held in between is unknown
+    held_targets_.clear();
+    return;
+  }
+  held_targets_.insert(held_targets_.end(), commanded.data(), commanded.data() + commanded.size());
 }
 
 Observation GraphRecorder::observe(const SensoryState& state, double now,
@@ -47,6 +64,7 @@ Observation GraphRecorder::observe(const SensoryState& state, double now,
   // First test of the algorithm: still inside n_*'s hypercube. This is what rules out self
   // loops: a transition only happens to a node other than n_*.
   if (metric.distance(graph_.node(from).centre.data(), s.data(), Delta) <= Delta) {
+    hold_targets(commanded);
     return Observation{Observation::Kind::Stayed, from, std::nullopt};
   }
   Observation result;
@@ -65,10 +83,18 @@ Observation GraphRecorder::observe(const SensoryState& state, double now,
   Edge& edge = graph_.edge(e);
   edge.weight += 1;
   edge.dwell.record(now - current_since_);
+  // The targets from entering n_* to this sample, which enters the head: the command that
+  // caused the transition. A stay with a sample that came without targets has no shape.
+  hold_targets(commanded);
+  if (stay_has_targets_) {
+    const std::size_t joints = graph_.metadata().joint_names.size();
+    edge.shape.add_traversal(held_targets_.data(), held_targets_.size() / joints, joints);
+  }
   result.edge = e;
   current_ = result.node;
   current_since_ = now;
   ++graph_.node(result.node).visits;
+  begin_stay(commanded);
   return result;
 }
 

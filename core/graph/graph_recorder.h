@@ -22,6 +22,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "core/graph/motion_graph.h"
 #include "core/graph/nearest_node_index.h"
@@ -81,6 +82,13 @@ class GraphRecorder {
   std::optional<NodeId> current_;  // n_*
   double current_since_ = 0.0;     // clock when n_* became current
   int execution_ = 0;              // of the run in progress
+  // The servo targets held at each sample since n_* became current (joint-major), for the
+  // shape of the edge that leaves it (EdgeShape). A stay with a sample that came without
+  // them (a replay's trace, a caller that does not know them) has no shape.
+  std::vector<double> held_targets_;
+  bool stay_has_targets_ = false;
+  void begin_stay(const Eigen::VectorXd& commanded);
+  void hold_targets(const Eigen::VectorXd& commanded);
 };
 
 }  // namespace sg

@@ -60,7 +60,7 @@ EdgeId MotionGraph::add_edge(NodeId from, NodeId to, Origin origin) {
   require(from != to, "self loop on node " + std::to_string(from));
   require(!find_edge(from, to),
           "duplicate edge " + std::to_string(from) + " -> " + std::to_string(to));
-  edges_.push_back(Edge{from, to, 0, DwellHistogram(metadata_.dwell_bin_width), origin});
+  edges_.push_back(Edge{from, to, 0, DwellHistogram(metadata_.dwell_bin_width), origin, {}});
   out_edges_[from].push_back(edges_.size() - 1);
   return edges_.size() - 1;
 }

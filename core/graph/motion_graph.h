@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/graph/dwell_histogram.h"
+#include "core/graph/edge_shape.h"
 #include "core/graph/normaliser.h"
 #include "core/graph/sensory_state.h"
 
@@ -48,6 +49,9 @@ struct Edge {
   std::int64_t weight = 0;  // w_j: times the transition was taken
   DwellHistogram dwell;     // time spent on the tail before taking it
   Origin origin = Origin::Offline;
+  // How the recorded targets bent away from the straight line between the ends' targets
+  // while the transition was taken; empty when not recorded (graph files before version 3).
+  EdgeShape shape;
 };
 
 struct GraphMetadata {

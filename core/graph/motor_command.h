@@ -1,5 +1,6 @@
 // A motor command of replay (Sec. II-B): servo targets moving linearly from one posture to
-// another over a duration, and why it was chosen.
+// another over a duration (along an edge's recorded shape, if it has one), and why it was
+// chosen.
 #pragma once
 
 #include <Eigen/Core>
@@ -28,8 +29,12 @@ struct MotorCommand {
   Eigen::VectorXd to;             // at the end, after the target hook (servo noise)
   double issued_at = 0.0;         // player clock, seconds
   double duration = 0.0;          // seconds, at least one sample period
+  // Edge, with PlayerParams::edge_shape: the recorded bend away from the straight line
+  // (0 at both ends); empty: straight.
+  EdgeShape shape;
 
-  // Targets a fraction of the way (clamped to [0, 1]) from `from` to `to`.
+  // Targets a fraction of the way (clamped to [0, 1]) from `from` to `to`, plus the shape's
+  // offset there.
   Eigen::VectorXd at_fraction(double fraction) const;
 };
 

@@ -217,8 +217,8 @@ TEST(BadInputCommands, BadGraphFilesNameTheirLineAndWriteNothing) {
   const std::string part = good.substr(0, good.size() / 2);
   expect_refused(part, 1 + static_cast<int>(std::count(part.begin(), part.end(), '\n')),
                  "malformed JSON");
-  expect_refused(replaced(good, "\"version\": 2", "\"version\": 7"), 3,
-                 "format version 7 is newer than this sensegraph reads (version 2)");
+  expect_refused(replaced(good, "\"version\": 3", "\"version\": 7"), 3,
+                 "format version 7 is newer than this sensegraph reads (version 3)");
   expect_refused(replaced(good, "\"delta\": 2.0", "\"delta\": [2.0]"), line_of(good, "\"delta\""),
                  "\"delta\" must be a number");
   expect_refused(replaced(good, "\"delta\": 2.0", "\"delta\": 1e400"), line_of(good, "\"delta\""),

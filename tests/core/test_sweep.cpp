@@ -100,6 +100,28 @@ TEST(Sweep, AnOpenLoopParameterChangesOnlyTheOpenLoopRuns) {
   EXPECT_GT(r.cells[1].open_loop.forward_progress_m, r.cells[0].open_loop.forward_progress_m);
 }
 
+TEST(Sweep, AGraphRecordedUnderTheConditionIsOnePerConditionAndKnowsThatGround) {
+  TempDir dir;
+  SweepSpec spec = small_spec();
+  spec.axes = {{"record.under_condition", {0, 1}}};
+  spec.conditions = {"flat", "friction=0.1"};
+  spec.seeds = {1};
+  const SweepResults r = run_sweep(small_settings(), test::crawl_motion(), spec, dir.path);
+  ASSERT_EQ(r.cells.size(), 4u);  // 2 settings x 2 conditions x 1 seed
+  // One graph recorded on flat ground for both conditions, and one under each condition; the
+  // one recorded under flat ground is a graph of its own key (the same recording).
+  EXPECT_EQ(files_in(dir.path / "graphs"), 3u);
+  EXPECT_EQ(files_in(dir.path / "runs" / "open-loop"), 2u);  // the open-loop does not record
+  EXPECT_EQ(files_in(dir.path / "runs" / "graph"), 4u);
+  // On flat ground both graphs are the same recording, so they replay alike.
+  EXPECT_EQ(r.cells[0].condition, "flat");
+  EXPECT_EQ(r.cells[2].condition, "flat");
+  EXPECT_EQ(r.cells[0].graph.mean_velocity_cm_s, r.cells[2].graph.mean_velocity_cm_s);
+  // At 10 % friction the graph that was recorded there replays otherwise.
+  EXPECT_EQ(r.cells[1].condition, "friction=0.1");
+  EXPECT_NE(r.cells[1].graph.mean_velocity_cm_s, r.cells[3].graph.mean_velocity_cm_s);
+}
+
 TEST(Sweep, ARestartRunsOnlyWhatIsMissingAndGivesTheSameResults) {
   TempDir dir;
   SweepSpec spec = small_spec();

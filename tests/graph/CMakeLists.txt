@@ -2,6 +2,7 @@
 # out by hand in its comments.
 sg_add_test(test_graph_normaliser test_normaliser.cpp LIBS sensegraph_core)
 sg_add_test(test_graph_dwell_histogram test_dwell_histogram.cpp LIBS sensegraph_core)
+sg_add_test(test_graph_edge_shape test_edge_shape.cpp LIBS sensegraph_core)
 sg_add_test(test_graph_recorder test_graph_recorder.cpp LIBS sensegraph_core)
 sg_add_test(test_graph_pruning test_graph_pruning.cpp LIBS sensegraph_core)
 sg_add_test(test_graph_player test_graph_player.cpp LIBS sensegraph_core)

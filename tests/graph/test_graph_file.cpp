@@ -74,7 +74,7 @@ void expect_rejected(const std::string& text, int line, const std::string& reaso
 
 TEST(GraphFile, HasTheDocumentedLayout) {
   const std::string text = graph_to_json(small_graph());
-  EXPECT_EQ(text.substr(0, 48), "{\n  \"format\": \"sensegraph-graph\",\n  \"version\": 2");
+  EXPECT_EQ(text.substr(0, 48), "{\n  \"format\": \"sensegraph-graph\",\n  \"version\": 3");
   EXPECT_NE(
       text.find("\n    {\"id\":1,\"time\":0.25,\"angles\":[0.2],\"forces\":[1.5],"
                 "\"created_at\":0.002,\"execution\":0,\"origin\":\"offline\",\"visits\":0},\n"),
@@ -131,6 +131,7 @@ void expect_same_graph(const MotionGraph& a, const MotionGraph& b) {
     EXPECT_EQ(a.edge(e).weight, b.edge(e).weight);
     EXPECT_EQ(a.edge(e).dwell, b.edge(e).dwell);
     EXPECT_EQ(a.edge(e).origin, b.edge(e).origin);
+    EXPECT_EQ(a.edge(e).shape, b.edge(e).shape);
   }
   EXPECT_EQ(a.metadata().joint_names, b.metadata().joint_names);
   EXPECT_EQ(a.metadata().encoder_sigma, b.metadata().encoder_sigma);
@@ -183,14 +184,55 @@ TEST(GraphFile, KeepsTheCommandedTargetsOfVersion2AndStillReadsVersion1) {
 
   // A version 1 file (before the field existed) reads, its nodes without commanded targets;
   // the field itself is unknown to version 1.
-  const std::string v1 = replaced(graph_to_json(small_graph()), "\"version\": 2", "\"version\": 1");
+  const std::string v1 = replaced(graph_to_json(small_graph()), "\"version\": 3", "\"version\": 1");
   const MotionGraph old = graph_from_json(v1, "old.json");
   EXPECT_EQ(old.node_count(), 3u);
   for (const Node& n : old.nodes()) EXPECT_EQ(n.commanded.size(), 0);
-  expect_rejected(replaced(text, "\"version\": 2", "\"version\": 1"), 22, "commanded");
+  expect_rejected(replaced(text, "\"version\": 3", "\"version\": 1"), 22, "commanded");
   // One target per joint, like the angles.
   expect_rejected(replaced(text, "\"commanded\":[0.25]", "\"commanded\":[0.25,0.3]"), 22,
                   "the graph has 1 joints");
+}
+
+TEST(GraphFile, KeepsTheEdgeShapesOfVersion3AndStillReadsVersion2) {
+  MotionGraph g = small_graph();
+  Eigen::MatrixXd offsets(1, EdgeShape::kSegments - 1);
+  offsets << 0.01, 0.02, 0.03, 0.04, 0.03, 0.02, 0.01;
+  g.edge(0).shape.set(offsets, 2);
+  const std::string text = graph_to_json(g);
+  // Only the edge that has one carries it, after its dwell; still one edge per line.
+  EXPECT_NE(text.find("\"dwell\":[[3,1],[5,1]],\"shape\":{\"count\":2,\"offsets\":[[0.01],[0.02],"
+                      "[0.03],[0.04],[0.03],[0.02],[0.01]]}},\n"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("\"shape\"", text.find("{\"from\":1")), std::string::npos);
+  const MotionGraph loaded = graph_from_json(text, "g.json");
+  EXPECT_EQ(loaded.edge(0).shape, g.edge(0).shape);
+  EXPECT_TRUE(loaded.edge(1).shape.empty());
+  // Pruning keeps the shapes of the edges it keeps (a recorded graph: half its runs knew
+  // their targets).
+  const MotionGraph recorded = recorded_graph();
+  const MotionGraph pruned = prune(recorded);
+  int shaped = 0;
+  for (const Edge& e : pruned.edges()) {
+    EXPECT_EQ(e.shape, recorded.edge(*recorded.find_edge(e.from, e.to)).shape);
+    shaped += e.shape.empty() ? 0 : 1;
+  }
+  EXPECT_GT(shaped, 0);
+
+  // A version 2 file reads, its edges straight; the field is unknown to version 2.
+  const MotionGraph v2 = graph_from_json(
+      replaced(graph_to_json(small_graph()), "\"version\": 3", "\"version\": 2"), "v2.json");
+  for (const Edge& e : v2.edges()) EXPECT_TRUE(e.shape.empty());
+  expect_rejected(replaced(text, "\"version\": 3", "\"version\": 2"), 26, "shape");
+  // Bad shapes, at the edge's line.
+  expect_rejected(replaced(text, "[0.04]", "[0.04,1]"), 26, "the graph has 1 joints");
+  expect_rejected(replaced(text, "[0.04],", ""), 26, "interior offsets");
+  expect_rejected(replaced(text, "\"count\":2", "\"count\":3"), 26,
+                  "the shape averages 3 traversals but the weight is 2");
+  expect_rejected(replaced(text, "\"count\":2", "\"count\":0"), 26, "count");
+  expect_rejected(replaced(text, "\"count\":2,", ""), 26, "count");
+  expect_rejected(replaced(text, "[0.01],[0.02]", "[0.01],[\"x\"]"), 26, "number");
 }
 
 TEST(GraphFile, AMissingFileIsAnInputErrorOfTheWholeFile) {
@@ -220,12 +262,12 @@ TEST(GraphFile, RejectsOtherFormatsAndNewerVersions) {
   expect_rejected(replaced(good, "sensegraph-graph", "sensegraph-motion"), 2,
                   "not a sensegraph graph file: \"format\" is \"sensegraph-motion\", expected "
                   "\"sensegraph-graph\"");
-  expect_rejected(replaced(good, "\"version\": 2", "\"version\": 3"), 3,
-                  "format version 3 is newer than this sensegraph reads (version 2); update "
+  expect_rejected(replaced(good, "\"version\": 3", "\"version\": 4"), 3,
+                  "format version 4 is newer than this sensegraph reads (version 3); update "
                   "sensegraph to read this file");
-  expect_rejected(replaced(good, "\"version\": 2", "\"version\": \"2\""), 3, "must be an integer");
-  expect_rejected(replaced(good, "\"version\": 2", "\"version\": 0"), 3,
-                  "unsupported format version 0 (this sensegraph reads version 2)");
+  expect_rejected(replaced(good, "\"version\": 3", "\"version\": \"3\""), 3, "must be an integer");
+  expect_rejected(replaced(good, "\"version\": 3", "\"version\": 0"), 3,
+                  "unsupported format version 0 (this sensegraph reads version 3)");
 }
 
 TEST(GraphFile, RejectsMissingWrongAndUnknownFields) {

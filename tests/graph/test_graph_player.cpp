@@ -147,6 +147,37 @@ TEST(GraphPlayer, CommandsGoToTheRecordedTargetsWhenAsked) {
   EXPECT_DOUBLE_EQ(player.command().to[0], 1.0);
 }
 
+TEST(GraphPlayer, AnEdgeCommandFollowsItsRecordedShapeWhenAsked) {
+  // n0 (0 rad) -> n1 (1 rad) over 40 ms, recorded with the targets 0.16 rad above the straight
+  // line at every interior knot. Each step's targets are the command 10 ms further on (they
+  // hold for the next sample): fractions 0.25, 0.5, 0.75, 1.
+  MotionGraph g(metadata());
+  const NodeId n0 = node(g, 0.0, 0.0);
+  const NodeId n1 = node(g, 1.0, 0.04);
+  const NodeId far = node(g, -5.0, 0.5);
+  const EdgeId e = edge(g, n0, n1, 2, 4);
+  g.edge(e).shape.set(Eigen::MatrixXd::Constant(1, EdgeShape::kSegments - 1, 0.16), 2);
+  for (const bool shaped : {false, true}) {
+    PlayerParams params{.index = IndexKind::LinearScan};
+    params.edge_shape = shaped;
+    GraphPlayer player(g, params);
+    player.begin(q(0.0), kNoForce, 0.0);
+    const double bend = shaped ? 0.16 : 0.0;
+    EXPECT_NEAR(player.step(q(0.0), kNoForce, 0.00)[0], 0.25 + bend, 1e-12) << shaped;
+    EXPECT_EQ(player.command().kind, CommandKind::Edge);
+    EXPECT_NEAR(player.step(q(0.1), kNoForce, 0.01)[0], 0.50 + bend, 1e-12) << shaped;
+    EXPECT_NEAR(player.step(q(0.3), kNoForce, 0.02)[0], 0.75 + bend, 1e-12) << shaped;
+    // The command ends exactly at the head's targets.
+    EXPECT_DOUBLE_EQ(player.step(q(0.6), kNoForce, 0.03)[0], 1.0) << shaped;
+    // A reach (here to `far`, the only node after t* = 40 ms) is a straight line either way:
+    // from -3 to -5 over T_C = 50 ms, a fifth of the way after the first sample.
+    EXPECT_NEAR(player.step(q(-3.0), kNoForce, 0.04)[0], -3.4, 1e-12) << shaped;
+    EXPECT_EQ(player.command().kind, CommandKind::Reach);
+    EXPECT_EQ(player.command().target, far);
+    EXPECT_TRUE(player.command().shape.empty());
+  }
+}
+
 TEST(GraphPlayer, OutsideDeltaSkipsNearerNodesThatAreNotAfterTheVirtualTime) {
   MotionGraph g(metadata());
   node(g, 0.0, 0.0);

@@ -1,6 +1,7 @@
 // Graph construction (Sec. II-A) on hand-made sensor streams.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "core/graph/graph_recorder.h"
@@ -150,6 +151,36 @@ TEST(GraphRecorder, ANewNodeKeepsTheTargetsCommandedAtItsSample) {
   EXPECT_EQ(g.node(2).commanded.size(), 0);
   EXPECT_EQ(g.commanded_or_sensed(2), target(5.0));
   EXPECT_THROW(rec.observe(at(9.0, 0.6), 0.6, Eigen::VectorXd::Zero(2)), std::invalid_argument);
+}
+
+TEST(GraphRecorder, AnEdgeKeepsTheShapeOfTheTargetsHeldWhileItWasTaken) {
+  // The angle stays within Delta of n0 for samples 0-8 while the target rises on a tent
+  // 0 -> 0.8 -> 0 (peak at sample 4); sample 8's state leaves n0 for a new n1, so the stay in
+  // n0 held the targets of samples 0..8 and the edge 0 -> 1 keeps their bend from the straight
+  // line between sample 0's and sample 8's targets (both 0): the tent itself.
+  MotionGraph g(one_joint(100.0));  // a slow time scale: time stays well inside Delta
+  GraphRecorder rec(g);
+  const auto target = [](double a) { return Eigen::VectorXd::Constant(1, a); };
+  const auto tent = [](int i) { return 0.2 * (4 - std::abs(i - 4)); };
+  rec.begin_execution(at(0.0, 0.0), 0.0, target(tent(0)));
+  for (int i = 1; i <= 7; ++i) rec.observe(at(0.1 * i, 0.1 * i), 0.1 * i, target(tent(i)));
+  EXPECT_EQ(g.node_count(), 1u);
+  rec.observe(at(3.0, 0.8), 0.8, target(tent(8)));  // leaves n0
+  ASSERT_EQ(g.edge_count(), 1u);
+  const EdgeShape& shape = g.edge(0).shape;
+  ASSERT_EQ(shape.count(), 1);
+  // 9 samples, 8 intervals: knot k/8 is sample k.
+  for (int k = 1; k < EdgeShape::kSegments; ++k)
+    EXPECT_NEAR(shape.offsets()(0, k - 1), tent(k), 1e-12) << k;
+
+  // The next stay, in n1, has a sample without targets: its edge gets no shape, and the weight
+  // still counts (the transition happened).
+  rec.observe(at(3.1, 0.9), 0.9);
+  rec.observe(at(3.2, 1.0), 1.0, target(0.0));
+  rec.observe(at(6.0, 1.1), 1.1, target(0.0));  // leaves n1
+  ASSERT_EQ(g.edge_count(), 2u);
+  EXPECT_EQ(g.edge(1).weight, 1);
+  EXPECT_TRUE(g.edge(1).shape.empty());
 }
 
 TEST(GraphRecorder, ObserveBeforeBeginIsAnError) {
