@@ -11,6 +11,8 @@ add_executable(sensegraph
   cmd_replay.cpp
   cmd_snapshot.cpp
   cmd_sweep.cpp
+  cmd_run_job.cpp
+  engine_options.cpp
   cmd_timestep_study.cpp
   main.cpp
   progress_bar.cpp

@@ -5,6 +5,7 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/engine_options.h"
 #include "app/progress_bar.h"
 #include "app/study_options.h"
 #include "core/experiment/paper_protocol.h"
@@ -23,14 +24,23 @@
 namespace sg {
 
 namespace {
-const std::vector<OptionSpec> kOptions = {
-    {"out", true, "DIR",
-     "folder for results.md, results.json, the graph, the replay traces and the figures"},
-    {"quick", false, "", "fewer and shorter runs (20 executions, 60 s runs, 1 seed, 3 noise runs)"},
-    study_option::jobs(),
-    study_option::motion(),
-    study_option::robot(),
-};
+std::vector<OptionSpec> options() {
+  std::vector<OptionSpec> o = {
+      {"out", true, "DIR",
+       "folder for results.md, results.json, the graph, the replay traces, the figures and the "
+       "jobs (DIR/jobs)"},
+      {"quick", false, "",
+       "fewer and shorter runs (20 executions, 60 s runs, 1 seed, 3 noise runs)"},
+      {"resume", false, "",
+       "reuse the results in DIR/jobs of an earlier, interrupted invocation (same build)"},
+      study_option::jobs(),
+      study_option::motion(),
+      study_option::robot(),
+  };
+  for (OptionSpec& e : engine_option_specs()) o.push_back(std::move(e));
+  return o;
+}
+const std::vector<OptionSpec> kOptions = options();
 
 std::string file_name_for(const std::string& condition) {
   std::string s = condition;
@@ -46,38 +56,55 @@ int cmd_paper(const Arguments& argv) {
     std::printf(
         "%s",
         format_help(
-            "sensegraph paper [--quick] [--jobs N] --out DIR",
+            "sensegraph paper [--quick] [--jobs N] [--engine local|slurm|parallel] [--resume] "
+            "--out DIR",
             "Runs the paper's protocol: records the crawl's graph from open-loop executions on\n"
             "flat ground (Delta = 2), compares open-loop and graph replay for 4 minutes in\n"
             "identical conditions, friction 10 %, half weight, 20 deg slope and rough terrain,\n"
             "and with servo noise on rough terrain (30 runs each way). Writes DIR/results.md\n"
             "(our numbers beside the paper's), DIR/results.json, the graph, the replay traces\n"
-            "and the paper's figures (as `sensegraph figures` draws them).",
+            "and the paper's figures (as `sensegraph figures` draws them). Its runs are jobs\n"
+            "(DIR/jobs) on an engine: this machine's threads, Slurm or GNU parallel\n"
+            "(docs/scaling.md).",
             kOptions)
             .c_str());
     return 0;
   }
   const StudyInputs in = parse_study_options(args, "sensegraph paper");
   const RobotModel& robot = in.robot;
-  const Motion& motion = in.motion;
-  const int jobs = in.jobs;
   const std::filesystem::path& out = in.out;
+  const EngineOptions engine_options = parse_engine_options(args, "sensegraph paper", in.jobs);
   create_output_folder(out);
   const PaperProtocol protocol =
       args.has("quick") ? PaperProtocol::quick_version() : PaperProtocol::full();
+  const std::filesystem::path work = std::filesystem::absolute(out / "jobs");
+  // Without --resume, results of an earlier invocation (perhaps of another build) must not be
+  // taken for this one's.
+  if (!args.has("resume") && !engine_options.dry_run) std::filesystem::remove_all(work);
+  const std::unique_ptr<JobEngine> engine = make_job_engine(engine_options);
 
   std::string stage;
   std::unique_ptr<ProgressBar> bar;
-  const PaperResults results =
-      run_paper_protocol(robot, motion, protocol, jobs, [&](const std::string& s, int d, int n) {
+  const PaperResults results = run_paper_protocol(
+      {in.robot_path, in.motion_path, work}, protocol, *engine, in.jobs,
+      [&](const std::string& s, int d, int n) {
         if (s != stage) {
           if (bar) bar->finish();
           stage = s;
           bar = std::make_unique<ProgressBar>("paper: " + s);
         }
-        bar->update(static_cast<double>(d) / n);
-      });
+        bar->update(n > 0 ? static_cast<double>(d) / n : 1.0);
+      },
+      engine_options.dry_run);
   if (bar) bar->finish();
+  if (results.dry_run) {
+    std::printf(
+        "dry run: nothing was run; the specs are in %s/specs. The baselines' stage "
+        "(open-loop at the graph's tempo, the noise row's open-loop) follows once the "
+        "flat replays' numbers exist.\n",
+        work.string().c_str());
+    return 0;
+  }
   const std::string md = paper_results_markdown(results);
   write_file_atomically((out / "results.md").string(), md);
   const nlohmann::json results_json = paper_results_json(results);
@@ -108,7 +135,10 @@ int cmd_paper(const Arguments& argv) {
       std::printf(" %s", std::filesystem::path(f).filename().string().c_str());
     std::printf("\n");
   }
-  return results.record_ok ? 0 : 1;
+  for (const JobFailure& f : results.failures)
+    std::fprintf(stderr, "job %s left no result; its log, %s:\n%s", f.id.c_str(),
+                 f.log.string().c_str(), f.last_lines.c_str());
+  return results.record_ok && results.failures.empty() ? 0 : 1;
 }
 
 }  // namespace sg

@@ -35,7 +35,12 @@ StudyInputs parse_study_options(const CliArgs& args, const std::string& command)
   const int jobs =
       static_cast<int>(args.get_uint("jobs", static_cast<std::uint64_t>(available_threads())));
   if (jobs < 1) throw InputError(command, 0, "--jobs must be at least 1");
-  return {std::move(robot), std::move(motion), jobs, out};
+  return {std::move(robot),
+          std::move(motion),
+          std::filesystem::absolute(robot_path).lexically_normal().string(),
+          std::filesystem::absolute(motion_path).lexically_normal().string(),
+          jobs,
+          out};
 }
 
 void create_output_folder(const std::filesystem::path& out) {

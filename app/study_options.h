@@ -22,6 +22,7 @@ OptionSpec robot();
 struct StudyInputs {
   RobotModel robot;
   Motion motion;
+  std::string robot_path, motion_path;  // absolute: what jobs on other machines read
   int jobs = 1;
   std::filesystem::path out;
 };

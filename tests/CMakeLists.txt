@@ -25,15 +25,22 @@ endif()
 # sg_add_test(name sources... LIBS libs... [ENVIRONMENT VAR=value...]) : one gtest executable
 # registered with ctest; ENVIRONMENT is set for each of its tests.
 function(sg_add_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS;ENVIRONMENT" ${ARGN})
+  cmake_parse_arguments(ARG "" "RESOURCE_LOCK" "LIBS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   sg_test_options(${name})
   if(SENSEGRAPH_TEST_PCH)
     target_precompile_headers(${name} REUSE_FROM sg_test_pch)
   endif()
-  if(ARG_ENVIRONMENT)
+  # RESOURCE_LOCK: tests that share something of the machine's (the one-node Slurm cluster and
+  # its munged) never run at the same time under ctest -j.
+  if(ARG_ENVIRONMENT AND ARG_RESOURCE_LOCK)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${ARG_ENVIRONMENT}"
+      RESOURCE_LOCK "${ARG_RESOURCE_LOCK}")
+  elseif(ARG_ENVIRONMENT)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${ARG_ENVIRONMENT}")
+  elseif(ARG_RESOURCE_LOCK)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES RESOURCE_LOCK "${ARG_RESOURCE_LOCK}")
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   endif()

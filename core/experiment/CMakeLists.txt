@@ -18,6 +18,14 @@ target_sources(sensegraph_core PRIVATE
   run_meter.cpp
   run_result.cpp
   sweep.cpp
+  job_spec.cpp
+  job_run.cpp
+  job_engine.cpp
+  job_tasks.cpp
+  local_engine.cpp
+  parallel_engine.cpp
+  slurm_engine.cpp
+  subprocess.cpp
   sweep_parameters.cpp
   servo_noise.cpp
   sign_test.cpp

@@ -1,9 +1,10 @@
 #include "core/experiment/paper_protocol.h"
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 
-#include "core/experiment/parallel_runs.h"
+#include "core/graph/graph_file.h"
 #include "core/graph/graph_pruning.h"
 
 namespace sg {
@@ -19,172 +20,213 @@ const std::vector<PaperReference>& paper_references() {
 
 namespace {
 
-using Progress = std::function<void(const std::string&, int, int)>;
+namespace fs = std::filesystem;
 
-// 1. The graph: open-loop executions on flat ground (Sec. III).
-void record_stage(const RobotModel& robot, const Motion& motion, const PaperProtocol& protocol,
-                  const Progress& progress, PaperResults& out) {
-  RecordOptions record;
-  record.executions = protocol.record_executions;
-  record.Delta = protocol.Delta;
-  record.progress = [&](double f) {
-    if (progress) progress("record", static_cast<int>(100 * f), 100);
-  };
-  RecordResult rec = record_graph(robot, motion, Condition{}, SimConfig{}, record);
-  out.record_ok = rec.ok;
-  out.record_error = rec.error;
-  out.record_wall_s = rec.wall_time_s;
-  out.graph = std::move(rec.graph);
-  out.graph_nodes = out.graph->node_count();
-  out.graph_edges = out.graph->edge_count();
-  out.pruned = std::make_unique<MotionGraph>(prune(*out.graph));
+// "friction_0.1": a condition as part of a job id or file name.
+std::string id_part(const std::string& condition) {
+  std::string s = condition;
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') c = '_';
+  return s;
 }
 
-// 2. Open-loop vs graph replay in each condition, seeds protocol.seed(0..S-1) (Sec. III-A,
-// III-B); the trace of the first seed's replay is kept for Fig. 4.
-void conditions_stage(const RobotModel& robot, const Motion& motion, const PaperProtocol& protocol,
-                      int threads, const Progress& progress, PaperResults& out) {
-  const MotionGraph& pruned = *out.pruned;
-  RunOptions run;
-  run.duration = protocol.duration;
-  struct Replay {
-    RunResult run;
-    std::shared_ptr<MotionGraph> trace;
-  };
-  std::vector<Job<Replay>> jobs;
-  for (const PaperReference& ref : paper_references()) {
-    const Condition c = Condition::parse(ref.condition);
+// What every job of the protocol shares.
+JobSpec base_job(const PaperInputs& in, const PaperProtocol& protocol, JobKind kind, std::string id,
+                 const std::string& condition, std::uint64_t seed) {
+  JobSpec j;
+  j.id = std::move(id);
+  j.kind = kind;
+  j.robot = in.robot_path;
+  j.motion = in.motion_path;
+  j.condition = condition;
+  j.seed = seed;
+  j.duration = protocol.duration;
+  return j;
+}
+
+fs::path graph_path(const PaperInputs& in) {
+  return fs::absolute(in.work_dir / "graphs" / "graph.json");
+}
+fs::path trace_path(const PaperInputs& in, const std::string& condition) {
+  return fs::absolute(in.work_dir / "traces" / (id_part(condition) + ".json"));
+}
+
+// 1. The graph: open-loop executions on flat ground (Sec. III), SimConfig's default seed.
+JobStage record_stage(const PaperInputs& in, const PaperProtocol& protocol) {
+  JobSpec j = base_job(in, protocol, JobKind::Record, "record", "flat", SimConfig{}.seed);
+  j.graph = graph_path(in).string();
+  j.parameters = {{"record.executions", protocol.record_executions},
+                  {"state.Delta", protocol.Delta}};
+  return {"record", {j}};
+}
+
+std::string seed_part(std::uint64_t seed) {
+  return "seed" + std::to_string(seed);
+}
+constexpr std::uint64_t kNoiseSeedBase = 1000;  // the noise row's runs: seeds 1001, 1002, ...
+
+// 2. Everything that needs only the graph: open-loop and graph replay in each condition, seeds
+// protocol.seed(0..S-1) (Sec. III-A, III-B), the first seed's replay with its Fig. 4 trace;
+// and the noise row's graph replays (Sec. III-C), each run its own tiles.
+JobStage runs_stage(const PaperInputs& in, const PaperProtocol& protocol) {
+  JobStage stage{"runs", {}};
+  for (const PaperReference& ref : paper_references())
     for (int s = 0; s < protocol.seeds; ++s) {
-      SimConfig config;
-      config.seed = protocol.seed(s);
-      jobs.push_back([&, c, config] {
-        return Replay{run_open_loop(robot, motion, c, config, run), nullptr};
-      });
-      jobs.push_back([&, c, config, s] {
-        ReplayOptions o;
-        o.keep_trace = s == 0;
-        ReplayResult r = replay_graph(robot, pruned, c, config, run, o);
-        return Replay{std::move(r.run), std::shared_ptr<MotionGraph>(std::move(r.trace))};
-      });
+      const std::uint64_t seed = protocol.seed(s);
+      const std::string tail = id_part(ref.condition) + "__" + seed_part(seed);
+      stage.jobs.push_back(
+          base_job(in, protocol, JobKind::OpenLoop, "open-loop__" + tail, ref.condition, seed));
+      JobSpec g = base_job(in, protocol, JobKind::Replay, "graph__" + tail, ref.condition, seed);
+      g.graph = graph_path(in).string();
+      if (s == 0) g.trace = trace_path(in, ref.condition).string();
+      stage.jobs.push_back(std::move(g));
     }
-  }
-  const std::vector<Replay> done = run_in_parallel<Replay>(jobs, threads, [&](int d, int n) {
-    if (progress) progress("conditions", d, n);
-  });
-  size_t k = 0;
-  for (const PaperReference& ref : paper_references()) {
-    ConditionRuns cr{ref.condition, ref.label, {}, {}, {}};
-    for (int s = 0; s < protocol.seeds; ++s) {
-      cr.open_loop.push_back(done[k++].run);
-      const Replay& g = done[k++];
-      cr.graph.push_back(g.run);
-      if (s == 0 && g.trace) out.traces.push_back(std::make_unique<MotionGraph>(*g.trace));
-    }
-    out.conditions.push_back(std::move(cr));
-  }
-}
-
-// 3. t_T: the mean state-transition time of the graph replays in identical conditions. When
-// none completed a transition (every replay blew up), the paper's 45 ms stands in, and the
-// results say so.
-void transition_time_stage(PaperResults& out) {
-  double sum = 0;
-  int n = 0;
-  for (const RunResult& r : out.conditions[0].graph)
-    if (r.ok && r.graph.mean_transition_time_s > 0) sum += r.graph.mean_transition_time_s, ++n;
-  out.transition_time_measured = n > 0;
-  out.transition_time_s = n ? sum / n : kPaperTransitionTime;
-}
-
-// 4. The graph's tempo in identical conditions, and open-loop at that tempo in every condition
-// and seed (the baseline that separates tempo from correction).
-void tempo_stage(const RobotModel& robot, const Motion& motion, const PaperProtocol& protocol,
-                 int threads, const Progress& progress, PaperResults& out) {
-  double sum = 0;
-  int n = 0;
-  for (const RunResult& r : out.conditions[0].graph)
-    if (r.ok && r.tempo > 0) sum += r.tempo, ++n;
-  out.graph_tempo_measured = n > 0;
-  out.graph_tempo = n ? sum / n : 1.0;
-  RunOptions run;
-  run.duration = protocol.duration;
-  run.tempo = out.graph_tempo;
-  std::vector<Job<RunResult>> jobs;
-  for (const ConditionRuns& cr : out.conditions) {
-    const Condition c = Condition::parse(cr.condition);
-    for (int s = 0; s < protocol.seeds; ++s) {
-      SimConfig config;
-      config.seed = protocol.seed(s);
-      jobs.push_back([&, c, config] { return run_open_loop(robot, motion, c, config, run); });
-    }
-  }
-  const std::vector<RunResult> done = run_in_parallel<RunResult>(jobs, threads, [&](int d, int m) {
-    if (progress) progress("tempo", d, m);
-  });
-  std::size_t k = 0;
-  for (ConditionRuns& cr : out.conditions)
-    for (int s = 0; s < protocol.seeds; ++s) cr.open_loop_at_graph_tempo.push_back(done[k++]);
-}
-
-// 5. Servo noise on rough terrain, noise_runs each way (Sec. III-C); each run its own tiles.
-void noise_stage(const RobotModel& robot, const Motion& motion, const PaperProtocol& protocol,
-                 int threads, const Progress& progress, PaperResults& out) {
-  const MotionGraph& pruned = *out.pruned;
-  const Condition noisy = Condition::parse("rough,noise");
-  RunOptions run;
-  run.duration = protocol.duration;
-  std::vector<Job<RunResult>> jobs;
-  RunOptions noisy_run = run;
-  noisy_run.transition_time = out.transition_time_s;
+  const std::string noisy = Condition::parse("rough,noise").to_string();
   for (int s = 1; s <= protocol.noise_runs; ++s) {
-    SimConfig config;
-    config.seed = 1000 + static_cast<std::uint64_t>(s);
-    RunOptions o = noisy_run;
-    o.noise_seed = config.seed;
-    jobs.push_back([&, config, o] { return run_open_loop(robot, motion, noisy, config, o); });
-    jobs.push_back([&, config] {
-      ReplayOptions r;
-      r.keep_trace = false;
-      r.noise_seed = config.seed;
-      return replay_graph(robot, pruned, noisy, config, run, r).run;
-    });
+    const std::uint64_t seed = kNoiseSeedBase + static_cast<std::uint64_t>(s);
+    JobSpec g =
+        base_job(in, protocol, JobKind::Replay, "noise__graph__" + seed_part(seed), noisy, seed);
+    g.graph = graph_path(in).string();
+    stage.jobs.push_back(std::move(g));
   }
-  const std::vector<RunResult> done = run_in_parallel<RunResult>(jobs, threads, [&](int d, int m) {
-    if (progress) progress("noise", d, m);
-  });
-  out.noise = {noisy.to_string(), "rough terrain + servo noise", {}, {}, {}};
-  for (size_t i = 0; i < done.size(); i += 2) {
-    out.noise.open_loop.push_back(done[i]);
-    out.noise.graph.push_back(done[i + 1]);
+  return stage;
+}
+
+// 3. What needs the flat replays' numbers: open-loop at the graph's tempo in every condition
+// and seed (the baseline that separates tempo from correction), and the noise row's open-loop,
+// linear transitions over the measured t_T (Sec. III-C).
+JobStage baselines_stage(const PaperInputs& in, const PaperProtocol& protocol,
+                         const PaperResults& out) {
+  JobStage stage{"baselines", {}};
+  for (const PaperReference& ref : paper_references())
+    for (int s = 0; s < protocol.seeds; ++s) {
+      const std::uint64_t seed = protocol.seed(s);
+      JobSpec j = base_job(in, protocol, JobKind::OpenLoop,
+                           "tempo__" + id_part(ref.condition) + "__" + seed_part(seed),
+                           ref.condition, seed);
+      j.parameters = {{"open_loop.tempo", out.graph_tempo}};
+      stage.jobs.push_back(std::move(j));
+    }
+  const std::string noisy = Condition::parse("rough,noise").to_string();
+  for (int s = 1; s <= protocol.noise_runs; ++s) {
+    const std::uint64_t seed = kNoiseSeedBase + static_cast<std::uint64_t>(s);
+    JobSpec j = base_job(in, protocol, JobKind::OpenLoop, "noise__open-loop__" + seed_part(seed),
+                         noisy, seed);
+    j.transition_time = out.transition_time_s;
+    stage.jobs.push_back(std::move(j));
   }
+  return stage;
+}
+
+// A job's run, or a failed run when the job left no result (its log is in the failures).
+RunResult run_of(const std::optional<JobResult>& r, const JobSpec& spec) {
+  if (r) return r->run;
+  RunResult failed;
+  failed.ok = false;
+  failed.error = "job " + spec.id + " left no result (see its log)";
+  failed.mode = spec.kind == JobKind::Replay ? "graph" : "open-loop";
+  failed.condition = spec.condition;
+  failed.seed = spec.seed;
+  return failed;
+}
+
+// t_T: the mean state-transition time of the graph replays in identical conditions; when none
+// completed a transition (every replay blew up), the paper's 45 ms stands in, and the results
+// say so. And the graph's tempo there, at which the tempo baselines play.
+void measure_flat_replays(PaperResults& out) {
+  double t_sum = 0, tempo_sum = 0;
+  int t_n = 0, tempo_n = 0;
+  for (const RunResult& r : out.conditions[0].graph) {
+    if (r.ok && r.graph.mean_transition_time_s > 0) t_sum += r.graph.mean_transition_time_s, ++t_n;
+    if (r.ok && r.tempo > 0) tempo_sum += r.tempo, ++tempo_n;
+  }
+  out.transition_time_measured = t_n > 0;
+  out.transition_time_s = t_n ? t_sum / t_n : kPaperTransitionTime;
+  out.graph_tempo_measured = tempo_n > 0;
+  out.graph_tempo = tempo_n ? tempo_sum / tempo_n : 1.0;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+void note(PaperResults& out, const StagesOutcome& o) {
+  out.jobs_ran += o.ran;
+  out.jobs_reused += o.reused;
+  out.failures.insert(out.failures.end(), o.failures.begin(), o.failures.end());
 }
 
 }  // namespace
 
-PaperResults run_paper_protocol(const RobotModel& robot, const Motion& motion,
-                                const PaperProtocol& protocol, int threads,
-                                const Progress& progress) {
+PaperResults run_paper_protocol(const PaperInputs& in, const PaperProtocol& protocol,
+                                JobEngine& engine, int jobs, const JobProgress& progress,
+                                bool dry_run) {
   const auto wall_start = std::chrono::steady_clock::now();
   PaperResults out;
   out.protocol = protocol;
-  out.threads = threads;
-  record_stage(robot, motion, protocol, progress, out);
-  if (!out.record_ok) return out;
-  const auto seconds_since = [](std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-  };
-  const auto conditions_start = std::chrono::steady_clock::now();
-  conditions_stage(robot, motion, protocol, threads, progress, out);
-  out.conditions_wall_s = seconds_since(conditions_start);
-  transition_time_stage(out);
-  const auto tempo_start = std::chrono::steady_clock::now();
-  tempo_stage(robot, motion, protocol, threads, progress, out);
-  out.tempo_wall_s = seconds_since(tempo_start);
-  const auto noise_start = std::chrono::steady_clock::now();
-  noise_stage(robot, motion, protocol, threads, progress, out);
-  out.noise_wall_s = seconds_since(noise_start);
-  out.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  out.engine = engine.name();
+  out.jobs = jobs;
+  out.dry_run = dry_run;
+  const JobLayout layout{in.work_dir};
+  fs::create_directories(in.work_dir / "graphs");
+  fs::create_directories(in.work_dir / "traces");
+
+  // Stages 1 and 2 go to the engine together: on Slurm the runs wait for the recording
+  // through a dependency, not through this process.
+  const JobStage record = record_stage(in, protocol);
+  const JobStage runs = runs_stage(in, protocol);
+  const StagesOutcome first = run_job_stages(engine, {record, runs}, layout, progress, dry_run);
+  note(out, first);
+  if (dry_run) return out;
+  const std::optional<JobResult>& rec = first.results[0][0];
+  out.record_ok = rec && rec->ok;
+  out.record_error = !rec ? "the record job left no result (see its log)" : rec->error;
+  out.record_wall_s = rec ? rec->wall_time_s : 0;
+  if (!out.record_ok) {
+    out.wall_time_s = seconds_since(wall_start);
+    return out;
+  }
+  out.graph = std::make_unique<MotionGraph>(load_graph(record.jobs[0].graph));
+  out.graph_nodes = out.graph->node_count();
+  out.graph_edges = out.graph->edge_count();
+  out.pruned = std::make_unique<MotionGraph>(prune(*out.graph));
+  out.runs_wall_s = seconds_since(wall_start) - out.record_wall_s;
+
+  std::size_t k = 0;
+  for (const PaperReference& ref : paper_references()) {
+    ConditionRuns cr{ref.condition, ref.label, {}, {}, {}};
+    for (int s = 0; s < protocol.seeds; ++s) {
+      cr.open_loop.push_back(run_of(first.results[1][k], runs.jobs[k]));
+      ++k;
+      const JobSpec& g = runs.jobs[k];
+      cr.graph.push_back(run_of(first.results[1][k], g));
+      ++k;
+      if (!g.trace.empty()) {
+        std::unique_ptr<MotionGraph> trace;
+        if (fs::exists(g.trace)) trace = std::make_unique<MotionGraph>(load_graph(g.trace));
+        out.traces.push_back(std::move(trace));
+      }
+    }
+    out.conditions.push_back(std::move(cr));
+  }
+  out.noise = {
+      Condition::parse("rough,noise").to_string(), "rough terrain + servo noise", {}, {}, {}};
+  for (; k < runs.jobs.size(); ++k)
+    out.noise.graph.push_back(run_of(first.results[1][k], runs.jobs[k]));
+
+  measure_flat_replays(out);
+  const auto baselines_start = std::chrono::steady_clock::now();
+  const JobStage baselines = baselines_stage(in, protocol, out);
+  const StagesOutcome second = run_job_stages(engine, {baselines}, layout, progress);
+  note(out, second);
+  out.baselines_wall_s = seconds_since(baselines_start);
+  k = 0;
+  for (ConditionRuns& cr : out.conditions)
+    for (int s = 0; s < protocol.seeds; ++s, ++k)
+      cr.open_loop_at_graph_tempo.push_back(run_of(second.results[0][k], baselines.jobs[k]));
+  for (; k < baselines.jobs.size(); ++k)
+    out.noise.open_loop.push_back(run_of(second.results[0][k], baselines.jobs[k]));
+  out.wall_time_s = seconds_since(wall_start);
   return out;
 }
 

@@ -3,15 +3,23 @@
 // and under each change (friction 10 %, half mass, 20 degree slope, rough terrain), and with
 // servo noise on rough terrain. The paper's own numbers come along for the table; the report
 // (Markdown table, JSON) is written by paper_report.h.
+//
+// The work is three stages of jobs (job_spec.h) on an engine (job_engine.h): the recording;
+// every open-loop run and graph replay that needs only the graph; then the baselines that need
+// numbers from the flat replays (open-loop at the graph's tempo, and the noise row's open-loop
+// over the measured t_T). The results are merged from the jobs' result files in a fixed order,
+// so the numbers do not depend on the engine, the job count or the order the jobs ran in.
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/experiment/graph_runs.h"
+#include "core/experiment/job_engine.h"
 #include "core/experiment/run_result.h"
 
 namespace sg {
@@ -77,18 +85,31 @@ struct PaperResults {
   // replay completed.
   double graph_tempo = 1;
   bool graph_tempo_measured = false;
-  // Wall time of the whole protocol and of its stages (the transition time is measured
-  // between conditions and noise, in no time).
-  double record_wall_s = 0, conditions_wall_s = 0, tempo_wall_s = 0, noise_wall_s = 0,
-         wall_time_s = 0;
-  int threads = 1;
+  // Wall time of the whole protocol and of its three stages of jobs.
+  double record_wall_s = 0, runs_wall_s = 0, baselines_wall_s = 0, wall_time_s = 0;
+  std::string engine = "local";
+  int jobs = 1;                       // jobs at once (local, parallel)
+  int jobs_ran = 0, jobs_reused = 0;  // reused: results found from an earlier invocation
+  std::vector<JobFailure> failures;   // jobs that left no result (their runs count as failed)
   bool record_ok = true;
   std::string record_error;
+  bool dry_run = false;  // nothing ran: the stages were printed
 };
 
-// Runs the protocol with `threads` worker threads. progress(stage, done, total).
-PaperResults run_paper_protocol(
-    const RobotModel& robot, const Motion& motion, const PaperProtocol& protocol, int threads,
-    const std::function<void(const std::string&, int, int)>& progress = {});
+// What the jobs read: the robot and the motion as files, at paths every machine that runs a
+// job sees; and the work folder (job_engine.h's layout, plus graphs/ and traces/).
+struct PaperInputs {
+  std::string robot_path;
+  std::string motion_path;
+  std::filesystem::path work_dir;
+};
+
+// Runs the protocol's jobs on the engine. Results already in the work folder from an earlier
+// invocation with the same specs are reused (a restart). progress(stage, done, total).
+// dry_run: the engine prints the stages it would submit; only the recording's stage and the
+// ones that need no earlier numbers are printed.
+PaperResults run_paper_protocol(const PaperInputs& inputs, const PaperProtocol& protocol,
+                                JobEngine& engine, int jobs, const JobProgress& progress = {},
+                                bool dry_run = false);
 
 }  // namespace sg

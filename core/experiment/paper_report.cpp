@@ -115,12 +115,28 @@ std::string paper_results_markdown(const PaperResults& r) {
                 "%.0f s; %d seed(s) per condition and mode (%s); %d noise runs each way. Mean "
                 "velocity "
                 "v (paper Sec. "
-                "III, T = 4 s), cm/s, mean ± sd over seeds. Wall time %.0f s on %d thread(s) "
-                "(record %.0f s, conditions %.0f s, tempo baseline %.0f s, noise %.0f s).\n\n",
+                "III, T = 4 s), cm/s, mean ± sd over seeds. Wall time %.0f s, engine %s with %d "
+                "job(s) at once (record %.0f s, runs %.0f s, baselines %.0f s); %d jobs ran, %d "
+                "results reused.\n\n",
                 p.quick ? " (--quick)" : "", p.record_executions, p.Delta, p.duration, p.seeds,
-                seed_range(p).c_str(), p.noise_runs, r.wall_time_s, r.threads, r.record_wall_s,
-                r.conditions_wall_s, r.tempo_wall_s, r.noise_wall_s);
+                seed_range(p).c_str(), p.noise_runs, r.wall_time_s, r.engine.c_str(), r.jobs,
+                r.record_wall_s, r.runs_wall_s, r.baselines_wall_s, r.jobs_ran, r.jobs_reused);
   md += buf;
+  if (!r.failures.empty()) {
+    md += "**" + std::to_string(r.failures.size()) +
+          " job(s) left no result**; their runs count as failed below. A restart with the same "
+          "--out runs only them.\n\n";
+    for (const JobFailure& f : r.failures) {
+      md += "- `" + f.id + "`, log `" + f.log.string() + "`:\n\n";
+      std::string quoted;
+      for (std::size_t b = 0, e; b < f.last_lines.size(); b = e + 1) {
+        e = f.last_lines.find('\n', b);
+        if (e == std::string::npos) e = f.last_lines.size();
+        quoted += "      " + f.last_lines.substr(b, e - b) + "\n";
+      }
+      md += quoted + "\n";
+    }
+  }
   if (!r.record_ok) return md + "Recording failed: " + r.record_error + "\n";
   std::snprintf(buf, sizeof buf, "Graph: **%zu nodes, %zu edges** (paper: %d nodes, %d edges).\n\n",
                 r.graph_nodes, r.graph_edges, kPaperNodes, kPaperEdges);
@@ -254,12 +270,20 @@ nlohmann::json paper_results_json(const PaperResults& r) {
                    {"quick", p.quick},
                    {"sample_period_s", kSensorSamplePeriod},
                    {"time_step_s", SimConfig{}.dt}};
-  j["threads"] = r.threads;
-  j["wall_time_s"] = r.wall_time_s;
-  j["stage_wall_time_s"] = {{"record", r.record_wall_s},
-                            {"conditions", r.conditions_wall_s},
-                            {"tempo", r.tempo_wall_s},
-                            {"noise", r.noise_wall_s}};
+  // How it ran: everything that may differ between engines and invocations of the same work
+  // (with each run's and the recording's own wall time; the rest is the same on every engine).
+  nlohmann::json failures = nlohmann::json::array();
+  for (const JobFailure& f : r.failures)
+    failures.push_back({{"id", f.id}, {"log", f.log.string()}});
+  j["execution"] = {
+      {"engine", r.engine},
+      {"jobs", r.jobs},
+      {"jobs_ran", r.jobs_ran},
+      {"jobs_reused", r.jobs_reused},
+      {"wall_time_s", r.wall_time_s},
+      {"stage_wall_time_s",
+       {{"record", r.record_wall_s}, {"runs", r.runs_wall_s}, {"baselines", r.baselines_wall_s}}},
+      {"failed_jobs", failures}};
   j["record"] = {{"ok", r.record_ok},
                  {"error", r.record_error},
                  {"wall_time_s", r.record_wall_s},

@@ -94,6 +94,70 @@ nlohmann::json RunResult::to_json(bool with_series) const {
   return j;
 }
 
+RunResult RunResult::from_json(const nlohmann::json& j) {
+  RunResult r;
+  const auto vec3 = [](const nlohmann::json& a) {
+    return Eigen::Vector3d(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>());
+  };
+  r.ok = j.at("ok").get<bool>();
+  if (!r.ok) r.error = j.at("error").get<std::string>();
+  r.mode = j.at("mode").get<std::string>();
+  r.motion = j.at("motion").get<std::string>();
+  r.condition = j.at("condition").get<std::string>();
+  r.seed = j.at("seed").get<std::uint64_t>();
+  r.duration_s = j.at("duration_s").get<double>();
+  r.tempo = j.at("tempo").get<double>();
+  r.mean_velocity_cm_s = j.at("mean_velocity_cm_s").get<double>();
+  r.velocity_measured = j.at("velocity_measured").get<bool>();
+  r.roll_variance_rad2 = j.at("roll_variance_rad2").get<double>();
+  r.roll_mean_rad = j.at("roll_mean_rad").get<double>();
+  r.mean_torso_elevation_rad = j.at("mean_torso_elevation_rad").get<double>();
+  r.mean_com_height_m = j.at("mean_com_height_m").get<double>();
+  r.com_start = vec3(j.at("com_start_m"));
+  r.com_end = vec3(j.at("com_end_m"));
+  r.forward_progress_m = j.at("forward_progress_m").get<double>();
+  r.heading_change_rad = j.at("heading_change_rad").get<double>();
+  r.final_torso_elevation_rad = j.at("final_torso_elevation_rad").get<double>();
+  r.final_torso_front_z = j.at("final_torso_front_z").get<double>();
+  r.fall_time_s = j.at("fall_time_s").get<double>();
+  r.wall_time_s = j.at("wall_time_s").get<double>();
+  if (const auto g = j.find("graph"); g != j.end()) {
+    GraphReplayStats& s = r.graph;
+    s.present = true;
+    s.offline_nodes = g->at("offline_nodes").get<long>();
+    s.visited_offline_nodes = g->at("visited_offline_nodes").get<long>();
+    s.new_states = g->at("new_states").get<long>();
+    s.edge_commands = g->at("edge_commands").get<long>();
+    s.reach_commands = g->at("reach_commands").get<long>();
+    s.hold_commands = g->at("hold_commands").get<long>();
+    s.stalled_edges = g->at("stalled_edges").get<long>();
+    s.mean_transition_time_s = g->at("mean_transition_time_s").get<double>();
+    const nlohmann::json& d = g->at("decisions");
+    for (std::size_t b = 0; b < kDecisionBranchCount; ++b) {
+      const char* name = to_string(static_cast<DecisionBranch>(b));
+      s.decisions_per_branch[b] = d.at("per_branch").at(name).get<std::int64_t>();
+      s.mean_distance_per_branch[b] = d.at("mean_distance_per_branch").at(name).get<double>();
+    }
+    for (std::size_t k = 0; k < kChannelKindCount; ++k)
+      s.decisions_per_channel_kind[k] =
+          d.at("per_channel_kind").at(to_string(static_cast<ChannelKind>(k))).get<std::int64_t>();
+    for (const auto& [name, count] : d.at("per_channel").items()) {
+      s.channel_names.push_back(name);
+      s.decisions_per_channel.push_back(count.get<std::int64_t>());
+    }
+  }
+  if (const auto p = j.find("sample_period_s"); p != j.end()) r.sample_period_s = p->get<double>();
+  if (const auto v = j.find("velocity_cm_s"); v != j.end())
+    r.velocity_cm_s = v->get<std::vector<double>>();
+  if (const auto t = j.find("com_trajectory_m"); t != j.end())
+    for (const nlohmann::json& p : *t) r.com_trajectory.push_back(vec3(p));
+  if (const auto roll = j.find("torso_roll_rad"); roll != j.end())
+    r.torso_roll_rad = roll->get<std::vector<double>>();
+  if (const auto h = j.find("torso_heading_rad"); h != j.end())
+    r.torso_heading_rad = h->get<std::vector<double>>();
+  return r;
+}
+
 std::string RunResult::summary() const {
   char buf[512];
   if (!ok) {

@@ -75,6 +75,11 @@ struct RunResult {
   GraphReplayStats graph;
 
   nlohmann::json to_json(bool with_series = false) const;
+  // The inverse of to_json(with_series), also for a to_json(false) with "sample_period_s"
+  // and "velocity_cm_s" added (results.json's runs, job results): every number comes back
+  // bit for bit. The decisions per channel come back in the JSON's (name) order. Throws
+  // nlohmann::json::exception when a field is missing or of the wrong type.
+  static RunResult from_json(const nlohmann::json& j);
   std::string summary() const;  // one line
 };
 

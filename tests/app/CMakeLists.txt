@@ -31,3 +31,10 @@ add_dependencies(test_app_gui_crash_recovery sensegraph)
 sg_add_test(test_app_redraw_on_change test_redraw_on_change.cpp LIBS sensegraph_gui
   ENVIRONMENT ${SG_APP_TEST_ENV})
 target_compile_definitions(test_app_redraw_on_change PRIVATE SG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The engines that hand jobs to GNU parallel and to Slurm (a one-node cluster started by the
+# test as root, tests/slurm/one_node_cluster.sh), against the local engine's results. One at a
+# time: each test process starts its own cluster, and they would share the machine's munged.
+sg_add_test(test_app_job_engines test_job_engines.cpp LIBS sensegraph_core RESOURCE_LOCK slurm)
+target_compile_definitions(test_app_job_engines PRIVATE
+  SG_SENSEGRAPH_EXE="$<TARGET_FILE:sensegraph>")
+add_dependencies(test_app_job_engines sensegraph)

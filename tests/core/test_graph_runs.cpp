@@ -156,38 +156,5 @@ TEST(GraphRuns, NoisyOpenLoopBaselineFollowsTheMotionInTransitions) {
   EXPECT_GT(r.forward_progress_m, 0.1);
 }
 
-TEST(PaperProtocol, SameNumbersWhateverTheThreadCount) {
-  PaperProtocol p{3, 2.0, 9.0, 1, 1, true};
-  const PaperResults one = run_paper_protocol(test::humanoid(), crawl(), p, 1);
-  const PaperResults two = run_paper_protocol(test::humanoid(), crawl(), p, 2);
-  // "All jobs" (the default of --jobs), and never fewer than 3 so that it differs from the
-  // runs above on a 2-core machine.
-  const PaperResults all =
-      run_paper_protocol(test::humanoid(), crawl(), p, std::max(3, available_threads()));
-  ASSERT_TRUE(one.record_ok);
-  for (const PaperResults* other : {&two, &all}) {
-    EXPECT_EQ(one.graph_nodes, other->graph_nodes);
-    ASSERT_EQ(one.conditions.size(), other->conditions.size());
-    for (size_t i = 0; i < one.conditions.size(); ++i) {
-      EXPECT_EQ(one.conditions[i].open_loop[0].mean_velocity_cm_s,
-                other->conditions[i].open_loop[0].mean_velocity_cm_s);
-      EXPECT_EQ(one.conditions[i].graph[0].mean_velocity_cm_s,
-                other->conditions[i].graph[0].mean_velocity_cm_s);
-      EXPECT_EQ(one.conditions[i].graph[0].com_end, other->conditions[i].graph[0].com_end);
-    }
-    ASSERT_EQ(one.noise.graph.size(), other->noise.graph.size());
-    for (size_t i = 0; i < one.noise.graph.size(); ++i) {
-      EXPECT_EQ(one.noise.graph[i].com_end, other->noise.graph[i].com_end);
-      EXPECT_EQ(one.noise.open_loop[i].com_end, other->noise.open_loop[i].com_end);
-    }
-  }
-  ASSERT_EQ(one.conditions.size(), 5u);
-  const std::string md = paper_results_markdown(one);
-  EXPECT_NE(md.find("| identical conditions (`flat`) |"), std::string::npos);
-  EXPECT_NE(md.find("| 5.25 | 7.86 | 150 % |"),
-            std::string::npos);  // the paper's numbers beside ours
-  EXPECT_EQ(one.traces.size(), 5u);
-}
-
 }  // namespace
 }  // namespace sg

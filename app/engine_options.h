@@ -1,0 +1,20 @@
+// The options every command that runs an experiment's jobs shares (paper, sweep, tune-noise):
+// which engine, and its settings (core/experiment/job_engine.h, docs/scaling.md).
+#pragma once
+
+#include <vector>
+
+#include "app/cli_args.h"
+#include "core/experiment/job_engine.h"
+
+namespace sg {
+
+// --engine, --dry-run, --partition, --time, --mem, --array-throttle, --sbatch-option,
+// --sshloginfile.
+std::vector<OptionSpec> engine_option_specs();
+
+// jobs: --jobs as parsed. Throws InputError(command, 0, reason) for an unknown engine, a bad
+// throttle, or an engine's option given to another engine.
+EngineOptions parse_engine_options(const CliArgs& args, const std::string& command, int jobs);
+
+}  // namespace sg
