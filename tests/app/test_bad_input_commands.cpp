@@ -227,6 +227,37 @@ TEST(BadInputCommands, BadGraphFilesNameTheirLineAndWriteNothing) {
                  "duplicate name \"waist_yaw\" in \"joint_names\"");
 }
 
+// run-job (what an engine runs on each task): a bad spec, or a file it names that does not
+// load, is one line with its file and line, exit 2, and no result, so the engine reports the
+// job as failed with that line as its log.
+TEST(BadInputCommands, RunJobNamesTheLineOfABadSpecOrFileAndWritesNoResult) {
+  TempDir dir("bad_job");
+  const std::string spec = dir / "job.json";
+  const std::string out = dir / "result.json";
+  const std::string good =
+      "{\"format\": \"sensegraph-job\", \"version\": 1, \"id\": \"j\",\n"
+      "\"kind\": \"open-loop\", \"robot\": \"" +
+      test::asset("assets/robot/humanoid22.urdf") + "\",\n\"motion\": \"" +
+      test::asset("assets/motions/crawl.json") +
+      "\",\n\"condition\": \"flat\", \"seed\": 1, \"duration\": 1,\n"
+      "\"parameters\": {\"servo.kp\": 30}}\n";
+  write(spec, good);
+  ASSERT_EQ(run(dir, "run-job " + spec + " --out " + out).code, 0) << read(dir / "stderr.txt");
+  ASSERT_TRUE(fs::exists(out));
+  fs::remove(out);
+  write(spec, replaced(good, "\"servo.kp\": 30", "\"servo.kp\": -1"));
+  expect_bad_input(run(dir, "run-job " + spec + " --out " + out), spec + ":5: ", "\"servo.kp\"");
+  EXPECT_FALSE(fs::exists(out));
+  write(spec, replaced(good, "\"open-loop\"", "\"openloop\""));
+  expect_bad_input(run(dir, "run-job " + spec + " --out " + out), spec + ":2: ", "\"kind\"");
+  const std::string motion = dir / "motion.json";
+  write(motion, crawl_text().substr(0, 300));
+  write(spec, replaced(good, test::asset("assets/motions/crawl.json"), motion));
+  expect_bad_input(run(dir, "run-job " + spec + " --out " + out), motion + ":", "malformed JSON");
+  EXPECT_FALSE(fs::exists(out));
+  expect_bad_input(run(dir, "run-job --out " + out), "sensegraph run-job: ", "one SPEC file");
+}
+
 // A graph recorded on another robot would command the wrong servos: refused at the line of
 // its joint names, whether a name or the number of joints differs.
 TEST(BadInputCommands, AGraphOfAnotherRobotIsRefusedForReplay) {
@@ -269,6 +300,15 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
   expect_bad_input(run(dir, play + "--condition foo=1"), "--condition: ",
                    "unknown condition 'foo' (known: flat, friction=F, mass=M, slope=DEG, "
                    "rough[:SEED], roughness=S, noise)");
+  // The engine options of paper (and sweep): checked before anything is written.
+  const std::string paper_out = dir / "paper";
+  expect_bad_input(run(dir, "paper --quick --engine pbs --out " + paper_out),
+                   "sensegraph paper: ", "--engine: 'pbs' is not local, slurm or parallel");
+  expect_bad_input(run(dir, "paper --quick --partition gpu --out " + paper_out),
+                   "sensegraph paper: ", "--partition is for --engine slurm");
+  expect_bad_input(run(dir, "paper --quick --engine slurm --sshloginfile x --out " + paper_out),
+                   "sensegraph paper: ", "--sshloginfile is for --engine parallel");
+  EXPECT_FALSE(fs::exists(paper_out));
   expect_bad_input(run(dir, play + "--condition friction=nan"),
                    "--condition: ", "'friction' needs a number, got 'nan'");
   expect_bad_input(run(dir, play + "--condition slope=1e400"),
