@@ -9,6 +9,7 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/engine_options.h"
 #include "app/progress_bar.h"
 #include "app/study_options.h"
 #include "core/experiment/sweep.h"
@@ -25,18 +26,24 @@ namespace {
 const char* kCommand = "sensegraph sweep";
 const char* kPaperConditions = "flat;friction=0.1;mass=0.5;slope=20;rough";
 
-const std::vector<OptionSpec> kOptions = {
-    {"param", true, "NAME=V1,V2,...", "a parameter and its values (repeatable; see --list)", true},
-    {"conditions", true, "C1;C2;...",
-     std::string("conditions, ';'-separated (default: the paper's ") + kPaperConditions + ")"},
-    {"seeds", true, "A..B|S1,S2,...", "seeds (default 1..5: the study's training seeds)"},
-    {"duration", true, "S", "seconds per run (default 240)"},
-    {"list", false, "", "print the parameters with their defaults and units, and exit"},
-    study_option::out("folder for sweep.csv, sweep.json, the graphs and one file per run"),
-    study_option::jobs(),
-    study_option::motion(),
-    study_option::robot(),
-};
+std::vector<OptionSpec> options() {
+  std::vector<OptionSpec> o = {
+      {"param", true, "NAME=V1,V2,...", "a parameter and its values (repeatable; see --list)",
+       true},
+      {"conditions", true, "C1;C2;...",
+       std::string("conditions, ';'-separated (default: the paper's ") + kPaperConditions + ")"},
+      {"seeds", true, "A..B|S1,S2,...", "seeds (default 1..5: the study's training seeds)"},
+      {"duration", true, "S", "seconds per run (default 240)"},
+      {"list", false, "", "print the parameters with their defaults and units, and exit"},
+      study_option::out("folder for sweep.csv, sweep.json, the graphs and one file per run"),
+      study_option::jobs(),
+      study_option::motion(),
+      study_option::robot(),
+  };
+  for (OptionSpec& e : engine_option_specs()) o.push_back(std::move(e));
+  return o;
+}
+const std::vector<OptionSpec> kOptions = options();
 
 double parse_number(const std::string& text, const std::string& what) {
   double v = 0;
@@ -119,11 +126,13 @@ int cmd_sweep(const Arguments& argv) {
         "%s",
         format_help(
             "sensegraph sweep --param NAME=V1,V2 [--param ...] [--conditions \"C1;C2\"] "
-            "[--seeds A..B] [--duration S] [--jobs N] --out DIR",
+            "[--seeds A..B] [--duration S] [--jobs N] [--engine local|slurm|parallel] --out DIR",
             "Runs every combination of the parameters' values in every condition and seed:\n"
             "an open-loop run and a replay through the graph recorded with those values.\n"
-            "Each run's result is its own file under DIR, written atomically: a restart skips\n"
-            "what is done. Writes DIR/sweep.csv and DIR/sweep.json (means, spreads and the\n"
+            "Every recording and run is a job (DIR/jobs) on an engine: this machine's threads,\n"
+            "Slurm or GNU parallel (docs/scaling.md). Each job's result is its own file, written\n"
+            "atomically: a restart skips what is done. Writes DIR/sweep.csv and DIR/sweep.json "
+            "(means, spreads and the\n"
             "graph/open-loop ratios per cell), then per parameter DIR/sweep_<NAME>.png and .svg\n"
             "(the velocity ratio against its values, a line per condition).",
             kOptions)
@@ -149,15 +158,31 @@ int cmd_sweep(const Arguments& argv) {
   if (!(spec.duration > 8))
     throw InputError(kCommand, 0, "--duration must be over 8 s (v(t) starts at 2T = 8 s)");
   const StudyInputs in = parse_study_options(args, kCommand);
-  spec.threads = in.jobs;
+  const EngineOptions engine_options = parse_engine_options(args, kCommand, in.jobs);
   create_output_folder(in.out);
+  const std::unique_ptr<JobEngine> engine = make_job_engine(engine_options);
 
-  StudySettings base;
-  base.robot = in.robot;
-  ProgressBar bar("sweep");
-  const SweepResults results =
-      run_sweep(base, in.motion, spec, in.out, [&](int d, int n) { bar.update(double(d) / n); });
-  bar.finish();
+  std::string stage;
+  std::unique_ptr<ProgressBar> bar;
+  const SweepResults results = run_sweep(
+      {in.robot_path, in.motion_path}, spec, in.out, *engine,
+      [&](const std::string& s, int d, int n) {
+        if (s != stage) {
+          if (bar) bar->finish();
+          stage = s;
+          bar = std::make_unique<ProgressBar>("sweep: " + s);
+        }
+        bar->update(n > 0 ? static_cast<double>(d) / n : 1.0);
+      },
+      engine_options.dry_run);
+  if (bar) bar->finish();
+  if (results.dry_run) {
+    std::printf("dry run: nothing was run; the specs are in %s/jobs/specs\n",
+                in.out.string().c_str());
+    return 0;
+  }
+  for (const std::string& f : results.failed_jobs)
+    std::fprintf(stderr, "a job left no result: %s\n", f.c_str());
   write_file_atomically((in.out / "sweep.csv").string(), sweep_csv(results));
   const nlohmann::json j = sweep_json(results);
   write_file_atomically((in.out / "sweep.json").string(), j.dump(1) + "\n");
@@ -198,7 +223,7 @@ int cmd_sweep(const Arguments& argv) {
       stdout);
   std::printf("%d runs done, %d reused, %.0f s; written to %s\n", results.runs_done,
               results.runs_reused, results.wall_time_s, in.out.string().c_str());
-  return 0;
+  return results.failed_jobs.empty() ? 0 : 1;
 }
 
 }  // namespace sg

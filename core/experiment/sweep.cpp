@@ -11,9 +11,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/experiment/job_engine.h"
 #include "core/experiment/open_loop_run.h"
 #include "core/experiment/paper_protocol.h"
-#include "core/experiment/parallel_runs.h"
 #include "core/graph/graph_file.h"
 #include "core/graph/graph_pruning.h"
 #include "keyframes/io/atomic_file.h"
@@ -81,11 +81,6 @@ StudySettings apply(const StudySettings& base, const SweepSpec& spec,
 
 // The graph a cell replays: one per combination of the recording's settings, and one per
 // condition too when the graph is recorded under the cell's condition.
-struct GraphToRecord {
-  std::vector<double> values;
-  std::string condition;  // "flat" unless record.under_condition
-};
-
 std::string graph_key(const SweepSpec& spec, const std::vector<double>& values,
                       const std::string& condition) {
   const std::string settings = settings_key(spec, values, RunKind::Recording);
@@ -120,49 +115,6 @@ nlohmann::json run_json(const SweepRun& r) {
           {"tempo", r.tempo},
           {"decisions_per_branch", r.decisions_per_branch},
           {"decisions_per_channel_kind", r.decisions_per_channel_kind}};
-}
-
-SweepRun run_from_json(const nlohmann::json& j) {
-  SweepRun r;
-  r.ok = j.at("ok").get<bool>();
-  r.error = j.at("error").get<std::string>();
-  r.mean_velocity_cm_s = j.at("mean_velocity_cm_s").get<double>();
-  r.forward_progress_m = j.at("forward_progress_m").get<double>();
-  r.roll_variance_rad2 = j.at("roll_variance_rad2").get<double>();
-  // Absent from cells written before it was kept (null once written back): not known.
-  const auto heading = j.find("heading_change_rad");
-  r.heading_change_rad = heading != j.end() && heading->is_number()
-                             ? heading->get<double>()
-                             : std::numeric_limits<double>::quiet_NaN();
-  r.fell = j.at("fell").get<bool>();
-  r.tempo = j.at("tempo").get<double>();
-  r.decisions_per_branch = j.at("decisions_per_branch").get<std::array<std::int64_t, 4>>();
-  r.decisions_per_channel_kind =
-      j.at("decisions_per_channel_kind").get<std::array<std::int64_t, 3>>();
-  return r;
-}
-
-// A run's file: what it was run with (to tell a stale file from a finished run) and the result.
-struct RunFile {
-  fs::path path;
-  std::string key;  // settings, condition, seed and duration
-};
-
-std::optional<SweepRun> read_run(const RunFile& f) {
-  std::ifstream in(f.path);
-  if (!in) return std::nullopt;
-  try {
-    const nlohmann::json j = nlohmann::json::parse(in);
-    if (j.at("key").get<std::string>() != f.key) return std::nullopt;
-    return run_from_json(j.at("run"));
-  } catch (const std::exception&) {
-    return std::nullopt;  // unreadable (not ours, or from another version): run it again
-  }
-}
-
-void write_run(const RunFile& f, const SweepRun& r) {
-  write_file_atomically(f.path.string(),
-                        nlohmann::json{{"key", f.key}, {"run", run_json(r)}}.dump(1) + "\n");
 }
 
 SweepRun failed(const std::string& error) {
@@ -206,191 +158,127 @@ std::vector<std::vector<double>> combinations(const SweepSpec& spec) {
   return out;
 }
 
-struct Recorded {
-  std::unique_ptr<MotionGraph> graph, pruned;
-  std::string error;  // the recording failed
-};
+// The parameters of the axes a kind of run depends on, for its job's spec.
+std::map<std::string, double> job_parameters(const SweepSpec& spec,
+                                             const std::vector<double>& values, RunKind run) {
+  std::map<std::string, double> out;
+  for (std::size_t a = 0; a < spec.axes.size(); ++a)
+    if (part_of(find_sweep_parameter(spec.axes[a].name)->affects, run))
+      out[spec.axes[a].name] = values[a];
+  return out;
+}
+
+// A key as a job id (job ids are file names).
+std::string job_id(const std::string& kind, const std::string& key) {
+  std::string id = file_name(kind + "__" + key);
+  return id.substr(0, id.size() - 5);  // without file_name's ".json"
+}
 
 }  // namespace
 
-SweepResults run_sweep(const StudySettings& base, const Motion& motion, const SweepSpec& spec,
-                       const fs::path& dir, const std::function<void(int, int)>& progress) {
+SweepResults run_sweep(const SweepInputs& in, const SweepSpec& spec, const fs::path& dir,
+                       JobEngine& engine, const JobProgress& progress, bool dry_run) {
   check(spec);
   const auto start = std::chrono::steady_clock::now();
   SweepResults out;
   out.spec = spec;
-  fs::create_directories(dir / "graphs");
-  fs::create_directories(dir / "runs" / "open-loop");
-  fs::create_directories(dir / "runs" / "graph");
-  const std::string duration = "duration=" + number_text(spec.duration);
+  const fs::path graphs_dir = fs::absolute(dir / "graphs");
+  fs::create_directories(graphs_dir);
   const auto combos = combinations(spec);
-
-  // The cells, and the recordings and open-loop runs they share.
-  std::map<std::string, GraphToRecord> graph_keys;
-  std::map<std::string, std::vector<double>> open_loop_keys;
-  for (const auto& values : combos) {
-    for (const std::string& condition : spec.conditions)
-      graph_keys.emplace(
-          graph_key(spec, values, condition),
-          GraphToRecord{values, apply(StudySettings{}, spec, values).record_under_condition
-                                    ? condition
-                                    : std::string("flat")});
-    open_loop_keys.emplace(settings_key(spec, values, RunKind::OpenLoop), values);
-  }
-  int done = 0, total = 0;
-  std::mutex progress_mutex;
-  const auto tick = [&] {
-    std::lock_guard lock(progress_mutex);
-    if (progress) progress(++done, total);
-  };
-
-  // 1. Recordings and open-loop runs (independent of each other).
-  std::map<std::string, Recorded> graphs;
-  std::map<std::string, SweepRun> open_loop;
-  std::vector<Job<int>> jobs;
-  // (Named copies of the keys and values: lambdas cannot capture structured bindings before
-  // C++20's P1091, which clang 14 lacks.)
-  for (const auto& entry : graph_keys) {
-    const std::string key = entry.first;
-    const std::vector<double> values = entry.second.values;
-    const std::string condition = entry.second.condition;
-    const fs::path path = dir / "graphs" / file_name(key);
-    const fs::path failure = dir / "graphs" / file_name(key + ".failed");
-    graphs[key];
-    if (fs::exists(path) || fs::exists(failure)) continue;
-    jobs.push_back([&, key, values, condition, path, failure] {
-      const StudySettings s = apply(base, spec, values);
-      SimConfig config = s.config;
-      config.seed = 1;
-      const RecordResult rec =
-          record_graph(s.robot, motion, Condition::parse(condition), config, s.record);
-      if (rec.ok)
-        save_graph(*rec.graph, path.string());
-      else
-        write_file_atomically(failure.string(), nlohmann::json{{"error", rec.error}}.dump() + "\n");
-      tick();
-      return 1;
-    });
-  }
-  const RunOptions run_options = [&] {
-    RunOptions o;
-    o.duration = spec.duration;
-    o.keep_velocity_series = false;
-    o.transition_time = kPaperTransitionTime;
-    return o;
+  const JobSpec common = [&] {
+    JobSpec j;
+    j.robot = in.robot_path;
+    j.motion = in.motion_path;
+    j.duration = spec.duration;
+    j.velocity_series = false;
+    // Under noise the open-loop baseline's transitions last the paper's t_T: a sweep cell
+    // has no flat replay to measure it on.
+    j.transition_time = kPaperTransitionTime;
+    return j;
   }();
-  for (const auto& entry : open_loop_keys)
-    for (const std::string& condition : spec.conditions)
-      for (const std::uint64_t seed : spec.seeds) {
-        const std::vector<double>& values = entry.second;
-        const std::string k = run_key(entry.first, condition, seed);
-        const RunFile f{dir / "runs" / "open-loop" / file_name(k), k + "__" + duration};
-        if (const auto r = read_run(f)) {
-          open_loop[k] = *r;
-          ++out.runs_reused;
-          continue;
-        }
-        open_loop[k];  // the slot the job fills: the map's shape is fixed before the jobs run
-        jobs.push_back([&, values, condition, seed, k, f] {
-          const StudySettings s = apply(base, spec, values);
-          SimConfig config = s.config;
-          config.seed = seed;
-          RunOptions o = run_options;
-          o.noise_seed = seed;
-          o.tempo = s.open_loop_tempo;
-          SweepRun r;
-          try {
-            r = sweep_run(run_open_loop(s.robot, motion, Condition::parse(condition), config, o));
-          } catch (const std::exception& e) {
-            r = failed(e.what());
-          }
-          write_run(f, r);
-          open_loop.at(k) = r;
-          tick();
-          return 1;
-        });
-      }
 
-  // 2. Graph replays, on the graphs of step 1.
-  struct GraphJob {
-    std::vector<double> values;
-    std::string condition;
-    std::uint64_t seed;
-    std::string key;
-    RunFile file;
-  };
-  std::vector<GraphJob> replays;
-  std::map<std::string, SweepRun> graph_runs;
+  // Stage 1: the recordings (flat ground, or the cell's condition, seed 1) and the open-loop
+  // runs, which need no graph. Stage 2: the replays, each through its cell's graph.
+  JobStage first{"recordings-and-open-loop", {}}, replays{"replays", {}};
+  // Runs that several cells share (an open-loop run of the same robot settings, a replay that
+  // an open-loop-only parameter does not change) are one job.
+  std::map<std::string, std::size_t> recording_of_key, open_loop_of_key, replay_of_key;
   for (const auto& values : combos)
-    for (const std::string& condition : spec.conditions)
-      for (const std::uint64_t seed : spec.seeds) {
-        const std::string k = run_key(settings_key(spec, values, RunKind::Replay), condition, seed);
-        const RunFile f{dir / "runs" / "graph" / file_name(k), k + "__" + duration};
-        if (const auto r = read_run(f)) {
-          graph_runs[k] = *r;
-          ++out.runs_reused;
-          continue;
-        }
-        graph_runs[k];
-        replays.push_back({values, condition, seed, k, f});
+    for (const std::string& condition : spec.conditions) {
+      const std::string gk = graph_key(spec, values, condition);
+      if (!recording_of_key.count(gk)) {
+        JobSpec r = common;
+        r.id = job_id("record", gk);
+        r.kind = JobKind::Record;
+        r.graph = (graphs_dir / file_name(gk)).string();
+        r.condition =
+            apply(StudySettings{}, spec, values).record_under_condition ? condition : "flat";
+        r.seed = 1;
+        r.transition_time.reset();
+        r.parameters = job_parameters(spec, values, RunKind::Recording);
+        recording_of_key[gk] = first.jobs.size();
+        first.jobs.push_back(std::move(r));
       }
-  total = static_cast<int>(jobs.size() + replays.size());
-  run_in_parallel<int>(jobs, spec.threads);
-  out.runs_done += static_cast<int>(jobs.size());
-
-  for (auto& [key, rec] : graphs) {
-    const fs::path path = dir / "graphs" / file_name(key);
-    const fs::path failure = dir / "graphs" / file_name(key + ".failed");
-    if (fs::exists(path)) {
-      rec.graph = std::make_unique<MotionGraph>(load_graph(path.string()));
-      rec.pruned = std::make_unique<MotionGraph>(prune(*rec.graph));
-    } else {
-      std::ifstream in(failure);
-      rec.error =
-          "recording the graph failed: " + nlohmann::json::parse(in).at("error").get<std::string>();
+      for (const std::uint64_t seed : spec.seeds) {
+        const std::string ok =
+            run_key(settings_key(spec, values, RunKind::OpenLoop), condition, seed);
+        if (!open_loop_of_key.count(ok)) {
+          JobSpec o = common;
+          o.id = job_id("open-loop", ok);
+          o.kind = JobKind::OpenLoop;
+          o.condition = condition;
+          o.seed = seed;
+          o.parameters = job_parameters(spec, values, RunKind::OpenLoop);
+          open_loop_of_key[ok] = first.jobs.size();
+          first.jobs.push_back(std::move(o));
+        }
+        const std::string rk =
+            run_key(settings_key(spec, values, RunKind::Replay), condition, seed);
+        if (replay_of_key.count(rk)) continue;
+        replay_of_key[rk] = replays.jobs.size();
+        JobSpec g = common;
+        g.id = job_id("graph", rk);
+        g.kind = JobKind::Replay;
+        g.motion.clear();
+        g.graph = (graphs_dir / file_name(gk)).string();
+        g.condition = condition;
+        g.seed = seed;
+        g.transition_time.reset();
+        g.parameters = job_parameters(spec, values, RunKind::Replay);
+        replays.jobs.push_back(std::move(g));
+      }
     }
-  }
-  jobs.clear();
-  for (const GraphJob& g : replays) {
-    jobs.push_back([&, g] {
-      const StudySettings s = apply(base, spec, g.values);
-      const Recorded& rec = graphs.at(graph_key(spec, g.values, g.condition));
-      SweepRun r;
-      if (!rec.graph) {
-        r = failed(rec.error);
-      } else {
-        SimConfig config = s.config;
-        config.seed = g.seed;
-        ReplayOptions o = s.replay;
-        o.keep_trace = false;
-        o.noise_seed = g.seed;
-        try {
-          r = sweep_run(replay_graph(s.robot, s.pruned ? *rec.pruned : *rec.graph,
-                                     Condition::parse(g.condition), config, run_options, o)
-                            .run);
-        } catch (const std::exception& e) {
-          r = failed(e.what());
-        }
-      }
-      write_run(g.file, r);
-      graph_runs.at(g.key) = r;
-      tick();
-      return 1;
-    });
-  }
-  run_in_parallel<int>(jobs, spec.threads);
-  out.runs_done += static_cast<int>(jobs.size());
+  const StagesOutcome done =
+      run_job_stages(engine, {first, replays}, JobLayout{dir / "jobs"}, progress, dry_run);
+  out.runs_done = done.ran;
+  out.runs_reused = done.reused;
+  for (const JobFailure& f : done.failures) out.failed_jobs.push_back(f.id + ": " + f.log.string());
+  out.dry_run = dry_run;
+  if (dry_run) return out;
 
+  const auto run_of = [](const std::optional<JobResult>& r) {
+    return r ? sweep_run(r->run) : failed("the job left no result (see its log in jobs/logs)");
+  };
   for (const auto& values : combos)
-    for (const std::string& condition : spec.conditions)
+    for (const std::string& condition : spec.conditions) {
+      const std::optional<JobResult>& rec =
+          done.results[0][recording_of_key.at(graph_key(spec, values, condition))];
       for (const std::uint64_t seed : spec.seeds) {
         SweepCell cell{values, condition, seed, {}, {}};
-        cell.open_loop =
-            open_loop.at(run_key(settings_key(spec, values, RunKind::OpenLoop), condition, seed));
-        cell.graph =
-            graph_runs.at(run_key(settings_key(spec, values, RunKind::Replay), condition, seed));
+        cell.open_loop = run_of(done.results[0][open_loop_of_key.at(
+            run_key(settings_key(spec, values, RunKind::OpenLoop), condition, seed))]);
+        // A replay of a recording that failed ran on what was recorded until then: it is
+        // no replay of the cell's graph.
+        if (!rec)
+          cell.graph = failed("recording the graph left no result (see its log in jobs/logs)");
+        else if (!rec->ok)
+          cell.graph = failed("recording the graph failed: " + rec->error);
+        else
+          cell.graph = run_of(done.results[1][replay_of_key.at(
+              run_key(settings_key(spec, values, RunKind::Replay), condition, seed))]);
         out.cells.push_back(std::move(cell));
       }
+    }
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -1,16 +1,19 @@
 // `sensegraph sweep`: the cross product of named parameter values (sweep_parameters.h) x
 // conditions x seeds, each cell an open-loop run and a graph replay on the cell's own graph.
 //
-// Resumable: every run's result is its own small JSON file under the output folder, written
-// atomically, and a run whose file exists (with the same settings inside) is read back instead
-// of run again. So a sweep killed half way finishes the rest when restarted, and the merged
-// results do not depend on the job count or the order the runs finished in.
+// Every recording and run is a job (job_spec.h) on an engine (job_engine.h): this machine's
+// threads, Slurm or GNU parallel. Resumable: every job's result is its own file, written
+// atomically, and a job whose result exists (of the same spec) is read back instead of run
+// again. So a sweep killed half way finishes the rest when restarted, and the merged results do
+// not depend on the engine, the job count or the order the jobs finished in.
 //
-//   DIR/graphs/<graph key>.json                     the graph, recorded once per combination of
-//                                                   the parameters recording depends on
-//   DIR/runs/open-loop/<open-loop key>.json         open-loop runs depend only on the robot and
-//                                                   solver parameters, not on the graph's
-//   DIR/runs/graph/<cell key>.json                  graph replays
+//   DIR/graphs/<graph key>.json       the graph, recorded once per combination of the
+//                                     parameters recording depends on (and per condition
+//                                     with record.under_condition)
+//   DIR/jobs/specs, results, logs     one file each per job: record__<graph key>,
+//                                     open-loop__<key>__<condition>__seed<N> (open-loop runs
+//                                     depend only on the robot and open-loop parameters),
+//                                     graph__<cell key>__<condition>__seed<N>
 //
 // Each graph is recorded like the paper protocol's: flat ground, seed 1, the settings'
 // executions. Under servo noise the open-loop baseline's transitions last the paper's
@@ -25,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "core/experiment/job_engine.h"
 #include "core/experiment/sweep_parameters.h"
 #include "keyframes/motion.h"
 
@@ -40,7 +44,12 @@ struct SweepSpec {
   std::vector<std::string> conditions;  // Condition specs, e.g. "flat", "slope=20", "rough,noise"
   std::vector<std::uint64_t> seeds;
   double duration = 240;  // s per run
-  int threads = 1;
+};
+
+// The robot and the motion as files, at paths every machine that runs a job sees.
+struct SweepInputs {
+  std::string robot_path;
+  std::string motion_path;
 };
 
 // What a sweep keeps of one run.
@@ -70,15 +79,17 @@ struct SweepResults {
   std::vector<SweepCell> cells;  // axes' values (first axis slowest), then condition, then seed
   int runs_done = 0;             // run in this invocation (graphs recorded included)
   int runs_reused = 0;           // read back from an earlier invocation
+  std::vector<std::string> failed_jobs;  // "id: log" of the jobs that left no result
   double wall_time_s = 0;
+  bool dry_run = false;
 };
 
 // Throws std::invalid_argument for an unknown parameter, a value outside its range or an
-// empty list; a record or run that fails (a blow-up) is kept as a failed run, never thrown.
-// progress(done, total) after each run.
-SweepResults run_sweep(const StudySettings& base, const Motion& motion, const SweepSpec& spec,
-                       const std::filesystem::path& dir,
-                       const std::function<void(int, int)>& progress = {});
+// empty list, before anything is written; a record or run that fails (a blow-up, or a job that
+// left no result) is kept as a failed run, never thrown. progress(stage, done, total).
+SweepResults run_sweep(const SweepInputs& inputs, const SweepSpec& spec,
+                       const std::filesystem::path& dir, JobEngine& engine,
+                       const JobProgress& progress = {}, bool dry_run = false);
 
 // One row per cell: the axes' values, condition, seed, both runs' velocity, progress, roll
 // variance, fall, tempo; the graph's decision shares.

@@ -25,20 +25,30 @@ struct TempDir {
 StudySettings small_settings() {
   StudySettings s;
   s.robot = test::humanoid();
-  s.record.executions = 4;  // a few periods: a small graph, quickly
   return s;
 }
+
+// A few periods recorded: a small graph, quickly. Every spec below has this axis too.
+const SweepAxis kFewExecutions{"record.executions", {4}};
 
 // Two values of a replay-only parameter and one of a recording parameter, one condition, two
 // seeds, 10 s runs.
 SweepSpec small_spec() {
   SweepSpec spec;
-  spec.axes = {{"player.T_C", {0.05, 0.1}}, {"state.Delta", {2}}};
+  spec.axes = {{"player.T_C", {0.05, 0.1}}, {"state.Delta", {2}}, kFewExecutions};
   spec.conditions = {"flat"};
   spec.seeds = {1, 2};
   spec.duration = 10;
-  spec.threads = 2;
   return spec;
+}
+
+SweepResults sweep(const SweepSpec& spec, const fs::path& dir, int jobs = 2) {
+  EngineOptions o;
+  o.jobs = jobs;
+  const auto engine = make_job_engine(o);
+  return run_sweep(
+      {test::asset("assets/robot/humanoid22.urdf"), test::asset("assets/motions/crawl.json")}, spec,
+      dir, *engine);
 }
 
 std::size_t files_in(const fs::path& dir) {
@@ -47,21 +57,30 @@ std::size_t files_in(const fs::path& dir) {
   return n;
 }
 
+// Results of the jobs whose ids start with kind + "__" (record, open-loop, graph).
+std::size_t results_of(const fs::path& dir, const std::string& kind) {
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir / "jobs" / "results"))
+    n += e.path().filename().string().rfind(kind + "__", 0) == 0 ? 1 : 0;
+  return n;
+}
+
 TEST(Sweep, RunsTheCrossProductSharingGraphsAndOpenLoopRuns) {
   TempDir dir;
-  const SweepResults r = run_sweep(small_settings(), test::crawl_motion(), small_spec(), dir.path);
+  const SweepResults r = sweep(small_spec(), dir.path);
   ASSERT_EQ(r.cells.size(), 4u);  // 2 T_C x 1 Delta x 1 condition x 2 seeds
   // T_C does not change the recording or the open-loop run: one graph, one open-loop run per
   // seed, one replay per cell.
   EXPECT_EQ(files_in(dir.path / "graphs"), 1u);
-  EXPECT_EQ(files_in(dir.path / "runs" / "open-loop"), 2u);
-  EXPECT_EQ(files_in(dir.path / "runs" / "graph"), 4u);
+  EXPECT_EQ(results_of(dir.path, "record"), 1u);
+  EXPECT_EQ(results_of(dir.path, "open-loop"), 2u);
+  EXPECT_EQ(results_of(dir.path, "graph"), 4u);
   EXPECT_EQ(r.runs_done, 1 + 2 + 4);
   EXPECT_EQ(r.runs_reused, 0);
   // Cells in order: first axis slowest, then condition, then seed.
-  EXPECT_EQ(r.cells[0].values, (std::vector<double>{0.05, 2}));
+  EXPECT_EQ(r.cells[0].values, (std::vector<double>{0.05, 2, 4}));
   EXPECT_EQ(r.cells[1].seed, 2u);
-  EXPECT_EQ(r.cells[2].values, (std::vector<double>{0.1, 2}));
+  EXPECT_EQ(r.cells[2].values, (std::vector<double>{0.1, 2, 4}));
   for (const SweepCell& c : r.cells) {
     EXPECT_TRUE(c.open_loop.ok) << c.open_loop.error;
     EXPECT_TRUE(c.graph.ok) << c.graph.error;
@@ -75,7 +94,7 @@ TEST(Sweep, RunsTheCrossProductSharingGraphsAndOpenLoopRuns) {
 
   const std::string csv = sweep_csv(r);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
-  EXPECT_EQ(csv.rfind("player.T_C,state.Delta,condition,seed,", 0), 0u);
+  EXPECT_EQ(csv.rfind("player.T_C,state.Delta,record.executions,condition,seed,", 0), 0u);
   const nlohmann::json j = sweep_json(r);
   ASSERT_EQ(j.at("summary").size(), 2u);  // per (values, condition), over the seeds
   const nlohmann::json& s0 = j.at("summary")[0];
@@ -88,13 +107,13 @@ TEST(Sweep, RunsTheCrossProductSharingGraphsAndOpenLoopRuns) {
 TEST(Sweep, AnOpenLoopParameterChangesOnlyTheOpenLoopRuns) {
   TempDir dir;
   SweepSpec spec = small_spec();
-  spec.axes = {{"open_loop.tempo", {1.0, 1.3}}};
+  spec.axes = {{"open_loop.tempo", {1.0, 1.3}}, kFewExecutions};
   spec.seeds = {1};
-  const SweepResults r = run_sweep(small_settings(), test::crawl_motion(), spec, dir.path);
+  const SweepResults r = sweep(spec, dir.path);
   ASSERT_EQ(r.cells.size(), 2u);
   EXPECT_EQ(files_in(dir.path / "graphs"), 1u);
-  EXPECT_EQ(files_in(dir.path / "runs" / "open-loop"), 2u);
-  EXPECT_EQ(files_in(dir.path / "runs" / "graph"), 1u);  // one replay serves both cells
+  EXPECT_EQ(results_of(dir.path, "open-loop"), 2u);
+  EXPECT_EQ(results_of(dir.path, "graph"), 1u);  // one replay serves both cells
   EXPECT_EQ(r.cells[0].graph.mean_velocity_cm_s, r.cells[1].graph.mean_velocity_cm_s);
   EXPECT_DOUBLE_EQ(r.cells[1].open_loop.tempo, 1.3);
   EXPECT_GT(r.cells[1].open_loop.forward_progress_m, r.cells[0].open_loop.forward_progress_m);
@@ -103,16 +122,16 @@ TEST(Sweep, AnOpenLoopParameterChangesOnlyTheOpenLoopRuns) {
 TEST(Sweep, AGraphRecordedUnderTheConditionIsOnePerConditionAndKnowsThatGround) {
   TempDir dir;
   SweepSpec spec = small_spec();
-  spec.axes = {{"record.under_condition", {0, 1}}};
+  spec.axes = {{"record.under_condition", {0, 1}}, kFewExecutions};
   spec.conditions = {"flat", "friction=0.1"};
   spec.seeds = {1};
-  const SweepResults r = run_sweep(small_settings(), test::crawl_motion(), spec, dir.path);
+  const SweepResults r = sweep(spec, dir.path);
   ASSERT_EQ(r.cells.size(), 4u);  // 2 settings x 2 conditions x 1 seed
   // One graph recorded on flat ground for both conditions, and one under each condition; the
   // one recorded under flat ground is a graph of its own key (the same recording).
   EXPECT_EQ(files_in(dir.path / "graphs"), 3u);
-  EXPECT_EQ(files_in(dir.path / "runs" / "open-loop"), 2u);  // the open-loop does not record
-  EXPECT_EQ(files_in(dir.path / "runs" / "graph"), 4u);
+  EXPECT_EQ(results_of(dir.path, "open-loop"), 2u);  // the open-loop does not record
+  EXPECT_EQ(results_of(dir.path, "graph"), 4u);
   // On flat ground both graphs are the same recording, so they replay alike.
   EXPECT_EQ(r.cells[0].condition, "flat");
   EXPECT_EQ(r.cells[2].condition, "flat");
@@ -125,37 +144,33 @@ TEST(Sweep, AGraphRecordedUnderTheConditionIsOnePerConditionAndKnowsThatGround) 
 TEST(Sweep, ARestartRunsOnlyWhatIsMissingAndGivesTheSameResults) {
   TempDir dir;
   SweepSpec spec = small_spec();
-  const SweepResults first = run_sweep(small_settings(), test::crawl_motion(), spec, dir.path);
-  // As if killed: one replay never written, one file cut short, one from other settings.
-  const fs::path runs = dir.path / "runs" / "graph";
+  const SweepResults first = sweep(spec, dir.path);
+  // As if killed: one replay's result never written, one cut short.
   std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(runs)) files.push_back(e.path());
+  for (const auto& e : fs::directory_iterator(dir.path / "jobs" / "results"))
+    if (e.path().filename().string().rfind("graph__", 0) == 0) files.push_back(e.path());
   std::sort(files.begin(), files.end());
   fs::remove(files[0]);
-  std::ofstream(files[1], std::ios::trunc) << "{\"key\": ";
-  spec.threads = 1;  // the job count does not matter
-  const SweepResults second = run_sweep(small_settings(), test::crawl_motion(), spec, dir.path);
+  std::ofstream(files[1], std::ios::trunc) << "{\"format\": ";
+  const SweepResults second = sweep(spec, dir.path, 1);  // the job count does not matter
   EXPECT_EQ(second.runs_done, 2);
-  EXPECT_EQ(second.runs_reused, 2 + 2);
+  EXPECT_EQ(second.runs_reused, 1 + 2 + 2);  // the recording, the open-loop runs, two replays
   EXPECT_EQ(sweep_csv(second), sweep_csv(first));
-  // Another duration is another run: nothing is reused by mistake.
+  // Another duration is another run: only the recording, which has none, is reused.
   spec.duration = 9;
-  const SweepResults third = run_sweep(small_settings(), test::crawl_motion(), spec, dir.path);
-  EXPECT_EQ(third.runs_reused, 0);
+  const SweepResults third = sweep(spec, dir.path);
+  EXPECT_EQ(third.runs_reused, 1);
 }
 
 TEST(Sweep, RefusesUnknownParametersAndValuesOutsideTheirRange) {
   TempDir dir;
   SweepSpec spec = small_spec();
   spec.axes = {{"servo.kq", {1}}};
-  EXPECT_THROW(run_sweep(small_settings(), test::crawl_motion(), spec, dir.path),
-               std::invalid_argument);
+  EXPECT_THROW(sweep(spec, dir.path), std::invalid_argument);
   spec.axes = {{"player.pruned", {0.5}}};
-  EXPECT_THROW(run_sweep(small_settings(), test::crawl_motion(), spec, dir.path),
-               std::invalid_argument);
+  EXPECT_THROW(sweep(spec, dir.path), std::invalid_argument);
   spec.axes = {{"servo.ki", {}}};
-  EXPECT_THROW(run_sweep(small_settings(), test::crawl_motion(), spec, dir.path),
-               std::invalid_argument);
+  EXPECT_THROW(sweep(spec, dir.path), std::invalid_argument);
   EXPECT_FALSE(fs::exists(dir.path));  // checked before anything is written
 }
 
