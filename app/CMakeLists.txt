@@ -12,6 +12,7 @@ add_executable(sensegraph
   cmd_snapshot.cpp
   cmd_sweep.cpp
   cmd_run_job.cpp
+  cmd_tune_noise.cpp
   engine_options.cpp
   cmd_timestep_study.cpp
   main.cpp

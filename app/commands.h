@@ -21,5 +21,6 @@ int cmd_gui(const Arguments& args);
 int cmd_timestep_study(const Arguments& args);
 int cmd_sweep(const Arguments& args);
 int cmd_run_job(const Arguments& args);
+int cmd_tune_noise(const Arguments& args);
 
 }  // namespace sg

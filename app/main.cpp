@@ -29,6 +29,8 @@ const Command kCommands[] = {
      "the convergence study behind the time step and solver iterations (docs/simulation.md)"},
     {"sweep", sg::cmd_sweep,
      "parameters x conditions x seeds, open-loop and graph replay, resumable (robustness study)"},
+    {"tune-noise", sg::cmd_tune_noise,
+     "the paper's genetic algorithm for the servo noise eta(v) (Sec. III-C), on the engines"},
     {"run-job", sg::cmd_run_job,
      "one job of paper or sweep, as --engine slurm or parallel runs it (docs/scaling.md)"},
 };

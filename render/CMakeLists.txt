@@ -70,6 +70,8 @@ add_library(sensegraph_render STATIC
   plot_axes.cpp
   posture_sketch.cpp
   sweep_figure.cpp
+  line_chart.cpp
+  tune_noise_figures.cpp
   sweep_plot_data.cpp
   velocity_bars.cpp
   velocity_results.cpp

@@ -19,6 +19,7 @@ target_sources(sensegraph_core PRIVATE
   run_result.cpp
   sweep.cpp
   job_spec.cpp
+  noise_tuning.cpp
   job_run.cpp
   job_engine.cpp
   job_tasks.cpp

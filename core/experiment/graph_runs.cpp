@@ -136,7 +136,7 @@ GraphReplay::GraphReplay(const RobotModel& robot, const MotionGraph& graph,
     // N(0, eta(v)^2). No noise before v(t) exists (t < 2T).
     source_->player().set_target_hook([this](Eigen::VectorXd& q) {
       const double v = meter_->velocity_cm_s();
-      if (!std::isnan(v)) noise_.perturb(q, eta(v));
+      if (!std::isnan(v)) noise_.perturb(q, eta(v, run_options_.eta));
     });
   }
 }

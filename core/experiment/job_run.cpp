@@ -40,6 +40,12 @@ RunOptions run_options_for(const JobSpec& spec) {
   return o;
 }
 
+RunOptions run_options_for(const JobSpec& spec, const StudySettings& s) {
+  RunOptions o = run_options_for(spec);
+  o.eta = s.eta;
+  return o;
+}
+
 }  // namespace
 
 JobResult run_job(const JobSpec& spec) {
@@ -61,7 +67,7 @@ JobResult run_job(const JobSpec& spec) {
     }
     case JobKind::OpenLoop: {
       const Motion motion = load_motion(spec.motion, s.robot.joint_limits());
-      RunOptions o = run_options_for(spec);
+      RunOptions o = run_options_for(spec, s);
       o.tempo = s.open_loop_tempo;
       out.run = run_open_loop(s.robot, motion, condition, s.config, o);
       break;
@@ -73,7 +79,8 @@ JobResult run_job(const JobSpec& spec) {
       ReplayOptions o = s.replay;
       o.keep_trace = !spec.trace.empty();
       o.noise_seed = spec.seed;
-      ReplayResult r = replay_graph(s.robot, graph, condition, s.config, run_options_for(spec), o);
+      ReplayResult r =
+          replay_graph(s.robot, graph, condition, s.config, run_options_for(spec, s), o);
       if (r.trace && !spec.trace.empty()) save_graph(*r.trace, spec.trace);
       out.run = std::move(r.run);
       break;

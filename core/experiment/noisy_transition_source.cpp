@@ -7,11 +7,13 @@ namespace sg {
 
 NoisyTransitionSource::NoisyTransitionSource(const Motion& motion, double dt,
                                              double transition_time, std::uint64_t noise_seed,
-                                             const RunMeter& meter, double tempo)
+                                             const RunMeter& meter, double tempo,
+                                             const EtaParams& eta)
     : motion_(motion),
       dt_(dt),
       t_T_(transition_time),
       tempo_(tempo),
+      eta_(eta),
       noise_(noise_seed),
       meter_(meter) {
   if (!(transition_time > 0))
@@ -29,7 +31,7 @@ const Eigen::VectorXd& NoisyTransitionSource::targets(const Simulation& /*sim*/,
     next_start_ += t_T_;
     to_ = motion_.sample(tempo_ == 1.0 ? next_start_ : tempo_ * next_start_);
     const double v = meter_.velocity_cm_s();
-    if (!std::isnan(v)) noise_.perturb(to_, eta(v));
+    if (!std::isnan(v)) noise_.perturb(to_, eta(v, eta_));
   }
   const double a = (t - start_) / t_T_;
   q_ = from_ + a * (to_ - from_);

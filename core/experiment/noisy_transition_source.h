@@ -20,7 +20,8 @@ class NoisyTransitionSource : public TargetSource {
   // meter: where v(t) is read before each new target; it must observe the same run. The
   // nominal postures are the motion's at tempo * t (KeyFrameSource).
   NoisyTransitionSource(const Motion& motion, double dt, double transition_time,
-                        std::uint64_t noise_seed, const RunMeter& meter, double tempo = 1.0);
+                        std::uint64_t noise_seed, const RunMeter& meter, double tempo = 1.0,
+                        const EtaParams& eta = EtaParams::paper());
 
   const Eigen::VectorXd& targets(const Simulation& sim, long step) override;
 
@@ -29,6 +30,7 @@ class NoisyTransitionSource : public TargetSource {
   double dt_;
   double t_T_;
   double tempo_;
+  EtaParams eta_;
   GaussianNoise noise_;
   const RunMeter& meter_;
   Eigen::VectorXd from_, to_, q_;

@@ -35,7 +35,8 @@ RunResult run_open_loop(const RobotModel& robot, const Motion& motion, const Con
   std::unique_ptr<TargetSource> source;
   if (condition.servo_noise)
     source = std::make_unique<NoisyTransitionSource>(motion, config.dt, options.transition_time,
-                                                     options.noise_seed, meter, options.tempo);
+                                                     options.noise_seed, meter, options.tempo,
+                                                     options.eta);
   else
     source = std::make_unique<KeyFrameSource>(motion, config.dt, options.tempo);
   std::vector<RunObserver*> observers{&meter};

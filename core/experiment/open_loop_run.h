@@ -10,6 +10,7 @@
 
 #include "core/experiment/run_loop.h"
 #include "core/experiment/run_result.h"
+#include "core/experiment/servo_noise.h"
 #include "core/robot/robot_model.h"
 #include "core/sim/condition.h"
 #include "core/sim/simulation.h"
@@ -33,6 +34,9 @@ struct RunOptions {
   // transitions). 1 is the motion as authored.
   double tempo = 1.0;
   std::uint64_t noise_seed = 0;
+  // eta(v) of the servo noise, open-loop and graph replay alike (Sec. III-C; tune-noise
+  // searches it).
+  EtaParams eta = EtaParams::paper();
   // Called now and then with the fraction done (0..1); may be empty.
   std::function<void(double)> progress;
   // More observers of the run, called after the run's own (its meter) at every step; one

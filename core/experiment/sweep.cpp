@@ -36,7 +36,7 @@ enum class RunKind { OpenLoop, Recording, Replay };
 bool part_of(SweepAffects a, RunKind run) {
   switch (run) {
     case RunKind::OpenLoop:
-      return a == SweepAffects::Robot || a == SweepAffects::OpenLoop;
+      return a == SweepAffects::Robot || a == SweepAffects::OpenLoop || a == SweepAffects::Runs;
     case RunKind::Recording:
       return a == SweepAffects::Robot || a == SweepAffects::Graph;
     case RunKind::Replay:

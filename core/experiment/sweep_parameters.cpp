@@ -129,6 +129,22 @@ std::vector<SweepParameter> make_parameters() {
                SweepAffects::OpenLoop, 0.05, 20, false,
                [](const StudySettings& s) { return s.open_loop_tempo; },
                [](StudySettings& s, double v) { s.open_loop_tempo = v; }});
+  // eta(v) of the servo noise (Sec. III-C), the genes of `sensegraph tune-noise`.
+  const auto eta_gene = [&](const char* name, const char* unit, const char* help, double max,
+                            double EtaParams::*field) {
+    p.push_back({name, unit, help, SweepAffects::Runs, 0, max, false,
+                 [field](const StudySettings& s) { return s.eta.*field; },
+                 [field](StudySettings& s, double v) { s.eta.*field = v; }});
+  };
+  eta_gene("noise.alpha", "rad", "servo noise sigma at and below v_alpha (eta(v), Sec. III-C)", 1,
+           &EtaParams::alpha);
+  eta_gene("noise.beta", "rad", "servo noise sigma at v_beta", 1, &EtaParams::beta);
+  eta_gene("noise.gamma", "rad", "servo noise sigma at and above v_gamma", 1, &EtaParams::gamma);
+  eta_gene("noise.v_alpha", "cm/s", "velocity up to which the noise is alpha", 100,
+           &EtaParams::v_alpha);
+  eta_gene("noise.v_beta", "cm/s", "velocity where the noise is beta", 100, &EtaParams::v_beta);
+  eta_gene("noise.v_gamma", "cm/s", "velocity from which the noise is gamma", 100,
+           &EtaParams::v_gamma);
   p.push_back({"sim.friction", "", "reference Coulomb friction robot/ground (conditions scale it)",
                SweepAffects::Robot, 1e-3, 100, false,
                [](const StudySettings& s) { return s.config.friction; },

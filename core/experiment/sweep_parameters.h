@@ -22,6 +22,7 @@ struct StudySettings {
   ReplayOptions replay;
   bool pruned = true;            // replay the pruned graph (the paper's suggestion) or the full one
   double open_loop_tempo = 1.0;  // the open-loop baseline plays q(K t) (RunOptions::tempo)
+  EtaParams eta = EtaParams::paper();  // servo noise eta(v), both modes (RunOptions::eta)
   // Record each condition's graph under that condition (a diagnostic of the robustness study:
   // is a row lost for want of knowledge of it?) instead of on flat ground, as the paper does.
   bool record_under_condition = false;
@@ -31,7 +32,8 @@ struct StudySettings {
 // the replay), only the open-loop baseline, the recording (so the graph and its replays), or
 // only the replay. A sweep records one graph per combination of the Robot and Graph kinds and
 // runs open-loop once per combination of the Robot and OpenLoop kinds.
-enum class SweepAffects { Robot, OpenLoop, Graph, Replay };
+// Runs: every open-loop run and replay, not the recording (the servo noise's eta(v)).
+enum class SweepAffects { Robot, OpenLoop, Graph, Replay, Runs };
 
 struct SweepParameter {
   std::string name;  // "servo.ki"

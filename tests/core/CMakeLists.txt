@@ -6,6 +6,7 @@ sg_add_test(test_core_crawl test_crawl.cpp LIBS sensegraph_core)
 sg_add_test(test_core_graph_runs test_graph_runs.cpp LIBS sensegraph_core)
 sg_add_test(test_core_paper_jobs test_paper_jobs.cpp LIBS sensegraph_core)
 sg_add_test(test_core_job_spec test_job_spec.cpp LIBS sensegraph_core)
+sg_add_test(test_core_noise_tuning test_noise_tuning.cpp LIBS sensegraph_core)
 sg_add_test(test_core_more_motions test_more_motions.cpp LIBS sensegraph_core)
 # ODE's state after an internal error is left allocated on purpose (ode_failed_step.supp).
 sg_add_test(test_core_blow_up test_blow_up.cpp LIBS sensegraph_core

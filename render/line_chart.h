@@ -1,0 +1,27 @@
+// A line chart with dots, a title, axis titles and a legend beside the plot: what the GA's
+// figures need (tune_noise_figures.h). Drawn with cairo to PNG and SVG in memory, like plots.h.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render/plots.h"
+
+namespace sg {
+
+struct ChartLine {
+  std::string label;
+  std::vector<double> x, y;  // a NaN y is left out and breaks the line there
+  unsigned colour = 0x1f77b4;
+  bool dashed = false;
+};
+
+struct LineChart {
+  std::string title, x_title, y_title;
+  std::vector<ChartLine> lines;
+  int width = 1000, height = 520;
+};
+
+PlotImage line_chart(const LineChart& chart);
+
+}  // namespace sg
