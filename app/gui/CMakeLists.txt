@@ -57,6 +57,7 @@ add_library(sensegraph_gui STATIC
   help_window.cpp
   menu_bar.cpp
   path_dialog.cpp
+  file_browser.cpp
   message_banner.cpp
   node_panel.cpp
   pose_panel.cpp

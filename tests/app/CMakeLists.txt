@@ -5,6 +5,7 @@ sg_add_test(test_app_sim_worker test_sim_worker.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_motion_document test_motion_document.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_editor test_editor.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_settings test_app_settings.cpp LIBS sensegraph_gui)
+sg_add_test(test_app_file_browser test_file_browser.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_graph_view test_graph_view.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_imgui_session test_imgui_session.cpp LIBS sensegraph_gui
   ENVIRONMENT ${SG_APP_TEST_ENV})
