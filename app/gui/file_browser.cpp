@@ -17,6 +17,8 @@ const char* to_string(FileKind kind) {
       return "motions";
     case FileKind::Graph:
       return "graphs";
+    case FileKind::MotionOrGraph:
+      return "motions and graphs";
     case FileKind::Robot:
       return "robots (URDF)";
     case FileKind::Other:
@@ -58,6 +60,12 @@ bool before(const BrowserEntry& a, const BrowserEntry& b) {
 
 }  // namespace
 
+bool shows(FileKind filter, FileKind kind) {
+  if (filter == FileKind::Any) return true;
+  if (filter == FileKind::MotionOrGraph) return kind == FileKind::Motion || kind == FileKind::Graph;
+  return kind == filter;
+}
+
 FileKind file_kind(const fs::path& path) {
   const std::string ext = lower(path.extension().string());
   if (ext == ".urdf") return FileKind::Robot;
@@ -97,7 +105,7 @@ void FileBrowser::refresh() {
       }
       if (!e.is_regular_file(entry_ec)) continue;
       const FileKind kind = file_kind(e.path());
-      if (filter_ != FileKind::Any && kind != filter_) continue;
+      if (!shows(filter_, kind)) continue;
       entries_.push_back({name, false, kind, e.file_size(entry_ec)});
     }
   }

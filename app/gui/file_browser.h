@@ -16,8 +16,11 @@
 
 namespace sg {
 
-enum class FileKind { Any, Motion, Graph, Robot, Other };
-const char* to_string(FileKind kind);  // "motions", "graphs", "robots (URDF)", "all files"
+// MotionOrGraph: what File > Open opens. Other: a file of none of these kinds.
+enum class FileKind { Any, Motion, Graph, MotionOrGraph, Robot, Other };
+const char* to_string(FileKind kind);  // "motions", "graphs", "robots (URDF)", "all files", ...
+// Whether a filter shows a file of this kind.
+bool shows(FileKind filter, FileKind kind);
 
 // The kind of the file at path, by its extension and, for .json, its "format".
 FileKind file_kind(const std::filesystem::path& path);

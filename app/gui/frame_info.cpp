@@ -33,6 +33,10 @@ std::string frame_info_json(const FrameInfo& info) {
   j["keys"] = info.keys;
   j["playhead"] = info.playhead;
   j["modal"] = info.modal.empty() ? nlohmann::json(nullptr) : nlohmann::json(info.modal);
+  if (!info.dialog_folder.empty())
+    j["dialog"] = {{"folder", info.dialog_folder},
+                   {"entries", info.dialog_entries},
+                   {"selected", info.dialog_selected}};
   nlohmann::json nodes = nlohmann::json::array();
   for (const DrawnNode& n : info.nodes)
     nodes.push_back({{"id", n.id},

@@ -49,6 +49,11 @@ struct FrameInfo {
   double playhead = 0;                      // s
   // The dialog on screen ("Unsaved changes", "Save motion as", ...), empty when none.
   std::string modal;
+  // A path dialog's browser: the folder it shows, its entries as listed ("[name]" for a
+  // folder), and the selected one (file_browser.h). Empty when no path dialog is shown.
+  std::string dialog_folder;
+  std::vector<std::string> dialog_entries;
+  std::string dialog_selected;
 };
 
 std::string frame_info_json(const FrameInfo& info);

@@ -204,9 +204,10 @@ class GuiApp {
   // once it succeeds, quits. Cleared whenever that dialog closes, however it closed.
   std::optional<std::uint64_t> quit_after_save_;
   bool recovery_popup_ = false;  // open the recovery question on the next frame
-  PathDialog open_dialog_{"Open file", "Motion or graph file (or drop a file on the window):"};
-  PathDialog save_as_dialog_{"Save motion as", "Save the motion to:"};
-  PathDialog save_graph_dialog_{"Save graph as", "Save the graph to:"};
+  PathDialog open_dialog_{"Open file", "Motion or graph file (or drop a file on the window):",
+                          FileKind::MotionOrGraph, true};
+  PathDialog save_as_dialog_{"Save motion as", "Save the motion to:", FileKind::Motion};
+  PathDialog save_graph_dialog_{"Save graph as", "Save the graph to:", FileKind::Graph};
   std::string open_path_;  // the path last opened through the dialog, offered again
   // The graph's file (opened from or saved to) and which graph it is (Experiment::graph_id).
   std::string graph_path_;

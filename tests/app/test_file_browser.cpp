@@ -57,6 +57,9 @@ TEST(FileBrowser, ListsFoldersFirstThenTheFilesOfTheKindAskedFor) {
   EXPECT_EQ(names(b), (std::vector<std::string>{"..", "archive", "Graphs", "crawl.json"}));
   b.set_filter(FileKind::Graph);
   EXPECT_EQ(names(b), (std::vector<std::string>{"..", "archive", "Graphs", "b_graph.json"}));
+  b.set_filter(FileKind::MotionOrGraph);  // what File > Open opens
+  EXPECT_EQ(names(b),
+            (std::vector<std::string>{"..", "archive", "Graphs", "b_graph.json", "crawl.json"}));
   b.set_filter(FileKind::Robot);
   EXPECT_EQ(names(b), (std::vector<std::string>{"..", "archive", "Graphs", "Robot.URDF"}));
 }

@@ -812,8 +812,39 @@ TEST(GuiDialogs, SaveGraphAsOffersANewNameForANewRecording) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(first));
   EXPECT_TRUE(std::filesystem::exists(dir / "graph.json"));
-  EXPECT_TRUE(message_shown(frame_info(shot), "saved graph graph.json"))
+  // The offered name is relative; the dialog takes it in the folder it shows (the working
+  // folder here) and saves there, by its absolute path.
+  EXPECT_TRUE(message_shown(frame_info(shot), "saved graph " + std::string(dir / "graph.json")))
       << frame_info(shot)["messages"];
+}
+
+// File > Open browses: a typed folder is gone into, Down selects its first file, Enter opens it.
+// The browser lists folders first and only motions and graphs (app/gui/file_browser.h).
+TEST(GuiDialogs, OpenBrowsesIntoAFolderAndOpensAFileFromTheKeyboard) {
+  TempDir dir("gui_open_browser");
+  const std::filesystem::path motions = dir / "motions";
+  std::filesystem::create_directories(motions / "old");
+  const std::string crawl = copy_crawl(dir);
+  std::filesystem::rename(crawl, motions / "crawl.json");
+  std::ofstream(motions / "notes.txt") << "not a motion";
+  const std::string browsing = dir / "browsing.png";
+  const std::string opened = dir / "opened.png";
+  const Outcome r =
+      run_headless(dir,
+                   "menu open\nframes 2\nkey ctrl+a\ntype motions\nkey enter\n"
+                   "frames 2\nkey down\nkey down\nframes 1\nscreenshot " +
+                       browsing + "\nkey enter\nframes 2\nscreenshot " + opened + "\n",
+                   dir.path());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json b = frame_info(browsing);
+  EXPECT_EQ(b["modal"], "Open file");
+  EXPECT_EQ(b["dialog"]["folder"], motions.string());
+  EXPECT_EQ(b["dialog"]["entries"], (nlohmann::json{"..", "[old]", "crawl.json"}));
+  EXPECT_EQ(b["dialog"]["selected"], "crawl.json");
+  const nlohmann::json o = frame_info(opened);
+  EXPECT_TRUE(o["modal"].is_null()) << o["modal"];
+  EXPECT_TRUE(message_shown(o, "opened " + (motions / "crawl.json").string())) << o["messages"];
+  EXPECT_EQ(o["document"], "crawl.json");
 }
 
 // A second close while the question is on screen leaves it there: it does not quit unsaved.
