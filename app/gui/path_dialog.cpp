@@ -66,7 +66,7 @@ std::optional<std::string> PathDialog::decide() {
   return chosen->string();
 }
 
-void PathDialog::draw_browser(GuiApp& app) {
+std::optional<std::string> PathDialog::draw_browser(GuiApp& app) {
   FileBrowser& b = *browser_;
   app.frame_info.dialog_folder = b.folder().string();
   app.frame_info.dialog_entries.clear();
@@ -115,8 +115,9 @@ void PathDialog::draw_browser(GuiApp& app) {
     }
   }
   ImGui::EndChild();
+  std::optional<std::string> chosen;
   if (activated) {
-    if (const auto chosen = b.activate(*activated)) set_field(chosen->string());
+    if (const auto file = b.activate(*activated)) chosen = file->string();
   }
   if (recent_ && !app.settings().recent_files.empty()) {
     ImGui::TextDisabled("recent:");
@@ -125,6 +126,7 @@ void PathDialog::draw_browser(GuiApp& app) {
       if (ImGui::Selectable((r + "##recent" + std::to_string(i)).c_str())) set_field(r);
     }
   }
+  return chosen;
 }
 
 std::optional<std::string> PathDialog::draw(GuiApp& app, std::uint64_t owner) {
@@ -156,9 +158,9 @@ std::optional<std::string> PathDialog::draw(GuiApp& app, std::uint64_t owner) {
         "##path", buffer_.data(), buffer_.size(),
         ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackAlways, replace, this);
     if (enter) ImGui::SetKeyboardFocusHere(-1);  // keep typing after going into a folder
-    draw_browser(app);
-    bool close = false;
-    if (app.modal_button("OK", 120) || enter) {
+    chosen = draw_browser(app);
+    bool close = chosen.has_value();
+    if (!close && (app.modal_button("OK", 120) || enter)) {
       chosen = decide();
       close = chosen.has_value();
     }

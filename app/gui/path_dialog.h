@@ -47,7 +47,8 @@ class PathDialog {
   // The field's text made a choice (a file), or went into a folder (nothing returned).
   std::optional<std::string> decide();
   void set_field(const std::string& text);
-  void draw_browser(GuiApp& app);
+  // The folder's entries; a file double-clicked is the choice.
+  std::optional<std::string> draw_browser(GuiApp& app);
 
   const char* title_;
   const char* prompt_;
