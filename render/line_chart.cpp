@@ -9,7 +9,8 @@
 
 namespace sg {
 
-namespace {
+// (A named namespace: in a unity build, sweep_figure.cpp's anonymous one holds the same names.)
+namespace line_chart_detail {
 
 constexpr double kLegendSize = 12, kLegendRow = 20, kMarkerRadius = 4, kLineWidth = 2.2;
 
@@ -93,10 +94,12 @@ void draw(cairo_t* cr, double w, double h, const LineChart& c) {
   }
 }
 
-}  // namespace
+}  // namespace line_chart_detail
 
 PlotImage line_chart(const LineChart& chart) {
-  const CairoDrawing d = [&](cairo_t* cr, double w, double h) { draw(cr, w, h, chart); };
+  const CairoDrawing d = [&](cairo_t* cr, double w, double h) {
+    line_chart_detail::draw(cr, w, h, chart);
+  };
   return {cairo_png(chart.width, chart.height, d), cairo_svg(chart.width, chart.height, d),
           chart.width, chart.height};
 }
