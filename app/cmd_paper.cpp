@@ -24,23 +24,17 @@
 namespace sg {
 
 namespace {
-std::vector<OptionSpec> options() {
-  std::vector<OptionSpec> o = {
-      {"out", true, "DIR",
-       "folder for results.md, results.json, the graph, the replay traces, the figures and the "
-       "jobs (DIR/jobs)"},
-      {"quick", false, "",
-       "fewer and shorter runs (20 executions, 60 s runs, 1 seed, 3 noise runs)"},
-      {"resume", false, "",
-       "reuse the results in DIR/jobs of an earlier, interrupted invocation (same build)"},
-      study_option::jobs(),
-      study_option::motion(),
-      study_option::robot(),
-  };
-  for (OptionSpec& e : engine_option_specs()) o.push_back(std::move(e));
-  return o;
-}
-const std::vector<OptionSpec> kOptions = options();
+const std::vector<OptionSpec> kOptions = with_engine_options({
+    {"out", true, "DIR",
+     "folder for results.md, results.json, the graph, the replay traces, the figures and the "
+     "jobs (DIR/jobs)"},
+    {"quick", false, "", "fewer and shorter runs (20 executions, 60 s runs, 1 seed, 3 noise runs)"},
+    {"resume", false, "",
+     "reuse the results in DIR/jobs of an earlier, interrupted invocation (same build)"},
+    study_option::jobs(),
+    study_option::motion(),
+    study_option::robot(),
+});
 
 std::string file_name_for(const std::string& condition) {
   std::string s = condition;
@@ -83,20 +77,12 @@ int cmd_paper(const Arguments& argv) {
   if (!args.has("resume") && !engine_options.dry_run) std::filesystem::remove_all(work);
   const std::unique_ptr<JobEngine> engine = make_job_engine(engine_options);
 
-  std::string stage;
-  std::unique_ptr<ProgressBar> bar;
+  StageProgress progress("paper");
   const PaperResults results = run_paper_protocol(
       {in.robot_path, in.motion_path, work}, protocol, *engine, in.jobs,
-      [&](const std::string& s, int d, int n) {
-        if (s != stage) {
-          if (bar) bar->finish();
-          stage = s;
-          bar = std::make_unique<ProgressBar>("paper: " + s);
-        }
-        bar->update(n > 0 ? static_cast<double>(d) / n : 1.0);
-      },
+      [&](const std::string& s, int d, int n) { progress.update(s, d, n); },
       engine_options.dry_run);
-  if (bar) bar->finish();
+  progress.finish();
   if (results.dry_run) {
     std::printf(
         "dry run: nothing was run; the specs are in %s/specs. The baselines' stage "

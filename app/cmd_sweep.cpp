@@ -26,24 +26,18 @@ namespace {
 const char* kCommand = "sensegraph sweep";
 const char* kPaperConditions = "flat;friction=0.1;mass=0.5;slope=20;rough";
 
-std::vector<OptionSpec> options() {
-  std::vector<OptionSpec> o = {
-      {"param", true, "NAME=V1,V2,...", "a parameter and its values (repeatable; see --list)",
-       true},
-      {"conditions", true, "C1;C2;...",
-       std::string("conditions, ';'-separated (default: the paper's ") + kPaperConditions + ")"},
-      {"seeds", true, "A..B|S1,S2,...", "seeds (default 1..5: the study's training seeds)"},
-      {"duration", true, "S", "seconds per run (default 240)"},
-      {"list", false, "", "print the parameters with their defaults and units, and exit"},
-      study_option::out("folder for sweep.csv, sweep.json, the graphs and one file per run"),
-      study_option::jobs(),
-      study_option::motion(),
-      study_option::robot(),
-  };
-  for (OptionSpec& e : engine_option_specs()) o.push_back(std::move(e));
-  return o;
-}
-const std::vector<OptionSpec> kOptions = options();
+const std::vector<OptionSpec> kOptions = with_engine_options({
+    {"param", true, "NAME=V1,V2,...", "a parameter and its values (repeatable; see --list)", true},
+    {"conditions", true, "C1;C2;...",
+     std::string("conditions, ';'-separated (default: the paper's ") + kPaperConditions + ")"},
+    {"seeds", true, "A..B|S1,S2,...", "seeds (default 1..5: the study's training seeds)"},
+    {"duration", true, "S", "seconds per run (default 240)"},
+    {"list", false, "", "print the parameters with their defaults and units, and exit"},
+    study_option::out("folder for sweep.csv, sweep.json, the graphs and one file per run"),
+    study_option::jobs(),
+    study_option::motion(),
+    study_option::robot(),
+});
 
 double parse_number(const std::string& text, const std::string& what) {
   double v = 0;
@@ -162,20 +156,12 @@ int cmd_sweep(const Arguments& argv) {
   create_output_folder(in.out);
   const std::unique_ptr<JobEngine> engine = make_job_engine(engine_options);
 
-  std::string stage;
-  std::unique_ptr<ProgressBar> bar;
+  StageProgress progress("sweep");
   const SweepResults results = run_sweep(
       {in.robot_path, in.motion_path}, spec, in.out, *engine,
-      [&](const std::string& s, int d, int n) {
-        if (s != stage) {
-          if (bar) bar->finish();
-          stage = s;
-          bar = std::make_unique<ProgressBar>("sweep: " + s);
-        }
-        bar->update(n > 0 ? static_cast<double>(d) / n : 1.0);
-      },
+      [&](const std::string& s, int d, int n) { progress.update(s, d, n); },
       engine_options.dry_run);
-  if (bar) bar->finish();
+  progress.finish();
   if (results.dry_run) {
     std::printf("dry run: nothing was run; the specs are in %s/jobs/specs\n",
                 in.out.string().c_str());

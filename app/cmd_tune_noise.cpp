@@ -20,25 +20,20 @@ namespace {
 
 const char* kCommand = "sensegraph tune-noise";
 
-std::vector<OptionSpec> options() {
-  std::vector<OptionSpec> o = {
-      {"out", true, "DIR",
-       "folder for tune_noise.md, tune_noise.json, the figures, the checkpoints "
-       "(DIR/generations) and the jobs (DIR/jobs); a search there resumes"},
-      {"quick", false, "", "6 individuals, 3 generations, one 30 s run each (CI, a first look)"},
-      {"population", true, "N", "individuals per generation (default 20, the paper's)"},
-      {"generations", true, "N", "generations (default 50, the paper's)"},
-      {"runs", true, "N", "replays per evaluation (default 3)"},
-      {"duration", true, "S", "seconds per replay (default 240)"},
-      {"seed", true, "N", "the search's random seed (default 1)"},
-      study_option::jobs(),
-      study_option::motion(),
-      study_option::robot(),
-  };
-  for (OptionSpec& e : engine_option_specs()) o.push_back(std::move(e));
-  return o;
-}
-const std::vector<OptionSpec> kOptions = options();
+const std::vector<OptionSpec> kOptions = with_engine_options({
+    {"out", true, "DIR",
+     "folder for tune_noise.md, tune_noise.json, the figures, the checkpoints "
+     "(DIR/generations) and the jobs (DIR/jobs); a search there resumes"},
+    {"quick", false, "", "6 individuals, 3 generations, one 30 s run each (CI, a first look)"},
+    {"population", true, "N", "individuals per generation (default 20, the paper's)"},
+    {"generations", true, "N", "generations (default 50, the paper's)"},
+    {"runs", true, "N", "replays per evaluation (default 3)"},
+    {"duration", true, "S", "seconds per replay (default 240)"},
+    {"seed", true, "N", "the search's random seed (default 1)"},
+    study_option::jobs(),
+    study_option::motion(),
+    study_option::robot(),
+});
 
 nlohmann::json results_json(const TuneNoiseResults& r) {
   const auto number = [](double v) {
@@ -135,19 +130,11 @@ int cmd_tune_noise(const Arguments& argv) {
   create_output_folder(in.out);
   const std::unique_ptr<JobEngine> engine = make_job_engine(engine_options);
 
-  std::string stage;
-  std::unique_ptr<ProgressBar> bar;
+  StageProgress progress("tune-noise");
   const TuneNoiseResults r =
       run_tune_noise({in.robot_path, in.motion_path, std::filesystem::absolute(in.out)}, o, *engine,
-                     [&](const std::string& s, int d, int n) {
-                       if (s != stage) {
-                         if (bar) bar->finish();
-                         stage = s;
-                         bar = std::make_unique<ProgressBar>("tune-noise: " + s);
-                       }
-                       bar->update(n > 0 ? static_cast<double>(d) / n : 1.0);
-                     });
-  if (bar) bar->finish();
+                     [&](const std::string& s, int d, int n) { progress.update(s, d, n); });
+  progress.finish();
   const std::string md = tune_noise_markdown(r);
   write_file_atomically((in.out / "tune_noise.md").string(), md);
   write_file_atomically((in.out / "tune_noise.json").string(), results_json(r).dump(1) + "\n");

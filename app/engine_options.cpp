@@ -24,6 +24,11 @@ std::vector<OptionSpec> engine_option_specs() {
   };
 }
 
+std::vector<OptionSpec> with_engine_options(std::vector<OptionSpec> own) {
+  for (OptionSpec& e : engine_option_specs()) own.push_back(std::move(e));
+  return own;
+}
+
 namespace {
 
 // This executable, which the other machines' tasks run as `run-job`.

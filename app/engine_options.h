@@ -12,6 +12,8 @@ namespace sg {
 // --engine, --dry-run, --partition, --time, --mem, --array-throttle, --sbatch-option,
 // --sshloginfile.
 std::vector<OptionSpec> engine_option_specs();
+// A command's own options followed by the engine's.
+std::vector<OptionSpec> with_engine_options(std::vector<OptionSpec> own);
 
 // jobs: --jobs as parsed. Throws InputError(command, 0, reason) for an unknown engine, a bad
 // throttle, or an engine's option given to another engine.

@@ -31,4 +31,18 @@ void ProgressBar::finish() {
   enabled_ = false;
 }
 
+void StageProgress::update(const std::string& stage, int done, int total) {
+  if (stage != stage_ || !bar_) {
+    if (bar_) bar_->finish();
+    stage_ = stage;
+    bar_ = std::make_unique<ProgressBar>(command_ + ": " + stage);
+  }
+  bar_->update(total > 0 ? static_cast<double>(done) / total : 1.0);
+}
+
+void StageProgress::finish() {
+  if (bar_) bar_->finish();
+  bar_.reset();
+}
+
 }  // namespace sg

@@ -2,6 +2,7 @@
 // CI output stay clean.
 #pragma once
 
+#include <memory>
 #include <string>
 
 namespace sg {
@@ -17,6 +18,19 @@ class ProgressBar {
   std::string label_;
   bool enabled_;
   int last_percent_ = -1;
+};
+
+// One bar per stage of an experiment's jobs ("paper: runs", "sweep: replays"): a new bar when
+// the stage changes. update() is what run_job_stages' progress callback calls.
+class StageProgress {
+ public:
+  explicit StageProgress(std::string command) : command_(std::move(command)) {}
+  void update(const std::string& stage, int done, int total);
+  void finish();
+
+ private:
+  std::string command_, stage_;
+  std::unique_ptr<ProgressBar> bar_;
 };
 
 }  // namespace sg

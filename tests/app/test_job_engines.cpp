@@ -17,6 +17,7 @@
 #include "core/experiment/paper_protocol.h"
 #include "core/experiment/paper_report.h"
 #include "core/experiment/subprocess.h"
+#include "tests/core/paper_results_compare.h"
 
 namespace sg {
 namespace {
@@ -44,20 +45,7 @@ PaperInputs inputs(const fs::path& work) {
   return {asset("assets/robot/humanoid22.urdf"), asset("assets/motions/crawl.json"), work};
 }
 
-// results.json apart from how it ran: the engine, job counts and wall times.
-std::string comparable(const PaperResults& r) {
-  nlohmann::json j = paper_results_json(r);
-  j.erase("execution");
-  j["record"].erase("wall_time_s");
-  const auto strip = [](nlohmann::json& runs) {
-    for (nlohmann::json& run : runs) run.erase("wall_time_s");
-  };
-  for (nlohmann::json& c : j["conditions"])
-    for (const char* k : {"open_loop", "graph", "open_loop_at_graph_tempo"}) strip(c[k]);
-  strip(j["noise"]["open_loop"]);
-  strip(j["noise"]["graph"]);
-  return j.dump();
-}
+using test::comparable_paper_results;
 
 PaperResults run_on(const std::string& engine_name, const fs::path& work) {
   EngineOptions o;
@@ -77,7 +65,7 @@ const std::string& local_results() {
     const PaperResults r = run_on("local", work);
     EXPECT_TRUE(r.record_ok && r.failures.empty());
     fs::remove_all(work);
-    return comparable(r);
+    return comparable_paper_results(r);
   }();
   return results;
 }
@@ -94,7 +82,7 @@ TEST(JobEngines, GnuParallelGivesTheLocalEnginesResults) {
   ASSERT_TRUE(r.record_ok) << r.record_error;
   EXPECT_TRUE(r.failures.empty());
   EXPECT_EQ(r.engine, "parallel");
-  EXPECT_EQ(comparable(r), local_results());
+  EXPECT_EQ(comparable_paper_results(r), local_results());
   // One log per job, and parallel's own job log.
   EXPECT_TRUE(fs::exists(dir.path / "logs" / "graph__flat__seed101.log"));
   EXPECT_TRUE(fs::exists(dir.path / "engine" / "runs.joblog"));
@@ -166,7 +154,7 @@ TEST_F(SlurmCluster, PaperOnSlurmGivesTheLocalEnginesResults) {
   const PaperResults r = run_on("slurm", dir.path);
   ASSERT_TRUE(r.record_ok) << r.record_error;
   EXPECT_TRUE(r.failures.empty()) << r.failures.front().id << ": " << r.failures.front().last_lines;
-  EXPECT_EQ(comparable(r), local_results());
+  EXPECT_EQ(comparable_paper_results(r), local_results());
   // The arrays' scripts, and one log per task.
   EXPECT_TRUE(fs::exists(dir.path / "engine" / "runs.sbatch"));
   EXPECT_TRUE(fs::exists(dir.path / "logs" / "open-loop__rough__seed101.log"));
@@ -197,11 +185,11 @@ TEST_F(SlurmCluster, AKilledTaskIsReportedAndARestartFinishesTheRestWithTheSameR
   ASSERT_EQ(first.failures.size(), 1u);
   // Task 3 of the runs' stage is its fourth job: the graph replay at 10 % friction.
   EXPECT_EQ(first.failures[0].id, "graph__friction_0.1__seed101");
-  EXPECT_NE(comparable(first), local_results());  // that run counts as failed
+  EXPECT_NE(comparable_paper_results(first), local_results());  // that run counts as failed
   const PaperResults second = run_on("slurm", dir.path);
   EXPECT_TRUE(second.failures.empty());
   EXPECT_EQ(second.jobs_ran, 1);
-  EXPECT_EQ(comparable(second), local_results());
+  EXPECT_EQ(comparable_paper_results(second), local_results());
 }
 
 }  // namespace

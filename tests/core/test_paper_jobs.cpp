@@ -14,6 +14,7 @@
 #include "core/experiment/paper_protocol.h"
 #include "core/experiment/paper_report.h"
 #include "core/experiment/parallel_runs.h"
+#include "paper_results_compare.h"
 #include "robot_fixture.h"
 
 namespace sg {
@@ -40,21 +41,7 @@ PaperInputs inputs(const fs::path& work) {
           work};
 }
 
-// results.json without what may differ between engines and invocations: how it ran and each
-// job's own wall time.
-nlohmann::json comparable(const PaperResults& r) {
-  nlohmann::json j = paper_results_json(r);
-  j.erase("execution");
-  j["record"].erase("wall_time_s");
-  const auto strip = [](nlohmann::json& runs) {
-    for (nlohmann::json& run : runs) run.erase("wall_time_s");
-  };
-  for (nlohmann::json& c : j["conditions"])
-    for (const char* k : {"open_loop", "graph", "open_loop_at_graph_tempo"}) strip(c[k]);
-  strip(j["noise"]["open_loop"]);
-  strip(j["noise"]["graph"]);
-  return j;
-}
+using test::comparable_paper_results;
 
 PaperResults run_local(const fs::path& work, int jobs) {
   EngineOptions o;
@@ -71,7 +58,7 @@ TEST(PaperJobs, SameNumbersWhateverTheJobCount) {
   EXPECT_EQ(one.jobs_ran, 1 + 5 * 2 + 1 + 5 + 1);  // record, runs, baselines
   // "All jobs" (the default of --jobs), never fewer than 3: other than 1 on a 2-core machine.
   const PaperResults all = run_local(dir.path / "all", std::max(3, available_threads()));
-  EXPECT_EQ(comparable(one).dump(), comparable(all).dump());
+  EXPECT_EQ(comparable_paper_results(one), comparable_paper_results(all));
   ASSERT_EQ(one.conditions.size(), 5u);
   EXPECT_GT(one.conditions[0].open_loop[0].mean_velocity_cm_s, 0.5);  // the crawl crawls
   EXPECT_EQ(one.traces.size(), 5u);
@@ -95,7 +82,7 @@ TEST(PaperJobs, ARestartRunsOnlyTheJobsWithoutAResultAndGivesTheSameNumbers) {
   const PaperResults second = run_local(dir.path, 1);
   EXPECT_EQ(second.jobs_ran, 2);
   EXPECT_EQ(second.jobs_reused, first.jobs_ran - 2);
-  EXPECT_EQ(comparable(first).dump(), comparable(second).dump());
+  EXPECT_EQ(comparable_paper_results(first), comparable_paper_results(second));
 }
 
 TEST(PaperJobs, AJobThatCannotRunIsReportedWithItsLogAndTheRestGoOn) {
