@@ -200,23 +200,23 @@ void score(Individual& who, const std::vector<std::optional<JobResult>>& results
 void evaluate(const TuneNoiseInputs& in, const TuneNoiseOptions& o, const std::string& stage,
               std::vector<Individual*> who, JobEngine& engine, const JobProgress& progress,
               TuneNoiseResults& out) {
-  std::vector<Individual*> todo;
+  std::vector<Individual*> unevaluated;
   for (Individual* i : who)
-    if (!std::isfinite(i->fitness) && i->failed_runs == 0) todo.push_back(i);
+    if (!std::isfinite(i->fitness) && i->failed_runs == 0) unevaluated.push_back(i);
   JobStage jobs{stage, {}};
-  for (std::size_t i = 0; i < todo.size(); ++i)
+  for (std::size_t i = 0; i < unevaluated.size(); ++i)
     for (int r = 0; r < o.runs; ++r) {
       const std::uint64_t seed = o.first_run_seed + static_cast<std::uint64_t>(r);
       jobs.jobs.push_back(replay_job(
           in, o,
           stage + "__" + two_digits(static_cast<int>(i), 3) + "__seed" + std::to_string(seed),
-          todo[i]->genes, seed));
+          unevaluated[i]->genes, seed));
     }
   if (jobs.jobs.empty()) return;
   const StagesOutcome done = run_job_stages(engine, {jobs}, JobLayout{in.dir / "jobs"}, progress);
   out.failures.insert(out.failures.end(), done.failures.begin(), done.failures.end());
-  for (std::size_t i = 0; i < todo.size(); ++i)
-    score(*todo[i], done.results[0], i * static_cast<std::size_t>(o.runs), o.runs, out);
+  for (std::size_t i = 0; i < unevaluated.size(); ++i)
+    score(*unevaluated[i], done.results[0], i * static_cast<std::size_t>(o.runs), o.runs, out);
 }
 
 nlohmann::json individual_json(const Individual& i) {
