@@ -6,9 +6,11 @@ add_library(sensegraph_keyframes STATIC
   angle_units.cpp
   edit_history.cpp
   interpolation.cpp
+  key_range_edit.cpp
   mirror.cpp
   motion.cpp
   motion_edit.cpp
+  motion_edit_checks.cpp
   motion_parse.cpp
   motion_validate.cpp
   motion_write.cpp

@@ -51,4 +51,19 @@ std::vector<double> mirror_pose(const MirrorMap& map, const std::vector<double>&
   return mirrored;
 }
 
+Key mirror_key(const MirrorMap& map, const Key& key) {
+  Key mirrored = key;
+  mirrored.angles = mirror_pose(map, key.angles);
+  if (!key.set.empty()) {
+    if (key.set.size() != map.size()) {
+      throw std::invalid_argument("mirror_key: " + std::to_string(key.set.size()) +
+                                  " set flags for a mirror map of " + std::to_string(map.size()) +
+                                  " joints");
+    }
+    for (std::size_t j = 0; j < map.size(); ++j) mirrored.set[j] = key.set[map[j].partner];
+    normalise_key(mirrored);  // -0 angles of unset joints back to 0
+  }
+  return mirrored;
+}
+
 }  // namespace sg

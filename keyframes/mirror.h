@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "keyframes/motion.h"
+
 namespace sg {
 
 // For joint j of a list: the mirrored pose takes its angle from joint `partner`, times `sign`.
@@ -28,5 +30,10 @@ MirrorMap mirror_map_from_names(const std::vector<std::string>& joints);
 // it twice gives the pose back bitwise (pairs are symmetric and partners share their sign).
 // Throws std::invalid_argument if the sizes differ.
 std::vector<double> mirror_pose(const MirrorMap& map, const std::vector<double>& pose);
+
+// A key mirrored: its pose by mirror_pose(), and a partial key's flags with its joints, so that
+// the mirrored key sets r_x where the key set l_x. Throws std::invalid_argument if the sizes
+// differ.
+Key mirror_key(const MirrorMap& map, const Key& key);
 
 }  // namespace sg

@@ -22,13 +22,28 @@ enum class Interpolation {
 std::string_view interpolation_name(Interpolation interp);
 std::optional<Interpolation> interpolation_from_name(std::string_view name);
 
+// A key sets the angles of all joints (a full key) or of some (a partial key, as Blender's and
+// Choregraphe's keys are per joint): a joint that a key does not set is interpolated across it,
+// from the keys before and after that do set it.
 struct Key {
   double time = 0;             // seconds from motion start
-  std::vector<double> angles;  // radians, one per Motion::joints entry, same order
-  Interpolation interp = Interpolation::Linear;  // kind of the segment that starts at this key
+  std::vector<double> angles;  // radians, one per Motion::joints entry, same order; 0 where unset
+  Interpolation interp = Interpolation::Linear;  // kind of the segments that start at this key
+  // Which joints the key sets, one flag per joint. Empty: every joint (the only kind of key
+  // motion format version 1 has). Kept canonical by the reader and the edits: empty rather than
+  // all true, and angle 0 where a flag is false, so that == compares meaning.
+  std::vector<bool> set;
+
+  bool sets(std::size_t joint) const { return set.empty() || set[joint]; }
+  bool is_full() const { return set.empty(); }
+  // How many joints it sets, of `joints`.
+  std::size_t set_count(std::size_t joints) const;
 
   bool operator==(const Key&) const = default;
 };
+
+// Makes a key's flags canonical: an all-true `set` becomes empty, and the angles of unset joints 0.
+void normalise_key(Key& key);
 
 // A joint as the robot defines it; motion files are read against a list of these.
 struct JointLimit {
@@ -63,11 +78,17 @@ struct Motion {
   StartOrientation start;
 
   // Joint angles q(t), one per joint. Between keys, segment i (key i to key i + 1) is filled
-  // in as keys[i].interp says. Before the first key and after the last the motion holds the
-  // first/last pose, unless it loops: then q(t) = q(t mod period) for every t, and the segment
-  // after the last key runs to the first key at keys[0].time + period. Exact at key times.
-  // No keys: a zero pose. Throws std::invalid_argument for a NaN t, or an infinite t of a loop.
+  // in as keys[i].interp says. With partial keys each joint does this over the keys that set
+  // it: its segment from one such key to the next is filled in as the first one's interp says,
+  // and the keys that do not set it play no part in its curve. Before the first key and after the
+  // last the motion holds the first/last pose, unless it loops: then q(t) = q(t mod period) for
+  // every t, and the segment after the last key runs to the first key at keys[0].time + period.
+  // Exact at key times. No keys: a zero pose. Throws std::invalid_argument for a NaN t, or an
+  // infinite t of a loop.
   Eigen::VectorXd sample(double t) const;
+
+  // True if some key sets only some joints (the motion needs format version 2).
+  bool has_partial_keys() const;
 
   // The period of a loop, otherwise the time of the last key (0 without keys).
   double duration() const;

@@ -7,54 +7,21 @@
 
 #include "keyframes/io/number_text.h"
 #include "keyframes/mirror.h"
+#include "keyframes/motion_edit_checks.h"
 #include "keyframes/motion_validate.h"
 
 namespace sg {
 
+using namespace edit_checks;
+
 namespace {
-
-[[noreturn]] void reject(const std::string& edit, const std::string& why) {
-  throw std::invalid_argument(edit + ": " + why);
-}
-
-std::string seconds(double t) {
-  return shortest_text(t) + " s";
-}
-
-void check_key_index(const Motion& motion, std::size_t key, const std::string& edit) {
-  if (key >= motion.keys.size()) {
-    reject(edit, "no key " + std::to_string(key) + " (the motion has " +
-                     std::to_string(motion.keys.size()) + ")");
-  }
-}
-
-// A full pose for the motion: one finite angle per joint, each within its limits.
-void check_pose(const Motion& motion, const std::vector<double>& pose,
-                const std::vector<JointLimit>& limits, const std::string& edit) {
-  if (pose.size() != motion.joints.size()) {
-    reject(edit, "the pose has " + std::to_string(pose.size()) + " angles for " +
-                     std::to_string(motion.joints.size()) + " joints");
-  }
-  for (std::size_t j = 0; j < pose.size(); ++j) {
-    if (!std::isfinite(pose[j]))
-      reject(edit, "angle of \"" + motion.joints[j] + "\" is not finite");
-    if (const JointLimit* joint = find_joint(limits, motion.joints[j])) {
-      if (auto problem = angle_limit_problem(*joint, pose[j])) reject(edit, *problem);
-    }
-  }
-}
 
 // A time a key may be put at: finite, not negative, before the period of a loop, and not the
 // time of another key (`moving` is the index of a key that is being moved, whose own time is
 // no obstacle).
 void check_key_time(const Motion& motion, double time, const std::string& edit,
                     std::ptrdiff_t moving = -1) {
-  if (!std::isfinite(time)) reject(edit, "time is not finite");
-  if (time < 0) reject(edit, "time " + seconds(time) + " is negative");
-  if (motion.loop && time >= motion.period) {
-    reject(edit,
-           "time " + seconds(time) + " is not before the loop period " + seconds(motion.period));
-  }
+  check_time_in_range(motion, time, edit);
   for (std::size_t i = 0; i < motion.keys.size(); ++i) {
     if (static_cast<std::ptrdiff_t>(i) != moving && motion.keys[i].time == time) {
       reject(edit, "key " + std::to_string(i) + " is already at " + seconds(time));
@@ -102,8 +69,13 @@ std::vector<double> times_of(const std::vector<Key>& keys) {
 
 InsertKey::InsertKey(double time) : time_(time), sample_pose_(true) {}
 
-InsertKey::InsertKey(double time, std::vector<double> pose, Interpolation interp)
-    : time_(time), sample_pose_(false), pose_(std::move(pose)), interp_(interp) {}
+InsertKey::InsertKey(double time, std::vector<double> pose, Interpolation interp,
+                     std::vector<bool> set)
+    : time_(time),
+      sample_pose_(false),
+      pose_(std::move(pose)),
+      interp_(interp),
+      set_(std::move(set)) {}
 
 void InsertKey::apply(Motion& motion, const std::vector<JointLimit>& limits) {
   check_key_time(motion, time_, label());
@@ -112,7 +84,9 @@ void InsertKey::apply(Motion& motion, const std::vector<JointLimit>& limits) {
   // Sampling the same state again on redo gives the same pose, so nothing needs keeping.
   key.angles = sample_pose_ ? copy_pose_at(motion, time_) : pose_;
   key.interp = sample_pose_ ? segment_interpolation(motion, time_) : interp_;
-  check_pose(motion, key.angles, limits, label());
+  if (!sample_pose_) key.set = set_;
+  check_key_angles(motion, key, limits, label());
+  normalise_key(key);
   index_ = insertion_index(motion.keys, time_);
   motion.keys.insert(motion.keys.begin() + static_cast<std::ptrdiff_t>(index_), std::move(key));
 }
@@ -126,6 +100,11 @@ DeleteKey::DeleteKey(std::size_t key) : index_(key) {}
 void DeleteKey::apply(Motion& motion, const std::vector<JointLimit>&) {
   check_key_index(motion, index_, label());
   if (motion.keys.size() == 1) reject(label(), "a motion needs at least one key");
+  if (!motion.keys[index_].is_full() || motion.has_partial_keys()) {
+    std::vector<Key> rest = motion.keys;
+    rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(index_));
+    check_every_joint_set(motion, rest, label());
+  }
   removed_ = motion.keys[index_];
   motion.keys.erase(motion.keys.begin() + static_cast<std::ptrdiff_t>(index_));
 }
@@ -175,11 +154,47 @@ void SetAngle::apply(Motion& motion, const std::vector<JointLimit>& limits) {
     if (auto problem = angle_limit_problem(*joint, radians_)) reject(label(), *problem);
   }
   old_radians_ = angles[joint_];
+  old_set_ = motion.keys[key_].set;
   angles[joint_] = radians_;
+  // Setting a joint a partial key leaves to interpolation makes the key set it.
+  if (!old_set_.empty()) {
+    motion.keys[key_].set[joint_] = true;
+    normalise_key(motion.keys[key_]);
+  }
 }
 
 void SetAngle::revert(Motion& motion) const {
   motion.keys[key_].angles[joint_] = old_radians_;
+  motion.keys[key_].set = old_set_;
+}
+
+UnsetJoint::UnsetJoint(std::size_t key, std::size_t joint) : key_(key), joint_(joint) {}
+
+void UnsetJoint::apply(Motion& motion, const std::vector<JointLimit>&) {
+  check_key_index(motion, key_, label());
+  if (joint_ >= motion.joints.size()) {
+    reject(label(), "no joint " + std::to_string(joint_) + " (the motion has " +
+                        std::to_string(motion.joints.size()) + ")");
+  }
+  Key key = motion.keys[key_];
+  const std::string& name = motion.joints[joint_];
+  if (!key.sets(joint_))
+    reject(label(), "key " + std::to_string(key_) + " does not set \"" + name + "\"");
+  if (key.set_count(motion.joints.size()) == 1) {
+    reject(label(), "\"" + name + "\" is the only joint key " + std::to_string(key_) +
+                        " sets; delete the key instead");
+  }
+  if (key.set.empty()) key.set.assign(motion.joints.size(), true);
+  key.set[joint_] = false;
+  normalise_key(key);
+  std::vector<Key> keys = motion.keys;
+  keys[key_] = key;
+  check_every_joint_set(motion, keys, label());
+  old_ = std::exchange(motion.keys[key_], std::move(key));
+}
+
+void UnsetJoint::revert(Motion& motion) const {
+  motion.keys[key_] = old_;
 }
 
 SetInterpolation::SetInterpolation(std::size_t key, Interpolation interp)
@@ -201,7 +216,8 @@ void SetInterpolation::revert(Motion& motion) const {
 
 std::vector<double> copy_pose(const Motion& motion, std::size_t key) {
   check_key_index(motion, key, "Copy pose");
-  return motion.keys[key].angles;
+  if (motion.keys[key].is_full()) return motion.keys[key].angles;
+  return copy_pose_at(motion, motion.keys[key].time);  // what the joints it leaves unset are there
 }
 
 std::vector<double> copy_pose_at(const Motion& motion, double time) {
@@ -216,11 +232,14 @@ void PastePose::apply(Motion& motion, const std::vector<JointLimit>& limits) {
   check_key_index(motion, key_, label());
   check_pose(motion, pose_, limits, label());
   old_pose_ = motion.keys[key_].angles;
+  old_set_ = motion.keys[key_].set;
   motion.keys[key_].angles = pose_;
+  motion.keys[key_].set.clear();  // a whole pose: the key now sets every joint
 }
 
 void PastePose::revert(Motion& motion) const {
   motion.keys[key_].angles = old_pose_;
+  motion.keys[key_].set = old_set_;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -229,31 +248,31 @@ MirrorKey::MirrorKey(std::size_t key) : key_(key) {}
 
 void MirrorKey::apply(Motion& motion, const std::vector<JointLimit>& limits) {
   check_key_index(motion, key_, label());
-  check_pose(motion, motion.keys[key_].angles, {}, label());  // one angle per joint
-  std::vector<double> mirrored =
-      mirror_pose(mirror_map_from_names(motion.joints), motion.keys[key_].angles);
-  check_pose(motion, mirrored, limits, label());
-  old_pose_ = std::exchange(motion.keys[key_].angles, std::move(mirrored));
+  check_key_angles(motion, motion.keys[key_], {}, label());  // one angle per joint
+  const Key mirrored = mirror_key(mirror_map_from_names(motion.joints), motion.keys[key_]);
+  check_key_angles(motion, mirrored, limits, label());
+  if (!mirrored.is_full()) {
+    std::vector<Key> keys = motion.keys;
+    keys[key_] = mirrored;
+    check_every_joint_set(motion, keys, label());
+  }
+  old_ = std::exchange(motion.keys[key_], mirrored);
 }
 
 void MirrorKey::revert(Motion& motion) const {
-  motion.keys[key_].angles = old_pose_;
+  motion.keys[key_] = old_;
 }
 
 void MirrorMotion::apply(Motion& motion, const std::vector<JointLimit>& limits) {
   const MirrorMap map = mirror_map_from_names(motion.joints);
-  std::vector<std::vector<double>> mirrored;
-  mirrored.reserve(motion.keys.size());
+  std::vector<Key> mirrored;
   for (const Key& key : motion.keys) {
-    check_pose(motion, key.angles, {}, label());
-    mirrored.push_back(mirror_pose(map, key.angles));
-    check_pose(motion, mirrored.back(), limits, label());
+    check_key_angles(motion, key, {}, label());
+    mirrored.push_back(mirror_key(map, key));
+    check_key_angles(motion, mirrored.back(), limits, label());
   }
-  old_keys_ = motion.keys;
+  old_keys_ = std::exchange(motion.keys, std::move(mirrored));
   old_start_ = motion.start;
-  for (std::size_t i = 0; i < motion.keys.size(); ++i) {
-    motion.keys[i].angles = std::move(mirrored[i]);
-  }
   motion.start.roll = -motion.start.roll;
   motion.start.yaw = -motion.start.yaw;
 }

@@ -39,11 +39,13 @@ class MotionEdit {
 // Adds a key at `time`, which must not be negative, not be the time of an existing key and, in a
 // loop, lie before the period. Without a pose the key takes q(time), so the motion is unchanged
 // at that instant, and the interpolation of the segment it splits (of the nearest key outside
-// the keys' range).
+// the keys' range); it sets every joint. With a pose and `set` flags (one per joint, at least
+// one true) it is a partial key: the joints it does not set keep their curves.
 class InsertKey : public MotionEdit {
  public:
   explicit InsertKey(double time);
-  InsertKey(double time, std::vector<double> pose, Interpolation interp);
+  InsertKey(double time, std::vector<double> pose, Interpolation interp,
+            std::vector<bool> set = {});
   std::string label() const override { return "Insert key"; }
   void apply(Motion& motion, const std::vector<JointLimit>& limits) override;
   void revert(Motion& motion) const override;
@@ -55,10 +57,11 @@ class InsertKey : public MotionEdit {
   bool sample_pose_;
   std::vector<double> pose_;
   Interpolation interp_ = Interpolation::Linear;
+  std::vector<bool> set_;
   std::size_t index_ = 0;
 };
 
-// Removes a key; the last remaining key cannot be removed.
+// Removes a key; the last remaining key cannot be removed, nor the last key that sets a joint.
 class DeleteKey : public MotionEdit {
  public:
   explicit DeleteKey(std::size_t key);
@@ -90,7 +93,7 @@ class MoveKey : public MotionEdit {
   std::size_t new_index_ = 0;
 };
 
-// Sets one joint angle (radians) of one key.
+// Sets one joint angle (radians) of one key; a partial key that did not set the joint now does.
 class SetAngle : public MotionEdit {
  public:
   SetAngle(std::size_t key, std::size_t joint, double radians);
@@ -103,6 +106,23 @@ class SetAngle : public MotionEdit {
   std::size_t joint_;
   double radians_;
   double old_radians_ = 0;
+  std::vector<bool> old_set_;
+};
+
+// Makes a key leave one joint to interpolation (a partial key). Rejected for a joint the key
+// does not set, the only joint it sets (delete the key instead), and the last key that sets
+// the joint.
+class UnsetJoint : public MotionEdit {
+ public:
+  UnsetJoint(std::size_t key, std::size_t joint);
+  std::string label() const override { return "Unset joint"; }
+  void apply(Motion& motion, const std::vector<JointLimit>& limits) override;
+  void revert(Motion& motion) const override;
+
+ private:
+  std::size_t key_;
+  std::size_t joint_;
+  Key old_;
 };
 
 // Sets the interpolation of the segment that starts at a key.
@@ -119,12 +139,14 @@ class SetInterpolation : public MotionEdit {
   Interpolation old_interp_ = Interpolation::Linear;
 };
 
-// The pose of a key, or q(t), for pasting elsewhere. Throws std::invalid_argument for a key
+// The pose of a key (for a partial key with the angles its unset joints have there), or q(t),
+// for pasting elsewhere. Throws std::invalid_argument for a key
 // index out of range.
 std::vector<double> copy_pose(const Motion& motion, std::size_t key);
 std::vector<double> copy_pose_at(const Motion& motion, double time);
 
-// Replaces all angles of a key with a copied pose (one angle per joint).
+// Replaces all angles of a key with a copied pose (one angle per joint); the key then sets every
+// joint.
 class PastePose : public MotionEdit {
  public:
   PastePose(std::size_t key, std::vector<double> pose);
@@ -136,10 +158,12 @@ class PastePose : public MotionEdit {
   std::size_t key_;
   std::vector<double> pose_;
   std::vector<double> old_pose_;
+  std::vector<bool> old_set_;
 };
 
 // Mirrors one key's pose left/right with mirror_map_from_names(motion.joints) (mirror.h).
-// Rejected if a mirrored angle falls outside its new joint's limits (asymmetric limits).
+// Rejected if a mirrored angle falls outside its new joint's limits (asymmetric limits), or if a
+// partial key's mirrored flags leave a joint that no other key sets.
 class MirrorKey : public MotionEdit {
  public:
   explicit MirrorKey(std::size_t key);
@@ -149,7 +173,7 @@ class MirrorKey : public MotionEdit {
 
  private:
   std::size_t key_;
-  std::vector<double> old_pose_;
+  Key old_;
 };
 
 // Mirrors every key, and the start orientation's roll and yaw: the whole motion performed by

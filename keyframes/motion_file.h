@@ -12,10 +12,13 @@
 namespace sg {
 
 inline constexpr std::string_view kMotionFormatName = "sensegraph-motion";
-inline constexpr int kMotionFormatVersion = 1;
+// Version 2 added partial keys. The writer writes version 1 for a motion without them, so
+// that files which need nothing new stay readable by older builds and their diffs stay small.
+inline constexpr int kMotionFormatVersion = 2;
 
 // Reads a motion from text against the robot's joints. Motion::joints becomes exactly the
-// names of robot_joints, in that order, and every key must give an angle for each of them.
+// names of robot_joints, in that order. A version 1 key gives an angle for each of them; a
+// version 2 key for at least one, and every joint is set by some key.
 // Anything wrong throws InputError(file_label, line of the offending value, one-line reason).
 Motion parse_motion(std::string_view text, const std::string& file_label,
                     const std::vector<JointLimit>& robot_joints);

@@ -31,9 +31,9 @@ class MotionReader {
     }
   }
 
-  Motion read() const {
+  Motion read() {
     const JsonObject root = json_root_object(input_, "motion");
-    check_json_format(root, "motion", kMotionFormatName, kMotionFormatVersion);
+    version_ = check_json_format(root, "motion", kMotionFormatName, kMotionFormatVersion);
     root.allow_only(kTopLevelFields);
 
     Motion motion;
@@ -83,6 +83,7 @@ class MotionReader {
       motion.keys.push_back(
           read_key(keys[i].named("").with_prefix("key " + std::to_string(i) + ": "), i, motion));
     }
+    check_every_joint_is_set(keys, motion);
     if (motion.loop && motion.period <= motion.keys.back().time) {
       root.get("period").fail("\"period\" " + shortest_text(motion.period) +
                               " s must be greater than the last key's time " +
@@ -106,8 +107,19 @@ class MotionReader {
                 shortest_text(motion.keys.back().time) + " s (times must strictly increase)");
     }
     if (const auto interp = value.find("interp")) key.interp = read_interpolation(*interp);
-    key.angles = read_pose(value.get("pose"));
+    read_pose(value.get("pose"), key);
     return key;
+  }
+
+  // Version 2's partial keys could leave a joint to no key, and then it would have no curve.
+  void check_every_joint_is_set(const JsonArray& keys, const Motion& motion) const {
+    std::vector<std::string> unset;
+    for (std::size_t j = 0; j < robot_names_.size(); ++j) {
+      if (std::none_of(motion.keys.begin(), motion.keys.end(),
+                       [&](const Key& key) { return key.sets(j); }))
+        unset.push_back(robot_names_[j]);
+    }
+    if (!unset.empty()) keys.fail("no key sets " + joint_list_text(unset));
   }
 
   static Interpolation read_interpolation(const JsonField& field) {
@@ -118,7 +130,9 @@ class MotionReader {
                "; expected \"step\", \"linear\" or \"cubic\"");
   }
 
-  std::vector<double> read_pose(const JsonField& field) const {
+  // Version 1: every joint. Version 2: the joints the key sets (at least one), the others
+  // interpolated across it.
+  void read_pose(const JsonField& field, Key& key) const {
     const JsonObject pose = field.object("an object of joint angles");
     std::vector<double> angles(robot_joints_.size());
     std::vector<bool> given(robot_joints_.size(), false);
@@ -139,14 +153,19 @@ class MotionReader {
     for (std::size_t j = 0; j < given.size(); ++j) {
       if (!given[j]) missing.push_back(robot_names_[j]);
     }
-    if (!missing.empty()) field.fail(missing_joints_text(missing));
-    return angles;
+    if (version_ < 2 && !missing.empty()) {
+      field.fail("\"pose\" is missing " + joint_list_text(missing) +
+                 " (a version 1 key sets every joint; version 2 allows partial keys)");
+    }
+    if (missing.size() == given.size()) field.fail("\"pose\" sets no joint");
+    key.angles = std::move(angles);
+    if (!missing.empty()) key.set = std::move(given);
   }
 
-  static std::string missing_joints_text(const std::vector<std::string>& missing) {
-    std::string text = missing.size() == 1
-                           ? "\"pose\" is missing joint "
-                           : "\"pose\" is missing " + std::to_string(missing.size()) + " joints: ";
+  // "joint \"a\"" or "3 joints: \"a\", \"b\", \"c\"", at most kMaxNamesListed names.
+  static std::string joint_list_text(const std::vector<std::string>& missing) {
+    std::string text =
+        missing.size() == 1 ? "joint " : std::to_string(missing.size()) + " joints: ";
     for (std::size_t i = 0; i < std::min(missing.size(), kMaxNamesListed); ++i) {
       text += (i > 0 ? ", " : "") + json_quoted(missing[i]);
     }
@@ -157,6 +176,7 @@ class MotionReader {
   }
 
   const JsonInput input_;
+  std::int64_t version_ = kMotionFormatVersion;  // of the file being read
   const std::vector<JointLimit>& robot_joints_;
   std::vector<std::string> robot_names_;
   std::unordered_map<std::string, std::size_t> joint_slots_;  // name -> index in robot_joints_

@@ -79,13 +79,33 @@ void check_key(const Motion& motion, std::size_t i, const std::vector<JointLimit
                        std::to_string(motion.joints.size()) + " joints");
     return;
   }
+  if (!key.set.empty()) {
+    if (key.set.size() != motion.joints.size()) {
+      problems.push_back(prefix + "has " + std::to_string(key.set.size()) + " set flags for " +
+                         std::to_string(motion.joints.size()) + " joints");
+      return;
+    }
+    if (key.set_count(motion.joints.size()) == 0) problems.push_back(prefix + "sets no joint");
+  }
   for (std::size_t j = 0; j < key.angles.size(); ++j) {
+    if (!key.sets(j)) continue;
     const double angle = key.angles[j];
     if (!std::isfinite(angle)) {
       problems.push_back(prefix + "angle of \"" + motion.joints[j] + "\" is not a finite number");
     } else if (const JointLimit* joint = find_joint(robot_joints, motion.joints[j])) {
       if (auto problem = angle_limit_problem(*joint, angle)) problems.push_back(prefix + *problem);
     }
+  }
+}
+
+// With partial keys a joint could be left to no key at all, and then it has no curve.
+void check_every_joint_is_set(const Motion& motion, std::vector<std::string>& problems) {
+  for (std::size_t j = 0; j < motion.joints.size(); ++j) {
+    const bool set = std::any_of(motion.keys.begin(), motion.keys.end(), [&](const Key& key) {
+      return key.set.size() != motion.joints.size() ? key.set.empty() : key.set[j];
+    });
+    if (!set && !motion.keys.empty())
+      problems.push_back("no key sets joint \"" + motion.joints[j] + "\"");
   }
 }
 
@@ -118,6 +138,7 @@ std::vector<std::string> validate_motion(const Motion& motion,
   if (motion.keys.empty()) problems.push_back("the motion has no keys");
   check_timing(motion, problems);
   for (std::size_t i = 0; i < motion.keys.size(); ++i) check_key(motion, i, robot_joints, problems);
+  check_every_joint_is_set(motion, problems);
   return problems;
 }
 

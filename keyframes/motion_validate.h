@@ -13,10 +13,11 @@ namespace sg {
 
 // One line per problem, empty if the motion is valid for the robot. Checks: a name; joints that
 // are exactly the robot's joints (each once, any order); at least one key; one finite angle
-// within the joint's limits per joint in every key; finite, non-negative, strictly increasing
-// key times; a known interpolation kind; for a loop a finite period after the last key, for a
-// motion that does not loop a period of 0; a finite start orientation. Keys are numbered from
-// 0, as in the file's "keys" array.
+// within the joint's limits for every joint a key sets (all of them for a full key; a partial
+// key's flags one per joint, setting at least one), and every joint set by some key; finite,
+// non-negative, strictly increasing key times; a known interpolation kind; for a loop a finite
+// period after the last key, for a motion that does not loop a period of 0; a finite start
+// orientation. Keys are numbered from 0, as in the file's "keys" array.
 std::vector<std::string> validate_motion(const Motion& motion,
                                          const std::vector<JointLimit>& robot_joints);
 

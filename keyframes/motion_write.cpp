@@ -37,7 +37,13 @@ OrderedJson key_json(const Motion& motion, std::size_t index) {
                                 std::to_string(motion.joints.size()) + " joints");
   }
   OrderedJson pose = OrderedJson::object();
+  if (!key.set.empty() && key.set.size() != motion.joints.size()) {
+    throw std::invalid_argument("cannot write motion: " + where + " has " +
+                                std::to_string(key.set.size()) + " set flags for " +
+                                std::to_string(motion.joints.size()) + " joints");
+  }
   for (std::size_t j = 0; j < motion.joints.size(); ++j) {
+    if (!key.sets(j)) continue;
     pose[motion.joints[j]] = file_degrees(key.angles[j], where + " angle of " + motion.joints[j]);
   }
   OrderedJson json;
@@ -52,7 +58,7 @@ OrderedJson key_json(const Motion& motion, std::size_t index) {
 std::string motion_to_json(const Motion& motion) {
   OrderedJson json;
   json["format"] = std::string(kMotionFormatName);
-  json["version"] = kMotionFormatVersion;
+  json["version"] = motion.has_partial_keys() ? kMotionFormatVersion : 1;
   json["name"] = motion.name;
   if (!motion.description.empty()) json["description"] = motion.description;
   json["loop"] = motion.loop;

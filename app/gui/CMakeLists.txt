@@ -50,6 +50,8 @@ add_library(sensegraph_gui STATIC
   offscreen_texture.cpp
   # the app and its panels
   canvas_layer.cpp
+  curve_axes.cpp
+  curve_editor_panel.cpp
   dope_sheet_panel.cpp
   experiment_panel.cpp
   graph_panel.cpp

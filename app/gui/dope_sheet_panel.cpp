@@ -1,10 +1,13 @@
-// The dope sheet: one row per joint, one column per key (a key holds every joint's angle), a
-// time ruler to scrub the playhead. A key's diamond is filled in a joint's row where that
-// joint changes at the key, hollow where it holds. Click selects (Ctrl adds), dragging a key
-// moves it in time (one undoable MoveKey on release), dragging on empty rows box-selects,
-// double-click inserts a key. The drag lives in GuiApp::dope_sheet (panel_state.h).
+// The dope sheet: one row per joint, one column per key, a time ruler to scrub the playhead. A
+// key's diamond shows in the rows of the joints it sets (every row for a full key, some for a
+// partial one); it is filled where that joint changes at the key, hollow where it holds.
+// Click selects (Ctrl adds), dragging a key moves it in time, and dragging a selected key
+// moves the whole selection (one undoable edit on release); dragging on empty rows
+// box-selects, double-click inserts a key (Alt+double-click: a key for that row's joint only).
+// The drag lives in GuiApp::dope_sheet (panel_state.h).
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "app/gui/panels.h"
 
@@ -35,12 +38,17 @@ struct Grid {
   float row_y(std::size_t joint) const { return origin.y + kRowHeight * static_cast<float>(joint); }
 };
 
+// Whether the joint's angle at this key differs from the one at the previous key that sets the
+// joint (in a loop, wrapping around); the first such key of a motion that does not loop does.
 bool changes_at(const Motion& m, std::size_t key, std::size_t joint) {
-  if (key == 0) {
-    if (!m.loop || m.keys.size() < 2) return true;
-    return m.keys.back().angles[joint] != m.keys[0].angles[joint];
+  const std::size_t n = m.keys.size();
+  for (std::size_t back = 1; back < n; ++back) {
+    if (key < back && !m.loop) return true;
+    const std::size_t previous = (key + n - back) % n;
+    if (m.keys[previous].sets(joint))
+      return m.keys[previous].angles[joint] != m.keys[key].angles[joint];
   }
-  return m.keys[key - 1].angles[joint] != m.keys[key].angles[joint];
+  return true;
 }
 
 void diamond(ImDrawList* dl, ImVec2 c, float r, ImU32 colour, bool filled) {
@@ -133,7 +141,8 @@ void draw_keys(const Editor& ed, const DopeSheetState& s, const Grid& g, bool he
     const bool primary = ed.selected_key() == k;
     const bool selected = ed.selected_keys().count(k) > 0;
     float x = axis.x(m.keys[k].time);
-    if (held && s.drag == Drag::Key && s.key == k) x = axis.x(dragged_time(s, axis));
+    if (held && s.drag == Drag::Key && (s.whole_selection ? selected : s.key == k))
+      x = axis.x(m.keys[k].time + dragged_time(s, axis) - s.key_time);
     if (selected)
       dl->AddRectFilled(ImVec2(x - kKeyHalf - 1, top), ImVec2(x + kKeyHalf + 1, bottom),
                         IM_COL32(255, 200, 60, 40));
@@ -141,6 +150,7 @@ void draw_keys(const Editor& ed, const DopeSheetState& s, const Grid& g, bool he
                          : selected ? IM_COL32(255, 220, 110, 255)
                                     : IM_COL32(200, 200, 210, 255);
     for (std::size_t j = 0; j < g.joints; ++j) {
+      if (!m.keys[k].sets(j)) continue;  // a partial key leaves this joint to interpolation
       const ImVec2 c(x, g.row_y(j) + 0.5f * kRowHeight);
       diamond(dl, c, kKeyHalf, colour, changes_at(m, k, j));
     }
@@ -177,7 +187,11 @@ void begin_drag(GuiApp& app, DopeSheetState& s, const Grid& g) {
     s.start_x = io.MousePos.x;
     s.start_y = io.MousePos.y;
     if (const auto k = key_under(m, g.axis, io.MousePos.x)) {
-      ed.select_key(*k, io.KeyCtrl);
+      // A press on a key of a selection of several keeps the selection, to drag it whole; a
+      // click without a drag then selects that key alone (finish_drag).
+      s.whole_selection =
+          !io.KeyCtrl && ed.selected_keys().count(*k) > 0 && ed.selected_keys().size() > 1;
+      if (!s.whole_selection) ed.select_key(*k, io.KeyCtrl);
       ed.select_joint(row_under(g, io.MousePos.y));
       s.drag = Drag::Key;
       s.key = *k;
@@ -188,9 +202,18 @@ void begin_drag(GuiApp& app, DopeSheetState& s, const Grid& g) {
     app.viewport.source = ViewportSource::Editor;
   }
   if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) &&
-      !key_under(m, g.axis, io.MousePos.x))
-    app.attempt("insert key",
-                [&] { ed.insert_key(std::round(g.axis.t(io.MousePos.x) * 100) / 100); });
+      !key_under(m, g.axis, io.MousePos.x)) {
+    const double t = std::round(g.axis.t(io.MousePos.x) * 100) / 100;
+    const int row = row_under(g, io.MousePos.y);
+    if (io.KeyAlt && row >= 0 && row < static_cast<int>(g.joints)) {
+      app.attempt("insert key", [&] {
+        ed.set_playhead(t);
+        ed.insert_joint_key_at_playhead(static_cast<std::size_t>(row));
+      });
+    } else {
+      app.attempt("insert key", [&] { ed.insert_key(t); });
+    }
+  }
 }
 
 // The mouse went up: a moved key becomes one MoveKey; a box selects the keys it spans, and a
@@ -202,7 +225,12 @@ void finish_drag(GuiApp& app, DopeSheetState& s, const Grid& g) {
   const float moved = std::abs(io.MousePos.x - s.start_x);
   if (s.drag == Drag::Key && moved > 2) {
     const double t = dragged_time(s, g.axis);
-    app.attempt("move key", [&] { ed.move_key(s.key, t); });
+    if (s.whole_selection)
+      app.attempt("move keys", [&] { ed.move_selected_keys(t - s.key_time); });
+    else
+      app.attempt("move key", [&] { ed.move_key(s.key, t); });
+  } else if (s.drag == Drag::Key && s.whole_selection) {
+    ed.select_key(s.key);  // a click on a key of the selection, without a drag
   } else if (s.drag == Drag::Box) {
     if (moved > 3) {
       const double ta = g.axis.t(std::min(s.start_x, io.MousePos.x));
@@ -218,6 +246,33 @@ void finish_drag(GuiApp& app, DopeSheetState& s, const Grid& g) {
     }
   }
   s.drag = Drag::None;
+}
+
+// Scales the selected keys' timing about the first of them or the playhead: factor 2 plays
+// the range half as fast, 0.5 twice as fast.
+void draw_retime_popup(GuiApp& app, DopeSheetState& s) {
+  if (s.retime_open) {
+    ImGui::OpenPopup("Retime keys");
+    s.retime_open = false;
+  }
+  if (!ImGui::BeginPopup("Retime keys")) return;
+  Editor& ed = app.editor;
+  ImGui::Text("Retime the %zu selected keys", ed.selected_keys().size());
+  ImGui::SetNextItemWidth(120);
+  ImGui::InputFloat("factor (2 = half as fast)", &s.retime_factor, 0.1f, 0.5f, "%.3f");
+  int pivot = s.retime_about_playhead ? 1 : 0;
+  ImGui::RadioButton("about the first selected key", &pivot, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("about the playhead", &pivot, 1);
+  s.retime_about_playhead = pivot == 1;
+  if (ImGui::Button("Apply")) {
+    const double pivot_time = s.retime_about_playhead ? ed.playhead() : ed.selection_start();
+    if (app.attempt("retime keys", [&] { ed.retime_selected(s.retime_factor, pivot_time); }))
+      ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
 }
 
 void rows(GuiApp& app, const Grid& g) {
@@ -248,25 +303,44 @@ void draw_dope_sheet_panel(GuiApp& app) {
       s.drag = Drag::None;
       s.document = ed.document_id();
     }
-    if (ImGui::Button("Insert key"))
-      app.attempt("insert key", [&] { ed.insert_key(ed.playhead()); });
+    if (ImGui::Button("Insert key")) app.insert_key_at_playhead();
     ImGui::SameLine();
     ImGui::BeginDisabled(!ed.selected_key());
     if (ImGui::Button("Delete key")) app.attempt("delete key", [&] { ed.delete_selected(); });
+    ImGui::SameLine();
+    if (ImGui::Button("Retime")) s.retime_open = true;
     ImGui::EndDisabled();
+    draw_retime_popup(app, s);
     ImGui::SameLine();
     ImGui::Text("%zu keys, %s %.3f s | playhead %.3f s", ed.motion().keys.size(),
                 ed.motion().loop ? "period" : "length", ed.motion().duration(), ed.playhead());
 
-    const float width = ImGui::GetContentRegionAvail().x;
-    const ImVec2 p0 = ImGui::GetCursorScreenPos();
-    const TimeAxis axis{p0.x + kNameWidth + kKeyHalf + 2, p0.x + width - kKeyHalf - 14,
-                        ed.timeline_end()};
-    ruler(app, axis, p0, width);
-    ImGui::SetCursorScreenPos(ImVec2(p0.x, p0.y + kRulerHeight + 2));
-    if (ImGui::BeginChild("##rows", ImVec2(0, 0), false))
-      rows(app, Grid{axis, ImGui::GetCursorScreenPos(), ed.motion().joints.size()});
-    ImGui::EndChild();
+    // Two tabs over one area: the keys (this sheet) and the curve editor. A tab asked for
+    // from outside (the script's `view curves`) is selected once.
+    if (ImGui::BeginTabBar("##sheet_tabs")) {
+      const bool asked = std::exchange(s.show_tab, false);
+      const ImGuiTabItemFlags keys_flags = asked && !s.curves ? ImGuiTabItemFlags_SetSelected : 0;
+      const ImGuiTabItemFlags curves_flags = asked && s.curves ? ImGuiTabItemFlags_SetSelected : 0;
+      if (ImGui::BeginTabItem("Keys", nullptr, keys_flags)) {
+        if (!asked) s.curves = false;
+        const float width = ImGui::GetContentRegionAvail().x;
+        const ImVec2 p0 = ImGui::GetCursorScreenPos();
+        const TimeAxis axis{p0.x + kNameWidth + kKeyHalf + 2, p0.x + width - kKeyHalf - 14,
+                            ed.timeline_end()};
+        ruler(app, axis, p0, width);
+        ImGui::SetCursorScreenPos(ImVec2(p0.x, p0.y + kRulerHeight + 2));
+        if (ImGui::BeginChild("##rows", ImVec2(0, 0), false))
+          rows(app, Grid{axis, ImGui::GetCursorScreenPos(), ed.motion().joints.size()});
+        ImGui::EndChild();
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("Curves", nullptr, curves_flags)) {
+        if (!asked) s.curves = true;
+        draw_curve_editor(app);
+        ImGui::EndTabItem();
+      }
+      ImGui::EndTabBar();
+    }
   }
   ImGui::End();
 }

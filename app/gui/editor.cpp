@@ -8,6 +8,8 @@
 #include "keyframes/angle_units.h"
 #include "keyframes/io/input_error.h"
 #include "keyframes/io/name_suggestion.h"
+#include "keyframes/io/number_text.h"
+#include "keyframes/key_range_edit.h"
 #include "keyframes/motion_edit.h"
 
 namespace sg {
@@ -145,6 +147,114 @@ std::size_t Editor::insert_key(double time) {
   return k;
 }
 
+Editor::Inserted Editor::insert_key_at_playhead() {
+  const double t = insertion_time();
+  const bool nudged = t != playhead_;
+  return {insert_key(t), nudged};
+}
+
+Editor::Inserted Editor::insert_joint_key_at_playhead(std::size_t joint) {
+  if (joint >= motion().joints.size())
+    throw std::invalid_argument("no joint " + std::to_string(joint) + " in this motion");
+  const double t = insertion_time();
+  const bool nudged = t != playhead_;
+  std::vector<double> pose(motion().joints.size(), 0.0);
+  pose[joint] = motion().sample(t)[static_cast<Eigen::Index>(joint)];
+  std::vector<bool> set(motion().joints.size(), false);
+  set[joint] = true;
+  // A partial key sets one segment kind for the joint from here on: the one it splits.
+  const Interpolation interp = [&] {
+    for (std::size_t k = motion().keys.size(); k-- > 0;)
+      if (motion().keys[k].time <= t && motion().keys[k].sets(joint))
+        return motion().keys[k].interp;
+    return motion().keys.empty() ? Interpolation::Linear : motion().keys.front().interp;
+  }();
+  const std::size_t k =
+      document_.history()
+          .perform(std::make_unique<InsertKey>(t, std::move(pose), interp, std::move(set)))
+          .index();
+  select_key(k);
+  joint_ = static_cast<int>(joint);
+  return {k, nudged};
+}
+
+double Editor::insertion_time() const {
+  const auto& keys = motion().keys;
+  const auto at = [&](double t) {
+    return std::any_of(keys.begin(), keys.end(), [&](const Key& key) { return key.time == t; });
+  };
+  if (!at(playhead_)) return playhead_;
+  const double nudged = std::round((playhead_ + kInsertNudge) * 1e6) / 1e6;
+  const bool inside = motion().loop ? nudged < motion().period : true;
+  if (at(nudged) || !inside) {
+    throw std::invalid_argument("a key is already at the playhead (" + shortest_text(playhead_) +
+                                " s) and " + shortest_text(nudged) + " s is " +
+                                (inside ? "taken too" : "past the loop period") +
+                                "; move the playhead to where the new key goes");
+  }
+  return nudged;
+}
+
+void Editor::unset_joint(std::size_t key, std::size_t joint) {
+  document_.history().perform(std::make_unique<UnsetJoint>(key, joint));
+}
+
+void Editor::set_joint_keyed(std::size_t key, std::size_t joint, bool keyed) {
+  if (key >= motion().keys.size() || joint >= motion().joints.size()) return;
+  if (motion().keys[key].sets(joint) == keyed) return;
+  if (!keyed) return unset_joint(key, joint);
+  // Keying a joint at the angle it already has there: the curve is unchanged at the key.
+  const double angle = motion().sample(motion().keys[key].time)[static_cast<Eigen::Index>(joint)];
+  set_angle(key, joint, angle);
+}
+
+std::size_t Editor::set_key_point(std::size_t key, std::size_t joint, double time,
+                                  double radians) {
+  std::vector<std::unique_ptr<MotionEdit>> parts;
+  parts.push_back(std::make_unique<SetAngle>(key, joint, radians));
+  parts.push_back(std::make_unique<MoveKey>(key, time));
+  auto& group = document_.history().perform(
+      std::make_unique<EditGroup>("Move key point", std::move(parts)));
+  const std::size_t k = static_cast<MoveKey&>(group.part(1)).new_index();
+  select_key(k);
+  joint_ = static_cast<int>(joint);
+  return k;
+}
+
+void Editor::move_selected_keys(double shift) {
+  if (keys_.empty()) throw std::invalid_argument("no key selected");
+  const auto& edit =
+      document_.history().perform(std::make_unique<RetimeKeys>(RetimeKeys::moved(keys_, shift)));
+  select_placed(edit.new_indices());
+}
+
+void Editor::retime_selected(double factor, double pivot) {
+  if (keys_.empty()) throw std::invalid_argument("no key selected");
+  const auto& edit =
+      document_.history().perform(std::make_unique<RetimeKeys>(keys_, factor, pivot));
+  select_placed(edit.new_indices());
+}
+
+double Editor::selection_start() const {
+  return keys_.empty() ? playhead_ : motion().keys[*keys_.begin()].time;
+}
+
+void Editor::paste_keys() {
+  if (copied_keys_.empty())
+    throw std::invalid_argument("no keys copied yet (Ctrl+C copies the selected keys)");
+  const auto& edit =
+      document_.history().perform(std::make_unique<PasteKeys>(copied_keys_, playhead_));
+  select_placed(edit.new_indices());
+}
+
+// After an edit that re-sorted keys: its keys are the selection, the first the primary one,
+// and the playhead stays where it was.
+void Editor::select_placed(const std::set<std::size_t>& placed) {
+  const double playhead = playhead_;
+  select_keys(placed);
+  playhead_ = std::clamp(playhead, 0.0, timeline_end());
+}
+
 void Editor::delete_selected() {
   if (keys_.empty()) throw std::invalid_argument("no key selected");
   if (keys_.size() >= motion().keys.size())
@@ -181,6 +291,7 @@ void Editor::set_looping(bool loop) {
 
 void Editor::copy_pose() {
   clipboard_ = key_ ? sg::copy_pose(motion(), *key_) : copy_pose_at(motion(), playhead_);
+  if (!keys_.empty()) copied_keys_ = copy_keys(motion(), keys_);
 }
 
 void Editor::paste_pose() {

@@ -55,15 +55,44 @@ class Editor {
   // The script's `set JOINT DEGREES` on the selected key.
   void set_selected_angle(const std::string& joint, double degrees);
   std::size_t insert_key(double time);  // returns the new key's index, which is selected
-  void delete_selected();               // every selected key, one undo step each
+  // Insert at the playhead (the Insert key, the button). Selecting a key puts the playhead on
+  // it, so a plain insert there would nearly always be refused: a key already at the playhead
+  // gets the new one a nudge (kInsertNudge) later, if that time is free and inside the motion.
+  struct Inserted {
+    std::size_t key;
+    bool nudged;  // the key went kInsertNudge after the playhead
+  };
+  Inserted insert_key_at_playhead();
+  // A partial key at the playhead that sets only `joint`, at its angle there (nudged likewise).
+  Inserted insert_joint_key_at_playhead(std::size_t joint);
+  // A partial key stops (or starts) setting a joint: the joint is then interpolated across it.
+  void unset_joint(std::size_t key, std::size_t joint);
+  void set_joint_keyed(std::size_t key, std::size_t joint, bool keyed);
+  void delete_selected();  // every selected key, one undo step each
   void move_key(std::size_t key, double time);
+  // The curve editor's drag of a key's point: the joint's angle there and the key's time, one
+  // undo step; the key stays selected where it lands. Returns its new index.
+  std::size_t set_key_point(std::size_t key, std::size_t joint, double time, double radians);
+  // The selected keys `shift` seconds later (a drag of a selection): one undo step, and they
+  // stay selected where they land.
+  void move_selected_keys(double shift);
+  // The selected keys' timing scaled by factor about `pivot` (seconds): one undo step.
+  void retime_selected(double factor, double pivot);
+  // The first selected key's time: the retime's default pivot.
+  double selection_start() const;
   void set_interpolation(std::size_t key, Interpolation interp);
   void set_loop(bool loop, double period);
   // The loop switch: looping gets a period 0.2 s after the last key (then editable).
   void set_looping(bool loop);
-  void copy_pose();   // of the selected key, or q(playhead) without one
-  void paste_pose();  // onto the selected key
+  // Ctrl+C: the pose of the selected key (or q(playhead) without one), and the selected keys.
+  void copy_pose();
+  void paste_pose();  // Ctrl+V: the pose onto the selected key
   bool has_clipboard() const { return !clipboard_.empty(); }
+  // Ctrl+Shift+V: the copied keys at the playhead, their spacing kept (copy, move the
+  // playhead, paste: a range duplicated); they become the selection.
+  void paste_keys();
+  bool has_copied_keys() const { return !copied_keys_.empty(); }
+  std::size_t copied_key_count() const { return copied_keys_.size(); }
   void mirror_key();
   void mirror_motion();
   void scale_timing(double factor);
@@ -83,6 +112,9 @@ class Editor {
 
  private:
   void keep_selection_valid();
+  void select_placed(const std::set<std::size_t>& placed);
+  // The playhead, or a nudge after it when a key is already there (throws when that is taken).
+  double insertion_time() const;
   std::size_t require_selected() const;
 
   MotionDocument document_;
@@ -93,8 +125,13 @@ class Editor {
   int joint_ = 0;
   double playhead_ = 0;
   std::vector<double> clipboard_;
+  std::vector<Key> copied_keys_;  // times from the first copied key
   std::optional<std::pair<std::size_t, double>> dragged_;
 };
+
+// How much later than the playhead the Insert key goes when a key is already there: the dope
+// sheet's snapping step.
+inline constexpr double kInsertNudge = 0.01;
 
 // A new motion for the robot: one key at t = 0 with every joint at 0 (clamped into its limits).
 Motion new_motion(const std::vector<JointLimit>& limits, const std::string& name = "untitled");

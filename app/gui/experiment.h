@@ -43,6 +43,10 @@ class Experiment {
   void record(const Motion& motion, int runs);
   void replay(double seconds);
   void pause(bool paused) { worker_.set_paused(paused); }
+  // A job runs or has been asked for and not yet taken by the simulation thread (view() says
+  // so only after the next sync), and whether it is paused, as of now.
+  bool job_active() const { return worker_.busy(); }
+  bool paused() const { return worker_.paused(); }
   void stop() { worker_.stop(); }
   // While paused: advance `seconds` of simulated time, then pause again.
   void step(double seconds) { worker_.step(seconds); }

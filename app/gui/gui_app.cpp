@@ -251,11 +251,21 @@ void GuiApp::start_replay(double seconds) {
 }
 
 void GuiApp::toggle_pause() {
-  const SimView& v = experiment.view();
-  if (v.running)
-    experiment.pause(!v.paused);
+  if (experiment.job_active())
+    experiment.pause(!experiment.paused());
   else
     attempt("play", [&] { start_play(experiment.play_seconds); });
+}
+
+void GuiApp::insert_key_at_playhead() {
+  attempt("insert key", [&] {
+    const Editor::Inserted inserted = editor.insert_key_at_playhead();
+    if (inserted.nudged) {
+      post("a key was already at the playhead: inserted key " + std::to_string(inserted.key) +
+           " 10 ms later");
+    }
+    viewport.source = ViewportSource::Editor;
+  });
 }
 
 void GuiApp::set_view_mode(ViewMode mode) {
@@ -431,6 +441,8 @@ void GuiApp::handle_shortcuts(Platform& platform) {
     ask_open();
   } else if (ctrl && named(ImGuiKey_C)) {
     attempt("copy pose", [&] { editor.copy_pose(); });
+  } else if (ctrl && io.KeyShift && named(ImGuiKey_V)) {
+    attempt("paste keys", [&] { editor.paste_keys(); });
   } else if (ctrl && named(ImGuiKey_V)) {
     attempt("paste pose", [&] { editor.paste_pose(); });
   } else if (!ctrl && named(ImGuiKey_Space)) {
@@ -438,7 +450,7 @@ void GuiApp::handle_shortcuts(Platform& platform) {
   } else if (!ctrl && named(ImGuiKey_Delete)) {
     attempt("delete key", [&] { editor.delete_selected(); });
   } else if (!ctrl && named(ImGuiKey_Insert)) {
-    attempt("insert key", [&] { editor.insert_key(editor.playhead()); });
+    insert_key_at_playhead();
   } else if (!ctrl && named(ImGuiKey_LeftArrow, true)) {
     editor.step_key(-1);
     viewport.source = ViewportSource::Editor;

@@ -113,9 +113,16 @@ class GuiApp {
   void accept_recovery();
   void decline_recovery();
 
+  // Insert at the playhead (Insert, the dope sheet's button, Edit menu): says so when the key
+  // went a nudge later because one was already there (Editor::insert_key_at_playhead).
+  void insert_key_at_playhead();
+
   void start_play(double seconds);
   void start_record(int runs);
   void start_replay(double seconds);
+  // Space: pauses or resumes the job, or starts a play. A job just started counts as running
+  // even before the simulation thread has taken it, so a second Space pauses it instead of
+  // starting another.
   void toggle_pause();
 
   void set_view_mode(ViewMode mode);
@@ -155,6 +162,7 @@ class GuiApp {
   GraphViewState graph_view;
   ViewportState viewport;
   DopeSheetState dope_sheet;
+  CurveEditorState curve_editor;
   PosePanelState pose_panel;
   ConditionFieldState condition_field;
   Messages messages;

@@ -36,13 +36,27 @@ void edit_menu(GuiApp& app) {
   if (ImGui::MenuItem(redo.c_str(), "Ctrl+Y", false, h.can_redo())) ed.redo();
   ImGui::Separator();
   const bool key = ed.selected_key().has_value();
-  if (ImGui::MenuItem("Insert key at playhead", "Insert"))
-    app.attempt("insert key", [&] { ed.insert_key(ed.playhead()); });
+  if (ImGui::MenuItem("Insert key at playhead", "Insert")) app.insert_key_at_playhead();
+  const int joint = ed.selected_joint();
+  const std::string joint_key =
+      joint >= 0 && joint < static_cast<int>(ed.motion().joints.size())
+          ? "Insert key for " + ed.motion().joints[static_cast<std::size_t>(joint)] + " only"
+          : std::string("Insert key for the selected joint only");
+  if (ImGui::MenuItem(joint_key.c_str(), "Alt+double-click"))
+    app.attempt("insert key",
+                [&] { ed.insert_joint_key_at_playhead(static_cast<std::size_t>(joint)); });
   if (ImGui::MenuItem("Delete selected keys", "Delete", false, key))
     app.attempt("delete key", [&] { ed.delete_selected(); });
-  if (ImGui::MenuItem("Copy pose", "Ctrl+C")) app.attempt("copy pose", [&] { ed.copy_pose(); });
+  if (ImGui::MenuItem("Copy pose and selected keys", "Ctrl+C"))
+    app.attempt("copy pose", [&] { ed.copy_pose(); });
   if (ImGui::MenuItem("Paste pose", "Ctrl+V", false, key && ed.has_clipboard()))
     app.attempt("paste pose", [&] { ed.paste_pose(); });
+  const std::string paste_keys =
+      "Paste " + std::to_string(ed.copied_key_count()) + " keys at playhead";
+  if (ImGui::MenuItem(paste_keys.c_str(), "Ctrl+Shift+V", false, ed.has_copied_keys()))
+    app.attempt("paste keys", [&] { ed.paste_keys(); });
+  if (ImGui::MenuItem("Retime selected keys...", nullptr, false, key))
+    app.dope_sheet.retime_open = true;
   if (ImGui::MenuItem("Mirror key left/right", nullptr, false, key))
     app.attempt("mirror key", [&] { ed.mirror_key(); });
   if (ImGui::MenuItem("Mirror whole motion"))

@@ -18,6 +18,8 @@ float draw_menu_bar(GuiApp& app);
 void draw_viewport_panel(GuiApp& app);
 void draw_graph_panel(GuiApp& app);
 void draw_dope_sheet_panel(GuiApp& app);
+// The dope sheet's "Curves" tab (curve_editor_panel.cpp).
+void draw_curve_editor(GuiApp& app);
 void draw_pose_panel(GuiApp& app);
 void draw_transport_panel(GuiApp& app);
 void draw_experiment_panel(GuiApp& app);

@@ -1,6 +1,8 @@
 // The pose panel: the selected key's time, interpolation and one slider per joint within the
 // joint's limits (degrees). A slider being dragged previews in the viewport and becomes one
-// undoable SetAngle when released. Also the key's pose clipboard, mirroring and the loop.
+// undoable SetAngle when released. The box before a slider says whether the key sets that
+// joint: cleared, the joint is interpolated across the key (a partial key), and dragging its
+// slider sets it again. Also the key's pose clipboard, mirroring and the loop.
 // What the widgets hold while dragged lives in GuiApp::pose_panel (panel_state.h).
 #include <algorithm>
 #include <cmath>
@@ -8,6 +10,7 @@
 
 #include "app/gui/panels.h"
 #include "keyframes/angle_units.h"
+#include "keyframes/motion_edit.h"
 
 namespace sg {
 
@@ -95,7 +98,10 @@ void draw_pose_panel(GuiApp& app) {
     ImGui::PopID();
     ImGui::Separator();
 
-    const std::vector<double> shown = key ? m.keys[*key].angles : ed.preview_pose();
+    // A partial key shows the angles its unset joints have there, from their own keys.
+    const std::vector<double> shown = !key                     ? ed.preview_pose()
+                                      : m.keys[*key].is_full() ? m.keys[*key].angles
+                                                               : copy_pose(m, *key);
     w.degrees.resize(m.joints.size());
     const std::vector<JointLimit>& limits = ed.limits();
     bool any_active = false;
@@ -109,7 +115,20 @@ void draw_pose_panel(GuiApp& app) {
         const double hi = j < limits.size() ? limit_degrees(limits[j].upper, 180) : 180;
         ImGui::PushID(jj);
         const bool selected = jj == ed.selected_joint();
+        const bool keyed = !key || m.keys[*key].sets(j);
+        if (key) {
+          bool box = keyed;
+          if (ImGui::Checkbox("##keyed", &box))
+            app.attempt("key joint", [&] { ed.set_joint_keyed(*key, j, box); });
+          if (ImGui::IsItemHovered())
+            ImGui::SetTooltip(keyed ? "the key sets %s: clear to interpolate it across the key"
+                                    : "the key leaves %s to interpolation: tick to key it here",
+                              m.joints[j].c_str());
+          ImGui::SameLine();
+        }
         if (selected) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.78f, 0.35f, 1));
+        if (!keyed && !selected)
+          ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.55f, 0.55f, 0.6f, 1));
         ImGui::SetNextItemWidth(-128);
         ImGui::SliderFloat("##angle", &w.degrees[j], static_cast<float>(lo), static_cast<float>(hi),
                            "%.1f deg", ImGuiSliderFlags_AlwaysClamp);
@@ -125,7 +144,7 @@ void draw_pose_panel(GuiApp& app) {
                       [&] { ed.set_angle(*key, j, degrees_to_radians(w.degrees[j])); });
         ImGui::SameLine();
         ImGui::TextUnformatted(m.joints[j].c_str());
-        if (selected) ImGui::PopStyleColor();
+        if (selected || !keyed) ImGui::PopStyleColor();
         // A joint selected elsewhere (dope sheet, script) is scrolled into view once.
         if (selected && w.scrolled_to != jj) {
           ImGui::SetScrollHereY(0.5f);

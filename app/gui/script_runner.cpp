@@ -144,6 +144,11 @@ void ScriptRunner::run(GuiApp& app, const UiAction& a) {
                          std::chrono::duration<double>(a.number));
       break;
     case UiActionKind::View:
+      if (a.text == "curves" || a.text == "keys") {  // the dope sheet's tab
+        app.dope_sheet.curves = a.text == "curves";
+        app.dope_sheet.show_tab = true;
+        break;
+      }
       app.set_view_mode(a.text == "viewport" ? ViewMode::Viewport
                         : a.text == "graph"  ? ViewMode::Graph
                                              : ViewMode::Both);

@@ -206,6 +206,7 @@ void SimWorker::thread_main() {
       shared_.job = request.kind;
       shared_.job_id = ++jobs_started_;
       shared_.running = true;
+      shared_.paused = paused_;  // paused before the thread took it (Space twice in a frame)
       shared_.duration = request.kind == SimJobKind::Record
                              ? request.runs * (request.motion.loop ? request.motion.period
                                                                    : request.motion.duration())

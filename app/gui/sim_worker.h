@@ -96,6 +96,7 @@ class SimWorker {
   void stop();
   void set_speed(double speed);
   bool busy() const;
+  bool paused() const { return paused_; }
   // Blocks until no job runs (the headless script's `wait`); false after timeout_s.
   bool wait_idle(double timeout_s) const;
 

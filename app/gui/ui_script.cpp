@@ -156,8 +156,9 @@ std::vector<UiAction> parse_ui_script(const std::string& text, const std::string
         break;
     }
     if (a.kind == UiActionKind::View && a.text != "viewport" && a.text != "graph" &&
-        a.text != "both")
-      throw InputError(file, line, "view: '" + a.text + "' is not viewport, graph or both");
+        a.text != "both" && a.text != "curves" && a.text != "keys")
+      throw InputError(file, line,
+                       "view: '" + a.text + "' is not viewport, graph, both, curves or keys");
     if (a.kind == UiActionKind::Menu &&
         std::find(std::begin(kMenuItems), std::end(kMenuItems), a.text) == std::end(kMenuItems))
       throw InputError(

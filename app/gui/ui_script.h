@@ -18,6 +18,7 @@
 //   frames N                      render N frames
 //   sleep SECONDS                 stay idle for SECONDS of real time, frames still drawn
 //   view viewport|graph|both      which panels the screenshot emphasises
+//   view curves|keys              the dope sheet's tab: the curve editor or the keys
 //   screenshot PATH               write the current frame as PNG
 //   recover                       accept the offer to recover an autosave (after `load`)
 //   node ID                       click graph node ID in the graph view (inspect its posture)

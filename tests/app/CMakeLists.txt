@@ -3,7 +3,7 @@ set(SG_APP_TEST_ENV "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/rende
 sg_add_test(test_app_ui_script test_ui_script.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_sim_worker test_sim_worker.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_motion_document test_motion_document.cpp LIBS sensegraph_gui)
-sg_add_test(test_app_editor test_editor.cpp LIBS sensegraph_gui)
+sg_add_test(test_app_editor test_editor.cpp test_curve_axes.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_settings test_app_settings.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_file_browser test_file_browser.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_graph_view test_graph_view.cpp LIBS sensegraph_gui)
@@ -32,6 +32,10 @@ add_dependencies(test_app_gui_crash_recovery sensegraph)
 sg_add_test(test_app_redraw_on_change test_redraw_on_change.cpp LIBS sensegraph_gui
   ENVIRONMENT ${SG_APP_TEST_ENV})
 target_compile_definitions(test_app_redraw_on_change PRIVATE SG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Space pressed twice in one frame starts one play and pauses it.
+sg_add_test(test_app_gui_transport test_gui_transport.cpp LIBS sensegraph_gui
+  ENVIRONMENT ${SG_APP_TEST_ENV})
+target_compile_definitions(test_app_gui_transport PRIVATE SG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The engines that hand jobs to GNU parallel and to Slurm (a one-node cluster started by the
 # test as root, tests/slurm/one_node_cluster.sh), against the local engine's results. One at a
 # time: each test process starts its own cluster, and they would share the machine's munged.

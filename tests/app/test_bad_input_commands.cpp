@@ -140,8 +140,8 @@ TEST(BadInputCommands, WrongTypesDuplicateJointsAndNonFiniteNumbersInAMotion) {
   const int joint_line = line_of(good, "\"waist_yaw\"");  // the second of the two
   expect_refused(replaced(good, "\"neck_yaw\"", "\"waist_yaw\""), joint_line,
                  "duplicate key \"waist_yaw\"");
-  expect_refused(replaced(good, "\"version\": 1", "\"version\": 2"), 3,
-                 "format version 2 is newer than this sensegraph reads (version 1)");
+  expect_refused(replaced(good, "\"version\": 1", "\"version\": 3"), 3,
+                 "format version 3 is newer than this sensegraph reads (version 2)");
 }
 
 // --- robot files (inspect --robot, --side) ---------------------------------------------------

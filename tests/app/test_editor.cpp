@@ -150,5 +150,113 @@ TEST(Editor, ANewMotionHasOneKeyWithinTheLimits) {
   }
 }
 
+TEST(Editor, InsertAtThePlayheadOnAKeyGoesANudgeLaterAndSaysSo) {
+  Editor ed = crawl_editor();
+  ed.select_key(2);  // the playhead is on key 2 now
+  const double t = ed.motion().keys[2].time;
+  const std::size_t before = ed.motion().keys.size();
+  const Editor::Inserted inserted = ed.insert_key_at_playhead();
+  EXPECT_TRUE(inserted.nudged);
+  EXPECT_EQ(inserted.key, 3u);
+  EXPECT_NEAR(ed.motion().keys[3].time, t + kInsertNudge, 1e-9);
+  EXPECT_EQ(ed.motion().keys.size(), before + 1);
+  // Off a key, the key goes at the playhead itself.
+  ed.set_playhead(t + 0.05);
+  EXPECT_FALSE(ed.insert_key_at_playhead().nudged);
+  // On a key whose nudge is taken too: a message that says what to do, and nothing changes.
+  ed.set_playhead(t);
+  const Motion motion = ed.motion();
+  try {
+    ed.insert_key_at_playhead();
+    FAIL() << "inserted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("is taken too; move the playhead"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(ed.motion(), motion);
+}
+
+TEST(Editor, DraggingASelectionMovesEveryKeyOfItInOneUndoStep) {
+  Editor ed = crawl_editor();
+  const Motion original = ed.motion();
+  ed.select_keys({1, 2, 3});
+  ed.move_selected_keys(0.04);
+  for (std::size_t k : {1u, 2u, 3u})
+    EXPECT_NEAR(ed.motion().keys[k].time, original.keys[k].time + 0.04, 1e-12);
+  EXPECT_EQ(ed.motion().keys[4].time, original.keys[4].time);
+  EXPECT_EQ(ed.selected_keys(), (std::set<std::size_t>{1, 2, 3}));
+  EXPECT_TRUE(ed.undo());
+  EXPECT_EQ(ed.motion(), original);
+}
+
+TEST(Editor, CopiedKeysPasteAtThePlayheadAsARangeAndRetimeScalesIt) {
+  Editor ed = crawl_editor();
+  const Motion original = ed.motion();
+  ASSERT_TRUE(original.loop);
+  ed.select_keys({0, 1});
+  ed.copy_pose();
+  ASSERT_EQ(ed.copied_key_count(), 2u);
+  // Into a loop made a second longer, after its last key.
+  ed.set_loop(true, original.period + 1.0);
+  const double end = original.period;
+  ed.set_playhead(end + 0.3);
+  ed.paste_keys();
+  const std::size_t n = original.keys.size();
+  ASSERT_EQ(ed.motion().keys.size(), n + 2);
+  EXPECT_DOUBLE_EQ(ed.motion().keys[n].time, end + 0.3);
+  EXPECT_DOUBLE_EQ(ed.motion().keys[n + 1].time,
+                   end + 0.3 + original.keys[1].time - original.keys[0].time);
+  EXPECT_EQ(ed.motion().keys[n + 1].angles, original.keys[1].angles);
+  EXPECT_EQ(ed.selected_keys(), (std::set<std::size_t>{n, n + 1}));
+  // The pasted range twice as slow, about its first key.
+  const double gap = ed.motion().keys[n + 1].time - ed.motion().keys[n].time;
+  ed.retime_selected(2.0, ed.selection_start());
+  EXPECT_DOUBLE_EQ(ed.motion().keys[n + 1].time - ed.motion().keys[n].time, 2 * gap);
+  EXPECT_EQ(ed.document().history().undo_label(), "Retime keys");
+}
+
+TEST(Editor, AKeyCanLeaveAJointToInterpolationAndTakeItBack) {
+  Editor ed = crawl_editor();
+  const std::size_t knee = ed.joint_index("l_knee_pitch");
+  const double at_key = ed.motion().keys[2].angles[knee];
+  ed.set_joint_keyed(2, knee, false);
+  EXPECT_FALSE(ed.motion().keys[2].sets(knee));
+  EXPECT_TRUE(ed.motion().has_partial_keys());
+  // Keyed again, at the angle the curve has there now (not the old one).
+  const double interpolated =
+      ed.motion().sample(ed.motion().keys[2].time)[static_cast<Eigen::Index>(knee)];
+  ed.set_joint_keyed(2, knee, true);
+  EXPECT_TRUE(ed.motion().keys[2].is_full());
+  EXPECT_EQ(ed.motion().keys[2].angles[knee], interpolated);
+  EXPECT_TRUE(ed.undo());
+  EXPECT_TRUE(ed.undo());
+  EXPECT_EQ(ed.motion().keys[2].angles[knee], at_key);
+  // A key for one joint at the playhead, between two keys.
+  ed.set_playhead(0.5 * (ed.motion().keys[1].time + ed.motion().keys[2].time));
+  const Eigen::VectorXd before = ed.motion().sample(ed.playhead());
+  const Editor::Inserted inserted = ed.insert_joint_key_at_playhead(knee);
+  EXPECT_EQ(ed.motion().keys[inserted.key].set_count(ed.motion().joints.size()), 1u);
+  EXPECT_TRUE((ed.motion().sample(ed.playhead()) - before).isZero(1e-12));
+}
+
+TEST(Editor, ACurvePointDragMovesTheAngleAndTheTimeInOneUndoStep) {
+  Editor ed = crawl_editor();
+  const Motion original = ed.motion();
+  const std::size_t knee = ed.joint_index("l_knee_pitch");
+  const double t = 0.5 * (original.keys[3].time + original.keys[4].time);
+  const std::size_t k = ed.set_key_point(3, knee, t, degrees_to_radians(50));
+  EXPECT_EQ(k, 3u);
+  EXPECT_EQ(ed.motion().keys[3].time, t);
+  EXPECT_DOUBLE_EQ(ed.motion().keys[3].angles[knee], degrees_to_radians(50));
+  EXPECT_EQ(ed.selected_key(), 3u);
+  EXPECT_EQ(ed.document().history().undo_label(), "Move key point");
+  EXPECT_TRUE(ed.undo());
+  EXPECT_EQ(ed.motion(), original);
+  // Onto another key's time: refused whole, the angle too.
+  EXPECT_THROW(ed.set_key_point(3, knee, original.keys[4].time, degrees_to_radians(50)),
+               std::invalid_argument);
+  EXPECT_EQ(ed.motion(), original);
+}
+
 }  // namespace
 }  // namespace sg

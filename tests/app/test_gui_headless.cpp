@@ -459,12 +459,12 @@ TEST(GuiKeys, AltWithAShortcutsKeyDoesNothing) {
 
 // Insert adds a key at the playhead, which End moves off the keys of a new motion (one key at
 // 0 s, timeline to 1 s). On a key's time (Home here) it is refused with a message.
-TEST(GuiKeys, InsertAddsAKeyAtThePlayhead) {
+TEST(GuiKeys, InsertAddsAKeyAtThePlayheadOrANudgeAfterAKeyThere) {
   TempDir dir("gui_keys_insert");
-  const std::string inserted = dir / "inserted.png", refused = dir / "refused.png";
+  const std::string inserted = dir / "inserted.png", nudged = dir / "nudged.png";
   const Outcome r = run_headless(dir, "key end\nkey insert\nscreenshot " + inserted + "\nsave " +
                                           (dir / "inserted.json") + "\nkey home\nkey insert\n" +
-                                          "screenshot " + refused + "\n");
+                                          "screenshot " + nudged + "\n");
   ASSERT_EQ(r.code, 0) << r.err;
   const Motion m = load_saved(dir / "inserted.json");
   ASSERT_EQ(m.keys.size(), 2u);
@@ -473,12 +473,15 @@ TEST(GuiKeys, InsertAddsAKeyAtThePlayhead) {
   const auto info = frame_info(inserted);
   EXPECT_EQ(info["keys"], 2);
   EXPECT_EQ(info["selected_key"], 1);
-  const auto after = frame_info(refused);
-  EXPECT_EQ(after["keys"], 2);
-  EXPECT_DOUBLE_EQ(after["playhead"].get<double>(), 0.0);
+  // Home puts the playhead on key 0: the key goes 10 ms later, and the app says so.
+  const auto after = frame_info(nudged);
+  EXPECT_EQ(after["keys"], 3);
+  EXPECT_EQ(after["selected_key"], 1);
+  EXPECT_DOUBLE_EQ(after["playhead"].get<double>(), 0.01);
   bool said = false;
   for (const auto& message : after["messages"])
-    said |= message.get<std::string>().rfind("insert key: ", 0) == 0;
+    said |= message.get<std::string>().find(
+                "already at the playhead: inserted key 1 10 ms later") != std::string::npos;
   EXPECT_TRUE(said) << after["messages"];
 }
 

@@ -81,7 +81,7 @@ TEST(UiScript, RejectsBadLinesWithTheirLineNumber) {
   expect_rejected("record 2.5\n", 1, "not a whole number");
   expect_rejected("record 0\n", 1, "outside");
   expect_rejected("set knee 720\n", 1, "outside");
-  expect_rejected("view sideways\n", 1, "not viewport, graph or both");
+  expect_rejected("view sideways\n", 1, "not viewport, graph, both, curves or keys");
   expect_rejected("save a b\n", 1, "takes 0 or 1 arguments, got 2");
 }
 

@@ -209,8 +209,8 @@ TEST(Physics, ABlowUpEndsTheRunWithAnErrorNotACrash) {
   m.name = "wave";
   m.joints.clear();
   for (const RobotJoint& j : wild.joints) m.joints.push_back(j.name);
-  Key a{0.0, std::vector<double>(22, 0.0), Interpolation::Linear};
-  Key b{0.5, std::vector<double>(22, 0.5), Interpolation::Linear};
+  Key a{0.0, std::vector<double>(22, 0.0), Interpolation::Linear, {}};
+  Key b{0.5, std::vector<double>(22, 0.5), Interpolation::Linear, {}};
   m.keys = {a, b};
   SimConfig config;
   RunOptions options;

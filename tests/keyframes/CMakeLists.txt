@@ -5,6 +5,7 @@ sg_add_test(keyframes_tests
   test_input_file.cpp
   test_json_document.cpp
   test_json_fields.cpp
+  test_key_range_edit.cpp
   test_mirror.cpp
   test_motion_bad_input.cpp
   test_motion_edit.cpp
@@ -13,4 +14,5 @@ sg_add_test(keyframes_tests
   test_motion_validate.cpp
   test_motion_write.cpp
   test_name_suggestion.cpp
+  test_partial_keys.cpp
   LIBS sensegraph_keyframes)

@@ -92,9 +92,9 @@ inline Motion three_key_motion() {
   Motion motion;
   motion.name = "test";
   motion.joints = joint_names();
-  motion.keys = {Key{0.0, uniform_pose(0), Interpolation::Cubic},
-                 Key{0.5, uniform_pose(20), Interpolation::Linear},
-                 Key{1.25, uniform_pose(-10), Interpolation::Step}};
+  motion.keys = {Key{0.0, uniform_pose(0), Interpolation::Cubic, {}},
+                 Key{0.5, uniform_pose(20), Interpolation::Linear, {}},
+                 Key{1.25, uniform_pose(-10), Interpolation::Step, {}}};
   return motion;
 }
 

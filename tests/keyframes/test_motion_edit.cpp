@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "edit_fixtures.h"
 #include "fixtures.h"
 #include "keyframes/edit_history.h"
 #include "keyframes/mirror.h"
@@ -14,37 +15,8 @@ namespace sg {
 namespace {
 
 using test::deg;
-
-// Performs the edit on `original` and checks that undo gives `original` back bitwise and redo
-// the edited motion; returns the edited motion.
-Motion edited_and_undoable(const Motion& original, std::unique_ptr<MotionEdit> edit,
-                           const std::vector<JointLimit>& limits = test::robot_joints()) {
-  EditHistory history(original, limits);
-  history.perform(std::move(edit));
-  const Motion edited = history.motion();
-  EXPECT_NE(edited, original) << "the edit changed nothing";
-  EXPECT_TRUE(history.undo());
-  EXPECT_EQ(history.motion(), original);
-  EXPECT_TRUE(history.redo());
-  EXPECT_EQ(history.motion(), edited);
-  return edited;
-}
-
-// The edit must be refused with std::invalid_argument whose message contains `why`, leaving
-// the motion and the history as they were.
-void expect_rejected(const Motion& original, std::unique_ptr<MotionEdit> edit,
-                     const std::string& why,
-                     const std::vector<JointLimit>& limits = test::robot_joints()) {
-  EditHistory history(original, limits);
-  try {
-    history.perform(std::move(edit));
-    ADD_FAILURE() << "accepted; expected \"" << why << "\"";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
-  }
-  EXPECT_EQ(history.motion(), original);
-  EXPECT_FALSE(history.can_undo());
-}
+using test::edited_and_undoable;
+using test::expect_rejected;
 
 double max_difference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return (a - b).cwiseAbs().maxCoeff();
@@ -85,7 +57,7 @@ TEST(InsertKey, GivenPoseAndInterpolationOutsideTheKeys) {
   const Motion edited =
       edited_and_undoable(original, std::make_unique<InsertKey>(3.0, pose, Interpolation::Step));
   ASSERT_EQ(edited.keys.size(), 4u);
-  EXPECT_EQ(edited.keys[3], (Key{3.0, pose, Interpolation::Step}));
+  EXPECT_EQ(edited.keys[3], (Key{3.0, pose, Interpolation::Step, {}}));
   EXPECT_EQ(edited.duration(), 3.0);
 }
 

@@ -154,17 +154,17 @@ TEST(MotionFileErrors, WrongFormat) {
 TEST(MotionFileErrors, NewerVersionSaysSo) {
   expect_input_error(R"({
   "format": "sensegraph-motion",
-  "version": 2, "name": "wave", "keys": []
+  "version": 3, "name": "wave", "keys": []
 })",
                      3,
-                     "format version 2 is newer than this sensegraph reads (version 1); update "
+                     "format version 3 is newer than this sensegraph reads (version 2); update "
                      "sensegraph to read this file");
 }
 
 TEST(MotionFileErrors, OlderOrInvalidVersion) {
   expect_input_error(R"({"format": "sensegraph-motion",
   "version": 0, "name": "wave", "keys": []})",
-                     2, "unsupported format version 0 (this sensegraph reads version 1)");
+                     2, "unsupported format version 0 (this sensegraph reads version 2)");
   expect_input_error(R"({"format": "sensegraph-motion",
   "version": -3, "name": "wave", "keys": []})",
                      2, "unsupported format version -3");

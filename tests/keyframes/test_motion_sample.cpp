@@ -17,7 +17,7 @@ Motion one_joint(std::vector<std::pair<double, double>> keys, Interpolation inte
   Motion motion;
   motion.name = "m";
   motion.joints = {"j"};
-  for (const auto& [time, angle] : keys) motion.keys.push_back(Key{time, {angle}, interp});
+  for (const auto& [time, angle] : keys) motion.keys.push_back(Key{time, {angle}, interp, {}});
   motion.loop = loop;
   motion.period = period;
   return motion;
@@ -260,8 +260,8 @@ TEST(MotionSample, SingleKeyIsAConstantPose) {
 TEST(MotionSample, SamplesEveryJoint) {
   Motion motion;
   motion.joints = {"a", "b", "c"};
-  motion.keys = {Key{0.0, {0.0, 1.0, -1.0}, Interpolation::Linear},
-                 Key{1.0, {1.0, 1.0, 1.0}, Interpolation::Linear}};
+  motion.keys = {Key{0.0, {0.0, 1.0, -1.0}, Interpolation::Linear, {}},
+                 Key{1.0, {1.0, 1.0, 1.0}, Interpolation::Linear, {}}};
   const Eigen::VectorXd mid = motion.sample(0.5);
   ASSERT_EQ(mid.size(), 3);
   EXPECT_DOUBLE_EQ(mid[0], 0.5);

@@ -29,8 +29,8 @@ TEST(MotionWrite, ExactText) {
   motion.loop = true;
   motion.period = 1.5;
   motion.start.pitch = deg(10);
-  motion.keys = {Key{0.0, {deg(30), 0.0}, Interpolation::Cubic},
-                 Key{0.75, {deg(45), deg(-20.5)}, Interpolation::Step}};
+  motion.keys = {Key{0.0, {deg(30), 0.0}, Interpolation::Cubic, {}},
+                 Key{0.75, {deg(45), deg(-20.5)}, Interpolation::Step, {}}};
   const std::string expected = R"({
   "format": "sensegraph-motion",
   "version": 1,
