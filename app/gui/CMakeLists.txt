@@ -39,6 +39,8 @@ add_library(sensegraph_gui STATIC
   panel_layout.cpp
   sim_worker.cpp
   key_chord.cpp
+  mouse_action.cpp
+  mouse_gesture.cpp
   ui_script.cpp
   # platforms and the frame loop
   glfw_platform.cpp
@@ -46,6 +48,7 @@ add_library(sensegraph_gui STATIC
   headless_platform.cpp
   imgui_session.cpp
   key_press.cpp
+  mouse_press.cpp
   script_runner.cpp
   offscreen_texture.cpp
   # the app and its panels
@@ -64,6 +67,7 @@ add_library(sensegraph_gui STATIC
   transport_panel.cpp
   viewport_panel.cpp
   viewport_scene.cpp
+  widget_names.cpp
 )
 target_include_directories(sensegraph_gui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sensegraph_gui

@@ -2,7 +2,8 @@
 // time ruler to scrub the playhead. A key's diamond is filled in a joint's row where that
 // joint changes at the key, hollow where it holds. Click selects (Ctrl adds), dragging a key
 // moves it in time (one undoable MoveKey on release), dragging on empty rows box-selects,
-// double-click inserts a key. The drag lives in GuiApp::dope_sheet (panel_state.h).
+// double-click inserts a key. The drag lives in GuiApp::dope_sheet (panel_state.h). The keys,
+// the key area and the ruler are named as the script's mouse targets (name_keys).
 #include <algorithm>
 #include <cmath>
 
@@ -56,6 +57,7 @@ void ruler(GuiApp& app, const TimeAxis& axis, ImVec2 p0, float width) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   ImGui::SetCursorScreenPos(ImVec2(p0.x + kNameWidth, p0.y));
   ImGui::InvisibleButton("##ruler", ImVec2(std::max(1.0f, width - kNameWidth), kRulerHeight));
+  name_widget(app, "ruler");
   if (ImGui::IsItemActive()) {
     app.editor.set_playhead(axis.t(ImGui::GetIO().MousePos.x));
     app.viewport.source = ViewportSource::Editor;
@@ -152,6 +154,31 @@ void draw_keys(const Editor& ed, const DopeSheetState& s, const Grid& g, bool he
                 IM_COL32(255, 220, 110, 255));
 }
 
+// Where the script's mouse finds the keys: each key's diamond in each joint row on screen
+// (key:K:JOINT) and the visible part of the key area (key_area).
+void name_keys(GuiApp& app, const Grid& g) {
+  const Motion& m = app.editor.motion();
+  const ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 clip_min = dl->GetClipRectMin(), clip_max = dl->GetClipRectMax();
+  const ImVec2 area_min = ImGui::GetItemRectMin(), area_max = ImGui::GetItemRectMax();
+  name_widget(app, "key_area",
+              ImVec2(std::max(area_min.x, clip_min.x), std::max(area_min.y, clip_min.y)),
+              ImVec2(std::min(area_max.x, clip_max.x), std::min(area_max.y, clip_max.y)));
+  for (std::size_t j = 0; j < g.joints; ++j) {
+    const float y = g.row_y(j) + 0.5f * kRowHeight;
+    if (y - kKeyHalf < clip_min.y || y + kKeyHalf > clip_max.y) continue;  // scrolled away
+    for (std::size_t k = 0; k < m.keys.size(); ++k) {
+      const float x = g.axis.x(m.keys[k].time);
+      std::string name = "key:";
+      name += std::to_string(k);
+      name += ':';
+      name += m.joints[j];
+      name_widget(app, name, ImVec2(x - kKeyHalf, y - kKeyHalf),
+                  ImVec2(x + kKeyHalf, y + kKeyHalf));
+    }
+  }
+}
+
 // --- hit testing ---------------------------------------------------------------------------
 
 // The key whose column is under x, if any.
@@ -231,6 +258,7 @@ void rows(GuiApp& app, const Grid& g) {
   ImGui::InvisibleButton("##keys",
                          ImVec2(std::max(1.0f, g.axis.x1 - g.axis.x0 + 2 * kKeyHalf), g.height()));
   ImGui::PopID();
+  name_keys(app, g);
   begin_drag(app, s, g);
   const bool held = ImGui::IsItemActive();
   if (!held && s.drag != Drag::None) finish_drag(app, s, g);
@@ -250,9 +278,11 @@ void draw_dope_sheet_panel(GuiApp& app) {
     }
     if (ImGui::Button("Insert key"))
       app.attempt("insert key", [&] { ed.insert_key(ed.playhead()); });
+    name_widget(app, "button:Insert key");
     ImGui::SameLine();
     ImGui::BeginDisabled(!ed.selected_key());
     if (ImGui::Button("Delete key")) app.attempt("delete key", [&] { ed.delete_selected(); });
+    name_widget(app, "button:Delete key");
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::Text("%zu keys, %s %.3f s | playhead %.3f s", ed.motion().keys.size(),

@@ -48,6 +48,9 @@ std::string frame_info_json(const FrameInfo& info) {
                      {"time", n.time},
                      {"current", n.current}});
   j["nodes"] = std::move(nodes);
+  nlohmann::json widgets = nlohmann::json::object();
+  for (const auto& [name, r] : info.widgets) widgets[name] = rect(r);
+  j["widgets"] = std::move(widgets);
   return j.dump(1) + "\n";
 }
 

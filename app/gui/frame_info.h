@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +55,9 @@ struct FrameInfo {
   std::string dialog_folder;
   std::vector<std::string> dialog_entries;
   std::string dialog_selected;
+  // Where the script's mouse can point (docs/gui_script.md): the panels, and the widgets they
+  // named as they drew them (name_widget, panels.h), wholly on screen, in pixels of the frame.
+  std::map<std::string, PanelRect> widgets;
 };
 
 std::string frame_info_json(const FrameInfo& info);

@@ -254,6 +254,7 @@ void draw_graph_panel(GuiApp& app) {
       ImGui::InvisibleButton("##graph", size,
                              ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                                  ImGuiButtonFlags_MouseButtonMiddle);
+      name_widget(app, "graph");
       g.view.canvas_min = {p0.x, p0.y};
       // A resized canvas (window, or the View choice) is fitted again unless the user zoomed.
       if (g.view.canvas_size.x != size.x || g.view.canvas_size.y != size.y) g.fit_now |= g.auto_fit;

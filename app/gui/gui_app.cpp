@@ -214,6 +214,9 @@ std::string GuiApp::save_graph_path() const {
 
 bool GuiApp::modal_button(const char* label, float width) {
   bool pressed = ImGui::Button(label, ImVec2(width, 0));
+  std::string name = "button:";
+  name += label;
+  name_widget(*this, name);
   if (scripted_click_ && *scripted_click_ == label) {
     scripted_click_.reset();
     pressed = true;
@@ -311,7 +314,9 @@ bool begin_panel(GuiApp& app, Panel panel, ImGuiWindowFlags flags) {
     ImGui::SetNextWindowSize(ImVec2(r.w, r.h), cond);
   }
   bool* open = &app.panels.shown[static_cast<int>(panel)];
-  return ImGui::Begin(panel_title(panel), open, flags | ImGuiWindowFlags_NoCollapse);
+  const bool shown = ImGui::Begin(panel_title(panel), open, flags | ImGuiWindowFlags_NoCollapse);
+  if (shown) name_window(app, panel_target_name(panel));
+  return shown;
 }
 
 PanelRect GuiApp::panel_rect(Panel panel) const {

@@ -72,7 +72,7 @@ int run_gui(const GuiOptions& o) {
         script->before_frame(app);
         if (script->done()) break;
       }
-      imgui.begin_frame();
+      imgui.begin_frame(script ? &script->mouse() : nullptr);
       app.frame(*platform);
       imgui.end_frame();
       app.render_offscreen();

@@ -1,6 +1,7 @@
 // The platform of `sensegraph gui --headless`: an offscreen OSMesa context of a fixed size, no
 // mouse, and a fixed time step, so that a script gives the same frames on every run. Keys come
-// only from the script's `key` action, through the io.KeyMap set up here.
+// only from the script's `key` action, through the io.KeyMap set up here, and the pointer only
+// from its `mouse` action (written over this platform's "no pointer", mouse_gesture.h).
 #pragma once
 
 #include "app/gui/platform.h"

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "app/gui/mouse_gesture.h"
 #include "keyframes/io/atomic_file.h"
 
 namespace sg {
@@ -48,10 +49,11 @@ ImGuiSession::~ImGuiSession() {
   ImGui::DestroyContext();
 }
 
-void ImGuiSession::begin_frame() {
+void ImGuiSession::begin_frame(const MouseState* scripted_mouse) {
   ImGui_ImplOpenGL3_NewFrame();  // makes the font atlas's texture on the first frame
   sample_font_atlas_nearest();
   platform_.new_frame();
+  if (scripted_mouse) apply_mouse_state(*scripted_mouse);
   ImGui::NewFrame();
 }
 

@@ -12,6 +12,8 @@
 
 namespace sg {
 
+struct MouseState;
+
 class ImGuiSession {
  public:
   // ini_path: where ImGui keeps the window layout ("" = nowhere, as headless does, so that a
@@ -23,7 +25,9 @@ class ImGuiSession {
   ImGuiSession(const ImGuiSession&) = delete;
   ImGuiSession& operator=(const ImGuiSession&) = delete;
 
-  void begin_frame();
+  // scripted_mouse: the script's mouse (mouse_gesture.h), written over the platform's input
+  // between the platform's new frame and ImGui::NewFrame; null for the platform's alone.
+  void begin_frame(const MouseState* scripted_mouse = nullptr);
   void end_frame();
   void draw_frame();
 

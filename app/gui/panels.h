@@ -4,6 +4,8 @@
 
 #include <imgui.h>
 
+#include <string>
+
 #include "app/gui/gui_app.h"
 
 namespace sg {
@@ -24,6 +26,18 @@ void draw_experiment_panel(GuiApp& app);
 void draw_node_panel(GuiApp& app);
 void draw_help_window(GuiApp& app);
 void draw_messages(GuiApp& app);
+
+// Names a place the script's mouse can point at in this frame (FrameInfo::widgets,
+// docs/gui_script.md): the last item drawn (a button, a slider), a rectangle drawn by hand (a
+// key's diamond), or the visible inside of the current window. A widget that is not wholly
+// visible, or whose window appears in this frame (ImGui may hide and move it then), is not
+// named: the mouse could not be put on it as a whole.
+void name_widget(GuiApp& app, const std::string& name);
+void name_widget(GuiApp& app, const std::string& name, ImVec2 min, ImVec2 max);
+void name_window(GuiApp& app, const std::string& name);
+// The name of a panel's window as a target: viewport, graph, dope_sheet, experiment,
+// transport, pose, node.
+const char* panel_target_name(Panel panel);
 
 // ImGui colour from an sg::Rgb.
 ImU32 to_imgui(const Rgb& c, float alpha = 1.0f);

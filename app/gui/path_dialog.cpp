@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "app/gui/gui_app.h"
+#include "app/gui/panels.h"
 
 namespace sg {
 
@@ -80,6 +81,7 @@ std::optional<std::string> PathDialog::draw_browser(GuiApp& app) {
   ImGui::TextDisabled("in %s", b.folder().string().c_str());
   ImGui::SameLine();
   if (ImGui::SmallButton("Up")) b.up();
+  name_widget(app, "button:Up");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(150);
   if (ImGui::BeginCombo("show", to_string(b.filter()))) {
@@ -108,6 +110,7 @@ std::optional<std::string> PathDialog::draw_browser(GuiApp& app) {
       set_field(e.folder ? "" : e.name);
       if (ImGui::IsMouseDoubleClicked(0)) activated = i;
     }
+    name_widget(app, std::string("dialog_entry:").append(shown(e)));
     if (selected && ImGui::IsWindowAppearing()) ImGui::SetScrollHereY();
     if (!e.folder) {
       ImGui::SameLine(400);

@@ -113,6 +113,7 @@ void draw_pose_panel(GuiApp& app) {
         ImGui::SetNextItemWidth(-128);
         ImGui::SliderFloat("##angle", &w.degrees[j], static_cast<float>(lo), static_cast<float>(hi),
                            "%.1f deg", ImGuiSliderFlags_AlwaysClamp);
+        name_widget(app, std::string("slider:").append(m.joints[j]));
         if (ImGui::IsItemActive()) {
           any_active = true;
           w.active_joint = jj;

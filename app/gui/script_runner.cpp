@@ -22,13 +22,13 @@ ScriptRunner::ScriptRunner(std::vector<UiAction> actions, std::string script_lab
     : actions_(std::move(actions)), label_(std::move(script_label)), frame_info_(frame_info) {}
 
 void ScriptRunner::add_final_screenshot(const std::string& path) {
-  UiAction a{UiActionKind::Screenshot, 0, path, 0, "screenshot " + path + " (--screenshot)"};
+  UiAction a{UiActionKind::Screenshot, 0, path, 0, "screenshot " + path + " (--screenshot)", {}};
   actions_.push_back(std::move(a));
 }
 
 bool ScriptRunner::done() const {
   return next_ >= actions_.size() && frames_left_ == 0 && shot_.empty() && !wait_for_layout_ &&
-         !sleep_until_ && !held_key_ && !click_;
+         !sleep_until_ && !held_key_ && !click_ && !gesture_ && mouse_frames_.empty();
 }
 
 void ScriptRunner::fail(GuiApp& app, const UiAction& action, const std::string& reason) {
@@ -40,6 +40,12 @@ void ScriptRunner::fail(GuiApp& app, const UiAction& action, const std::string& 
 }
 
 void ScriptRunner::before_frame(GuiApp& app) {
+  // The wheel turns in one frame; modifiers are held for the frames of their gesture.
+  mouse_.wheel = mouse_.wheel_h = 0;
+  if (mouse_frames_.empty() && (mouse_.ctrl || mouse_.shift || mouse_.alt)) {
+    mouse_.ctrl = mouse_.shift = mouse_.alt = false;
+    hold_mouse_modifiers(mouse_);
+  }
   if (frames_left_ > 0) return;
   if (click_) {
     // The frame after `click` has been drawn: its dialog pressed the button, or had none.
@@ -53,6 +59,16 @@ void ScriptRunner::before_frame(GuiApp& app) {
     set_key_chord(*held_key_, false);
     held_key_.reset();
     frames_left_ = 1;
+    return;
+  }
+  if (gesture_) {
+    // The frames after `mouse` have been drawn: its targets are where the last put them.
+    const std::size_t index = *gesture_;
+    gesture_.reset();
+    start_gesture(app, actions_[index]);
+  }
+  if (!mouse_frames_.empty()) {
+    next_mouse_frame();
     return;
   }
   if (wait_for_layout_) {
@@ -179,7 +195,35 @@ void ScriptRunner::run(GuiApp& app, const UiAction& a) {
       click_ = next_ - 1;
       frames_left_ = 1;  // the frame that draws the button
       break;
+    case UiActionKind::Mouse:
+      gesture_ = next_ - 1;
+      // The frames that show where the targets are: as for a screenshot, windows that the
+      // actions before opened are laid out in the first (and hidden in it, if they size
+      // themselves), in place in the second.
+      frames_left_ = kScreenshotFrames;
+      break;
   }
+}
+
+void ScriptRunner::start_gesture(GuiApp& app, const UiAction& a) {
+  try {
+    std::vector<MousePoint> points;
+    for (const MouseTarget& t : a.mouse.targets)
+      points.push_back(find_mouse_target(t, app.frame_info));
+    const std::vector<MouseState> frames = plan_mouse_frames(a.mouse, points, mouse_);
+    mouse_frames_.assign(frames.begin(), frames.end());
+  } catch (const std::invalid_argument& e) {
+    fail(app, a, std::string("mouse: ") + e.what());
+  }
+}
+
+void ScriptRunner::next_mouse_frame() {
+  const MouseState next = mouse_frames_.front();
+  mouse_frames_.pop_front();
+  if (next.ctrl != mouse_.ctrl || next.shift != mouse_.shift || next.alt != mouse_.alt)
+    hold_mouse_modifiers(next);
+  mouse_ = next;
+  frames_left_ = 1;
 }
 
 void ScriptRunner::choose_file_menu_item(GuiApp& app, const std::string& item) {

@@ -17,7 +17,8 @@ namespace {
 
 // What each action takes after its name.
 // Text: the rest of the line (words joined by one space), at least one word.
-enum class Args { None, Path, OptionalPath, Word, Number, WordNumber, Text };
+// Mouse: a gesture and its targets (mouse_action.h), targets in quotes allowed.
+enum class Args { None, Path, OptionalPath, Word, Number, WordNumber, Text, Mouse };
 
 struct Spec {
   const char* name;
@@ -53,6 +54,7 @@ const Spec kSpecs[] = {
     {"type", UiActionKind::Type, Args::Text},
     {"menu", UiActionKind::Menu, Args::Word},
     {"click", UiActionKind::Click, Args::Text},
+    {"mouse", UiActionKind::Mouse, Args::Mouse},
 };
 
 // The File menu's items, as `menu` names them.
@@ -125,6 +127,9 @@ std::vector<UiAction> parse_ui_script(const std::string& text, const std::string
           throw InputError(file, line, std::string(spec->name) + " takes text, got none");
         wanted_min = wanted_max = given;
         break;
+      case Args::Mouse:
+        wanted_max = given;  // mouse_action.cpp counts them
+        break;
     }
     if (given < wanted_min || given > wanted_max) {
       std::ostringstream msg;
@@ -133,7 +138,7 @@ std::vector<UiAction> parse_ui_script(const std::string& text, const std::string
       msg << " argument" << (wanted_max == 1 && wanted_min == 1 ? "" : "s") << ", got " << given;
       throw InputError(file, line, msg.str());
     }
-    UiAction a{spec->kind, line, "", 0.0, raw};
+    UiAction a{spec->kind, line, "", 0.0, raw, {}};
     switch (spec->args) {
       case Args::None:
         break;
@@ -153,6 +158,16 @@ std::vector<UiAction> parse_ui_script(const std::string& text, const std::string
         break;
       case Args::Text:
         for (std::size_t i = 1; i < words.size(); ++i) a.text += (i > 1 ? " " : "") + words[i];
+        break;
+      case Args::Mouse:
+        try {
+          std::vector<std::string> mouse_words = split_mouse_words(content);
+          mouse_words.erase(mouse_words.begin());  // "mouse"
+          a.mouse = parse_mouse_action(mouse_words);
+        } catch (const std::invalid_argument& e) {
+          throw InputError(file, line, std::string("mouse: ") + e.what());
+        }
+        a.text = mouse_verb_name(a.mouse.verb);
         break;
     }
     if (a.kind == UiActionKind::View && a.text != "viewport" && a.text != "graph" &&

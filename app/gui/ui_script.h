@@ -26,6 +26,9 @@
 //   menu ITEM                     choose File > ITEM: new, open, save, save_as, save_graph, quit
 //   click LABEL                   press the button LABEL (the rest of the line) of the dialog
 //                                 on screen ("Save and quit", "Cancel", "OK")
+//   mouse GESTURE ...             the mouse through Dear ImGui's input: move, click, double,
+//                                 drag, down, up, wheel, hwheel, leave at targets such as
+//                                 viewport@0.5,0.5 or key:3:l_hip_pitch (mouse_action.h)
 //
 // Parsing checks every line before anything runs, so a bad script fails with
 // `file:line: reason` and does nothing.
@@ -33,6 +36,8 @@
 
 #include <string>
 #include <vector>
+
+#include "app/gui/mouse_action.h"
 
 namespace sg {
 
@@ -60,6 +65,7 @@ enum class UiActionKind {
   Type,
   Menu,
   Click,
+  Mouse,
 };
 
 struct UiAction {
@@ -68,6 +74,7 @@ struct UiAction {
   std::string text;     // PATH, JOINT, SPEC, view name, key chord, menu item, TEXT or LABEL
   double number = 0;    // KEY, DEGREES, TIME, SECONDS, RUNS, N, ID
   std::string display;  // the line as written, for logs
+  MouseAction mouse;    // `mouse`: the gesture, its targets, button and modifiers
 };
 
 // Throws InputError(file_label, line, reason) for an unknown action, a missing or extra

@@ -87,6 +87,7 @@ void draw_viewport_panel(GuiApp& app) {
       ImGui::InvisibleButton("##view", size,
                              ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                                  ImGuiButtonFlags_MouseButtonMiddle);
+      name_widget(app, "viewport");
       camera_input(app.viewport);
       const ImVec2 p1(p0.x + size.x, p0.y + size.y);
       ImDrawList* dl = ImGui::GetWindowDrawList();

@@ -32,6 +32,11 @@ add_dependencies(test_app_gui_crash_recovery sensegraph)
 sg_add_test(test_app_redraw_on_change test_redraw_on_change.cpp LIBS sensegraph_gui
   ENVIRONMENT ${SG_APP_TEST_ENV})
 target_compile_definitions(test_app_redraw_on_change PRIVATE SG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The script's mouse through Dear ImGui's input, on the app in-process: keys, box, sliders,
+# camera, graph nodes, the path dialog.
+sg_add_test(test_app_gui_mouse test_gui_mouse.cpp LIBS sensegraph_gui
+  ENVIRONMENT ${SG_APP_TEST_ENV})
+target_compile_definitions(test_app_gui_mouse PRIVATE SG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The engines that hand jobs to GNU parallel and to Slurm (a one-node cluster started by the
 # test as root, tests/slurm/one_node_cluster.sh), against the local engine's results. One at a
 # time: each test process starts its own cluster, and they would share the machine's munged.

@@ -250,6 +250,43 @@ TEST(GuiHeadless, ABadScriptExitsWith2AndFileLineBeforeAnythingRuns) {
   EXPECT_FALSE(std::filesystem::exists(shot));
 }
 
+TEST(GuiHeadless, ABadMouseLineExitsWith2AndFileLineBeforeAnythingRuns) {
+  TempDir dir("gui_bad_mouse");
+  const std::string shot = dir / "never.png";
+  const std::string saved = dir / "never.json";
+  const Outcome r = run_gui(
+      dir, "load " + copy_crawl(dir) + "\nsave " + saved + "\nmouse drag key:3:l_hip_pitch\n",
+      "--headless --screenshot " + shot);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(dir / "script.txt" + ":3: mouse: drag takes two targets, got 1 word"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(saved));
+  EXPECT_FALSE(std::filesystem::exists(shot));
+}
+
+// A target that is not on screen fails its line at run time; the rest of the script runs.
+TEST(GuiHeadless, AMouseTargetNotOnScreenIsAFailedLineAndTheScriptGoesOn) {
+  TempDir dir("gui_mouse_target");
+  const std::string shot = dir / "after.png";
+  const Outcome r =
+      run_headless(dir, "load " + copy_crawl(dir) +
+                            "\nmouse click slider:no_such_joint\nscreenshot " + shot + "\n");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(dir / "script.txt" +
+                       ":2: mouse: no 'slider:no_such_joint' on screen; there are slider:"),
+            std::string::npos)
+      << r.err;
+  const auto info = frame_info(shot);
+  EXPECT_TRUE(message_shown(info, "mouse: no 'slider:no_such_joint' on screen"))
+      << info["messages"];
+  // The frame info lists the targets: the panels and the widgets they named.
+  for (const char* name : {"viewport", "graph", "dope_sheet", "pose", "key_area", "ruler",
+                           "key:3:l_hip_pitch", "slider:l_knee_pitch", "button:Insert key"})
+    EXPECT_TRUE(info["widgets"].contains(name)) << name;
+  EXPECT_GT(info["widgets"]["viewport"]["w"].get<double>(), 100);
+}
+
 TEST(GuiHeadless, ABadFileIsAMessageAndTheOpenDocumentIsKept) {
   TempDir dir("gui_bad_file");
   const std::string doc = copy_crawl(dir);
@@ -888,6 +925,29 @@ TEST(GuiWindow, TheRealGlfwWindowRunsUnderXvfb) {
   for (int y = 0; y < im.height; y += 4)
     for (int x = 0; x < im.width; x += 4) colours.insert(im.at(x, y));
   EXPECT_GT(colours.size(), 200u);  // panels, text and the rendered robot, not a blank window
+}
+
+// The script's mouse replaces the GLFW backend's pointer (written after it each frame): a pose
+// slider dragged past its end in a real window sets the joint's limit.
+TEST(GuiWindow, TheScriptsMouseDrivesTheWidgetsOfARealWindow) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run is not installed";
+  TempDir dir("gui_xvfb_mouse");
+  const std::string script = dir / "script.txt";
+  std::ofstream(script) << "load " << copy_crawl(dir) << "\nselect l_knee_pitch 3\nframes 2\n"
+                        << "mouse drag slider:l_knee_pitch slider:l_knee_pitch@1.5\nsave "
+                        << (dir / "dragged.json") << "\n";
+  const std::string command = "ASAN_OPTIONS=detect_leaks=0 xvfb-run -a " +
+                              std::string(SG_SENSEGRAPH_EXE) + " gui --size 960x640 --script " +
+                              script + " > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0);
+  const Motion dragged = load_saved(dir / "dragged.json");
+  const std::size_t knee = static_cast<std::size_t>(dragged.joint_index("l_knee_pitch"));
+  const double upper = test::humanoid().joint_limits()[knee].upper;
+  EXPECT_NEAR(dragged.keys[3].angles[knee], upper, 1e-6);
+  EXPECT_NE(test::crawl_motion().keys[3].angles[knee], upper);
 }
 
 TEST(GuiHeadless, HelpAndMisuse) {

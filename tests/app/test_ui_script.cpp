@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "app/gui/key_chord.h"
+#include "app/gui/mouse_action.h"
 #include "app/gui/ui_script.h"
 #include "keyframes/io/input_error.h"
 
@@ -197,6 +198,101 @@ TEST(UiScript, RejectsBadKeyChordsBeforeAnythingRuns) {
   expect_rejected("key\n", 1, "takes 1 argument, got 0");
   expect_rejected("key ctrl z\n", 1, "takes 1 argument, got 2");
   EXPECT_THROW(parse_key_chord(""), std::invalid_argument);
+}
+
+TEST(UiScript, ParsesMouseGestures) {
+  const auto a = parse_ui_script(
+      "mouse move viewport\n"
+      "mouse click key:3:l_hip_pitch right ctrl\n"
+      "mouse double dialog_entry:crawl.json\n"
+      "mouse drag slider:l_knee_pitch@0.5 slider:l_knee_pitch@1.25,0.5 shift\n"
+      "mouse down viewport@0.25,0.75+10,-4 middle\n"
+      "mouse up\n"
+      "mouse up right\n"
+      "mouse wheel viewport -2.5   # zoom out\n"
+      "mouse hwheel graph 1\n"
+      "mouse click \"button:Save and quit\"\n"
+      "mouse leave\n",
+      "s.txt");
+  ASSERT_EQ(a.size(), 11u);
+  for (const UiAction& x : a) EXPECT_EQ(x.kind, UiActionKind::Mouse);
+  EXPECT_STREQ(ui_action_name(a[0].kind), "mouse");
+  EXPECT_EQ(a[0].mouse.verb, MouseVerb::Move);
+  EXPECT_EQ(a[0].text, "move");
+  ASSERT_EQ(a[0].mouse.targets.size(), 1u);
+  EXPECT_EQ(a[0].mouse.targets[0].name, "viewport");
+  EXPECT_EQ(a[0].mouse.targets[0].fx, 0.5);
+  EXPECT_EQ(a[0].mouse.targets[0].fy, 0.5);
+  EXPECT_EQ(a[1].mouse.verb, MouseVerb::Click);
+  EXPECT_EQ(a[1].mouse.targets[0].name, "key:3:l_hip_pitch");
+  EXPECT_EQ(a[1].mouse.button, MouseButton::Right);
+  EXPECT_TRUE(a[1].mouse.ctrl);
+  EXPECT_FALSE(a[1].mouse.shift);
+  EXPECT_EQ(a[2].mouse.verb, MouseVerb::Double);
+  EXPECT_EQ(a[2].mouse.targets[0].name, "dialog_entry:crawl.json");
+  EXPECT_EQ(a[2].mouse.button, MouseButton::Left);
+  const MouseAction& drag = a[3].mouse;
+  EXPECT_EQ(drag.verb, MouseVerb::Drag);
+  ASSERT_EQ(drag.targets.size(), 2u);
+  EXPECT_EQ(drag.targets[0].name, "slider:l_knee_pitch");
+  EXPECT_EQ(drag.targets[0].fx, 0.5);
+  EXPECT_EQ(drag.targets[0].fy, 0.5);  // the middle, when only FX is given
+  EXPECT_EQ(drag.targets[1].fx, 1.25);
+  EXPECT_TRUE(drag.shift);
+  const MouseTarget& down = a[4].mouse.targets[0];
+  EXPECT_EQ(down.name, "viewport");
+  EXPECT_EQ(down.fx, 0.25);
+  EXPECT_EQ(down.fy, 0.75);
+  EXPECT_EQ(down.dx, 10);
+  EXPECT_EQ(down.dy, -4);
+  EXPECT_EQ(a[4].mouse.button, MouseButton::Middle);
+  EXPECT_EQ(a[5].mouse.verb, MouseVerb::Up);
+  EXPECT_FALSE(a[5].mouse.button_given);  // every button
+  EXPECT_TRUE(a[6].mouse.button_given);
+  EXPECT_EQ(a[6].mouse.button, MouseButton::Right);
+  EXPECT_EQ(a[7].mouse.verb, MouseVerb::Wheel);
+  EXPECT_EQ(a[7].mouse.steps, -2.5);
+  EXPECT_EQ(a[8].mouse.verb, MouseVerb::HWheel);
+  EXPECT_EQ(a[9].mouse.targets[0].name, "button:Save and quit");
+  EXPECT_EQ(a[10].mouse.verb, MouseVerb::Leave);
+  EXPECT_TRUE(a[10].mouse.targets.empty());
+}
+
+TEST(UiScript, ReadsATargetsPointAndOffsetFromTheRight) {
+  const MouseTarget offset = parse_mouse_target("viewport-40,20");
+  EXPECT_EQ(offset.name, "viewport");
+  EXPECT_EQ(offset.dx, -40);
+  EXPECT_EQ(offset.dy, 20);
+  // A name may hold '-' and ',' where they do not end it as an offset.
+  EXPECT_EQ(parse_mouse_target("dialog_entry:crawl-2.json").name, "dialog_entry:crawl-2.json");
+  EXPECT_EQ(parse_mouse_target("dialog_entry:a,b.json").name, "dialog_entry:a,b.json");
+  EXPECT_EQ(parse_mouse_target("key:0:l_hip_pitch+5.5,0").dx, 5.5);
+  EXPECT_EQ(parse_mouse_target("node:12@1,0").fy, 0);
+  EXPECT_EQ(split_mouse_words(" a \"b c\"  d"), (std::vector<std::string>{"a", "b c", "d"}));
+}
+
+TEST(UiScript, RejectsBadMouseLinesBeforeAnythingRuns) {
+  expect_rejected("frames 1\nmouse\n", 2, "mouse: takes a gesture: move, click");
+  expect_rejected("mouse press viewport\n", 1, "mouse: unknown gesture 'press'");
+  expect_rejected("mouse click\n", 1, "mouse: click takes a target, got 0 words");
+  expect_rejected("mouse drag viewport\n", 1, "mouse: drag takes two targets, got 1 word");
+  expect_rejected("mouse wheel viewport\n", 1, "wheel takes a target and a number of steps");
+  expect_rejected("mouse wheel viewport lots\n", 1, "wheel: 'lots' is not a number");
+  expect_rejected("mouse wheel viewport 0\n", 1, "is not in [-100, 100] or is 0");
+  expect_rejected("mouse wheel viewport 1e3\n", 1, "'1e3' is not a number");
+  expect_rejected("mouse click viewport sideways\n", 1,
+                  "click: unexpected 'sideways' (left, right, middle, ctrl, shift, alt)");
+  expect_rejected("mouse click viewport left right\n", 1, "click: two buttons");
+  expect_rejected("mouse click viewport ctrl ctrl\n", 1, "click: ctrl twice");
+  expect_rejected("mouse move viewport right\n", 1, "move: unexpected 'right' (ctrl, shift");
+  expect_rejected("mouse up viewport\n", 1, "up: unexpected 'viewport' (left, right, middle)");
+  expect_rejected("mouse leave now\n", 1, "leave: unexpected 'now'");
+  expect_rejected("mouse click viewport@half\n", 1, "'viewport@half' has a bad point '@half'");
+  expect_rejected("mouse click viewport@0.5,\n", 1, "has a bad point");
+  expect_rejected("mouse click viewport@20\n", 1, "'viewport@20' has a fraction beyond +-10");
+  expect_rejected("mouse click viewport+20000,0\n", 1, "has an offset beyond +-10000");
+  expect_rejected("mouse click @0.5\n", 1, "'@0.5' names no target");
+  expect_rejected("mouse click \"button:OK\n", 1, "mouse: a quote is not closed");
 }
 
 TEST(UiScript, AnEmptyScriptIsNoActions) {

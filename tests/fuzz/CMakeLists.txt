@@ -35,4 +35,5 @@ sg_add_fuzzer(fuzz_condition fuzz_condition.cpp LIBS sensegraph_core)
 # The script parser needs nothing but keyframes/; linking sensegraph_gui would drag the
 # renderer (OSMesa, Graphviz, cairo) into the fuzz build for no coverage gain.
 sg_add_fuzzer(fuzz_ui_script fuzz_ui_script.cpp ${PROJECT_SOURCE_DIR}/app/gui/ui_script.cpp
-              ${PROJECT_SOURCE_DIR}/app/gui/key_chord.cpp LIBS sensegraph_keyframes)
+              ${PROJECT_SOURCE_DIR}/app/gui/key_chord.cpp
+              ${PROJECT_SOURCE_DIR}/app/gui/mouse_action.cpp LIBS sensegraph_keyframes)

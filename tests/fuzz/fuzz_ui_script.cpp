@@ -30,6 +30,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (needs_text && a.text.empty()) std::abort();
     // The runner parses an accepted chord again and does not expect it to throw.
     if (a.kind == K::Key) sg::parse_key_chord(a.text);
+    // The runner finds a gesture's targets by name and plays its numbers as they are: as many
+    // targets as the gesture takes, each named, every number finite.
+    if (a.kind == K::Mouse) {
+      const sg::MouseAction& m = a.mouse;
+      const std::size_t wanted = m.verb == sg::MouseVerb::Drag ? 2
+                                 : m.verb == sg::MouseVerb::Up || m.verb == sg::MouseVerb::Leave
+                                     ? 0
+                                     : 1;
+      if (m.targets.size() != wanted || !std::isfinite(m.steps)) std::abort();
+      for (const sg::MouseTarget& t : m.targets)
+        if (t.name.empty() || !std::isfinite(t.fx) || !std::isfinite(t.fy) ||
+            !std::isfinite(t.dx) || !std::isfinite(t.dy))
+          std::abort();
+    }
   }
   return 0;
 }

@@ -278,6 +278,26 @@ screenshot shot.png
                               "record 2.5\n", "record 0\n", "set knee 720\n", "view sideways\n",
                               "save a b\n", "select knee 1e6\n", "insert 0x10\n"]):
         write(d, "bad-%02d.txt" % i, text)
+    # The mouse (issue 15): every gesture, targets with points, offsets and quotes.
+    write(d, "mouse.txt", MOUSE)
+    for i, text in enumerate(["mouse\n", "mouse drag viewport\n", "mouse wheel viewport 0\n",
+                              "mouse click viewport@half\n", "mouse click \"button:OK\n",
+                              "mouse up viewport\n"]):
+        write(d, "bad-mouse-%02d.txt" % i, text)
+
+
+MOUSE = """mouse move viewport
+mouse click key:3:l_hip_pitch right ctrl
+mouse double dialog_entry:crawl.json
+mouse drag slider:l_knee_pitch@0.5 slider:l_knee_pitch@1.25,0.5 shift
+mouse down viewport@0.25,0.75+10,-4 middle
+mouse move graph-20,5
+mouse up
+mouse wheel viewport -2.5
+mouse hwheel graph 1
+mouse click "button:Save and quit"
+mouse leave
+"""
 
 
 def main():
