@@ -48,9 +48,14 @@ struct DraggedPoint {
 
 DraggedPoint dragged_point(const CurveEditorState& s, const CurveAxes& axes, const Editor& ed) {
   const ImGuiIO& io = ImGui::GetIO();
-  double t =
-      std::max(0.0, s.key_time + (io.MousePos.x - s.start_x) / (axes.right - axes.left) * axes.end);
-  if (!io.KeyShift) t = std::round(t * 100) / 100;
+  // A drag up or down keeps the key's time as it is; one across snaps it to 10 ms (not with
+  // Shift), as the dope sheet's does.
+  const float dx = io.MousePos.x - s.start_x;
+  double t = s.key_time;
+  if (std::abs(dx) >= 3) {
+    t = std::max(0.0, s.key_time + dx / (axes.right - axes.left) * axes.end);
+    if (!io.KeyShift) t = std::round(t * 100) / 100;
+  }
   double degrees = s.key_degrees -
                    (io.MousePos.y - s.start_y) / (axes.bottom - axes.top) * (axes.high - axes.low);
   const std::vector<JointLimit>& limits = ed.limits();
@@ -206,6 +211,23 @@ void draw_segment_labels(ImDrawList* dl, const CurveAxes& axes, const Motion& m,
   }
 }
 
+// Where the script's mouse finds the points: curve_point:K:JOINT.
+void name_points(GuiApp& app, const CurveAxes& axes, const Motion& m,
+                 const std::vector<std::size_t>& joints) {
+  for (std::size_t j : joints) {
+    for (std::size_t k = 0; k < m.keys.size(); ++k) {
+      if (!m.keys[k].sets(j)) continue;
+      const ImVec2 c(axes.x(m.keys[k].time), axes.y(radians_to_degrees(m.keys[k].angles[j])));
+      std::string name = "curve_point:";
+      name += std::to_string(k);
+      name += ':';
+      name += m.joints[j];
+      name_widget(app, name, ImVec2(c.x - kPointRadius, c.y - kPointRadius),
+                  ImVec2(c.x + kPointRadius, c.y + kPointRadius));
+    }
+  }
+}
+
 // The key point under the mouse: the nearest within kPickRadius pixels.
 std::optional<std::pair<std::size_t, std::size_t>> point_under(
     const CurveAxes& axes, const Motion& m, const std::vector<std::size_t>& joints, ImVec2 mouse) {
@@ -280,6 +302,8 @@ void curve_canvas(GuiApp& app, CurveEditorState& s, ImVec2 origin, ImVec2 size) 
     draw_limit_bands(dl, axes, ed.limits()[static_cast<std::size_t>(selected)]);
   draw_grid(dl, axes);
 
+  name_widget(app, "curves");
+  name_points(app, axes, m, joints);
   const ImGuiIO& io = ImGui::GetIO();
   if (ImGui::IsItemClicked(ImGuiMouseButton_Left)) {
     if (const auto hit = point_under(axes, m, joints, io.MousePos)) {

@@ -4,7 +4,8 @@
 // Click selects (Ctrl adds), dragging a key moves it in time, and dragging a selected key
 // moves the whole selection (one undoable edit on release); dragging on empty rows
 // box-selects, double-click inserts a key (Alt+double-click: a key for that row's joint only).
-// The drag lives in GuiApp::dope_sheet (panel_state.h).
+// The drag lives in GuiApp::dope_sheet (panel_state.h). The keys, the key area and the ruler
+// are named as the script's mouse targets (name_keys).
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -64,6 +65,7 @@ void ruler(GuiApp& app, const TimeAxis& axis, ImVec2 p0, float width) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   ImGui::SetCursorScreenPos(ImVec2(p0.x + kNameWidth, p0.y));
   ImGui::InvisibleButton("##ruler", ImVec2(std::max(1.0f, width - kNameWidth), kRulerHeight));
+  name_widget(app, "ruler");
   if (ImGui::IsItemActive()) {
     app.editor.set_playhead(axis.t(ImGui::GetIO().MousePos.x));
     app.viewport.source = ViewportSource::Editor;
@@ -160,6 +162,32 @@ void draw_keys(const Editor& ed, const DopeSheetState& s, const Grid& g, bool he
   if (held && s.drag == Drag::Box)
     dl->AddRect(ImVec2(s.start_x, s.start_y), ImGui::GetIO().MousePos,
                 IM_COL32(255, 220, 110, 255));
+}
+
+// Where the script's mouse finds the keys: each key's diamond in each joint row on screen
+// (key:K:JOINT) and the visible part of the key area (key_area).
+void name_keys(GuiApp& app, const Grid& g) {
+  const Motion& m = app.editor.motion();
+  const ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 clip_min = dl->GetClipRectMin(), clip_max = dl->GetClipRectMax();
+  const ImVec2 area_min = ImGui::GetItemRectMin(), area_max = ImGui::GetItemRectMax();
+  name_widget(app, "key_area",
+              ImVec2(std::max(area_min.x, clip_min.x), std::max(area_min.y, clip_min.y)),
+              ImVec2(std::min(area_max.x, clip_max.x), std::min(area_max.y, clip_max.y)));
+  for (std::size_t j = 0; j < g.joints; ++j) {
+    const float y = g.row_y(j) + 0.5f * kRowHeight;
+    if (y - kKeyHalf < clip_min.y || y + kKeyHalf > clip_max.y) continue;  // scrolled away
+    for (std::size_t k = 0; k < m.keys.size(); ++k) {
+      if (!m.keys[k].sets(j)) continue;  // no diamond there
+      const float x = g.axis.x(m.keys[k].time);
+      std::string name = "key:";
+      name += std::to_string(k);
+      name += ':';
+      name += m.joints[j];
+      name_widget(app, name, ImVec2(x - kKeyHalf, y - kKeyHalf),
+                  ImVec2(x + kKeyHalf, y + kKeyHalf));
+    }
+  }
 }
 
 // --- hit testing ---------------------------------------------------------------------------
@@ -286,6 +314,7 @@ void rows(GuiApp& app, const Grid& g) {
   ImGui::InvisibleButton("##keys",
                          ImVec2(std::max(1.0f, g.axis.x1 - g.axis.x0 + 2 * kKeyHalf), g.height()));
   ImGui::PopID();
+  name_keys(app, g);
   begin_drag(app, s, g);
   const bool held = ImGui::IsItemActive();
   if (!held && s.drag != Drag::None) finish_drag(app, s, g);
@@ -304,11 +333,14 @@ void draw_dope_sheet_panel(GuiApp& app) {
       s.document = ed.document_id();
     }
     if (ImGui::Button("Insert key")) app.insert_key_at_playhead();
+    name_widget(app, "button:Insert key");
     ImGui::SameLine();
     ImGui::BeginDisabled(!ed.selected_key());
     if (ImGui::Button("Delete key")) app.attempt("delete key", [&] { ed.delete_selected(); });
+    name_widget(app, "button:Delete key");
     ImGui::SameLine();
     if (ImGui::Button("Retime")) s.retime_open = true;
+    name_widget(app, "button:Retime");
     ImGui::EndDisabled();
     draw_retime_popup(app, s);
     ImGui::SameLine();
