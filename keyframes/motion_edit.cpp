@@ -105,13 +105,16 @@ InsertKey::InsertKey(double time) : time_(time), sample_pose_(true) {}
 InsertKey::InsertKey(double time, std::vector<double> pose, Interpolation interp)
     : time_(time), sample_pose_(false), pose_(std::move(pose)), interp_(interp) {}
 
+InsertKey::InsertKey(double time, std::vector<double> pose, std::string label)
+    : time_(time), sample_pose_(false), pose_(std::move(pose)), label_(std::move(label)) {}
+
 void InsertKey::apply(Motion& motion, const std::vector<JointLimit>& limits) {
   check_key_time(motion, time_, label());
   Key key;
   key.time = time_;
   // Sampling the same state again on redo gives the same pose, so nothing needs keeping.
   key.angles = sample_pose_ ? copy_pose_at(motion, time_) : pose_;
-  key.interp = sample_pose_ ? segment_interpolation(motion, time_) : interp_;
+  key.interp = interp_ ? *interp_ : segment_interpolation(motion, time_);
   check_pose(motion, key.angles, limits, label());
   index_ = insertion_index(motion.keys, time_);
   motion.keys.insert(motion.keys.begin() + static_cast<std::ptrdiff_t>(index_), std::move(key));
@@ -180,6 +183,33 @@ void SetAngle::apply(Motion& motion, const std::vector<JointLimit>& limits) {
 
 void SetAngle::revert(Motion& motion) const {
   motion.keys[key_].angles[joint_] = old_radians_;
+}
+
+SetAngles::SetAngles(std::size_t key, std::vector<std::pair<std::size_t, double>> angles,
+                     std::string label)
+    : key_(key), angles_(std::move(angles)), label_(std::move(label)) {}
+
+void SetAngles::apply(Motion& motion, const std::vector<JointLimit>& limits) {
+  check_key_index(motion, key_, label());
+  std::vector<double> pose = motion.keys[key_].angles;
+  if (pose.size() != motion.joints.size())
+    reject(label(), "key " + std::to_string(key_) + " does not have one angle per joint");
+  std::vector<bool> seen(pose.size(), false);
+  for (const auto& [joint, radians] : angles_) {
+    if (joint >= pose.size()) {
+      reject(label(), "no joint " + std::to_string(joint) + " (the motion has " +
+                          std::to_string(pose.size()) + ")");
+    }
+    if (seen[joint]) reject(label(), "joint \"" + motion.joints[joint] + "\" is set twice");
+    seen[joint] = true;
+    pose[joint] = radians;
+  }
+  check_pose(motion, pose, limits, label());
+  old_angles_ = std::exchange(motion.keys[key_].angles, std::move(pose));
+}
+
+void SetAngles::revert(Motion& motion) const {
+  motion.keys[key_].angles = old_angles_;
 }
 
 SetInterpolation::SetInterpolation(std::size_t key, Interpolation interp)

@@ -13,7 +13,9 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "keyframes/motion.h"
@@ -39,12 +41,14 @@ class MotionEdit {
 // Adds a key at `time`, which must not be negative, not be the time of an existing key and, in a
 // loop, lie before the period. Without a pose the key takes q(time), so the motion is unchanged
 // at that instant, and the interpolation of the segment it splits (of the nearest key outside
-// the keys' range).
+// the keys' range). With a pose and no interpolation, the key takes the pose and the segment's
+// interpolation (a posture made elsewhere, keyed at that time).
 class InsertKey : public MotionEdit {
  public:
   explicit InsertKey(double time);
   InsertKey(double time, std::vector<double> pose, Interpolation interp);
-  std::string label() const override { return "Insert key"; }
+  InsertKey(double time, std::vector<double> pose, std::string label);
+  std::string label() const override { return label_; }
   void apply(Motion& motion, const std::vector<JointLimit>& limits) override;
   void revert(Motion& motion) const override;
   // Where the key went; valid after apply().
@@ -54,7 +58,8 @@ class InsertKey : public MotionEdit {
   double time_;
   bool sample_pose_;
   std::vector<double> pose_;
-  Interpolation interp_ = Interpolation::Linear;
+  std::optional<Interpolation> interp_;  // none: the segment's
+  std::string label_ = "Insert key";
   std::size_t index_ = 0;
 };
 
@@ -103,6 +108,23 @@ class SetAngle : public MotionEdit {
   std::size_t joint_;
   double radians_;
   double old_radians_ = 0;
+};
+
+// Sets several joint angles (radians) of one key at once, one undo step: a limb posed in the
+// 3D viewport, a posture keyed from the simulation. Each joint at most once.
+class SetAngles : public MotionEdit {
+ public:
+  SetAngles(std::size_t key, std::vector<std::pair<std::size_t, double>> angles,
+            std::string label = "Set angles");
+  std::string label() const override { return label_; }
+  void apply(Motion& motion, const std::vector<JointLimit>& limits) override;
+  void revert(Motion& motion) const override;
+
+ private:
+  std::size_t key_;
+  std::vector<std::pair<std::size_t, double>> angles_;
+  std::string label_;
+  std::vector<double> old_angles_;
 };
 
 // Sets the interpolation of the segment that starts at a key.

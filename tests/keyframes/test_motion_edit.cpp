@@ -198,6 +198,47 @@ TEST(SetAngle, RespectsLimitsWhenGiven) {
   EXPECT_EQ(unlimited.keys[0].angles[3], deg(131));
 }
 
+TEST(SetAngles, SetsSeveralAnglesOfOneKeyAsOneEdit) {
+  const Motion original = test::three_key_motion();
+  EditHistory history(original, test::robot_joints());
+  history.perform(std::make_unique<SetAngles>(
+      1, std::vector<std::pair<std::size_t, double>>{{3, deg(40)}, {15, deg(-20)}}, "Pose limb"));
+  Motion expected = original;
+  expected.keys[1].angles[3] = deg(40);
+  expected.keys[1].angles[15] = deg(-20);
+  EXPECT_EQ(history.motion(), expected);
+  EXPECT_EQ(history.undo_label(), "Pose limb");
+  EXPECT_EQ(history.undo_count(), 1u);
+  EXPECT_TRUE(history.undo());
+  EXPECT_EQ(history.motion(), original);
+  EXPECT_TRUE(history.redo());
+  EXPECT_EQ(history.motion(), expected);
+}
+
+TEST(SetAngles, RejectsAnyBadAngleAndChangesNone) {
+  const Motion motion = test::three_key_motion();
+  using Angles = std::vector<std::pair<std::size_t, double>>;
+  expect_rejected(motion, std::make_unique<SetAngles>(0, Angles{{2, deg(5)}, {3, deg(131)}}),
+                  "\"l_knee_pitch\" is 131 deg, outside its limits [0, 130] deg");
+  expect_rejected(motion, std::make_unique<SetAngles>(0, Angles{{22, 0.0}}), "no joint 22");
+  expect_rejected(motion, std::make_unique<SetAngles>(0, Angles{{1, 0.1}, {1, 0.2}}),
+                  "is set twice");
+  expect_rejected(motion, std::make_unique<SetAngles>(3, Angles{{1, 0.1}}), "no key 3");
+}
+
+TEST(InsertKey, APoseWithoutInterpolationTakesTheSegments) {
+  const Motion original = test::three_key_motion();  // keys at 0 (cubic), 0.5 (linear), 1.25
+  const std::vector<double> pose = test::uniform_pose(0);
+  const Motion edited = edited_and_undoable(
+      original, std::make_unique<InsertKey>(0.25, pose, std::string("Key from simulation")));
+  ASSERT_EQ(edited.keys.size(), 4u);
+  EXPECT_EQ(edited.keys[1].angles, pose);
+  EXPECT_EQ(edited.keys[1].interp, Interpolation::Cubic);
+  EditHistory history(original, test::robot_joints());
+  history.perform(std::make_unique<InsertKey>(0.25, pose, std::string("Key from simulation")));
+  EXPECT_EQ(history.undo_label(), "Key from simulation");
+}
+
 TEST(SetInterpolation, SetsTheKindOfTheSegment) {
   const Motion original = test::three_key_motion();
   const Motion edited =
