@@ -1,6 +1,8 @@
 # The robot: a URDF and its side file (servos, sensor errors) read into a RobotModel, with the
-# checks that give bad robot files their file:line messages, and forward kinematics.
+# checks that give bad robot files their file:line messages, forward kinematics and the
+# damped-least-squares IK of one chain (the viewport drags a hand or a foot with it).
 target_sources(sensegraph_core PRIVATE
+  chain_ik.cpp
   kinematics.cpp
   robot_loader.cpp
   robot_model.cpp
