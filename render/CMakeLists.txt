@@ -35,6 +35,7 @@ add_library(sensegraph_render STATIC
   gl_loader.cpp
   gpu_mesh.cpp
   limb_chains.cpp
+  link_pick.cpp
   mesh_data.cpp
   osmesa_context.cpp
   posture_image.cpp

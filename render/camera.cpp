@@ -137,4 +137,15 @@ std::optional<Eigen::Vector2d> project_to_pixel(const OrbitCamera& camera, int w
   return Eigen::Vector2d(0.5 * (x_ndc + 1) * width, 0.5 * (1 - y_ndc) * height);
 }
 
+Ray pixel_ray(const OrbitCamera& camera, int width, int height, const Eigen::Vector2d& pixel) {
+  const Eigen::Matrix4d inverse = camera.view_projection(width, height).inverse();
+  const double x_ndc = 2 * pixel.x() / std::max(1, width) - 1;
+  const double y_ndc = 1 - 2 * pixel.y() / std::max(1, height);
+  const Eigen::Vector4d far = inverse * Eigen::Vector4d(x_ndc, y_ndc, 1, 1);
+  Ray ray;
+  ray.origin = camera.eye();
+  ray.direction = (far.head<3>() / far.w() - ray.origin).normalized();
+  return ray;
+}
+
 }  // namespace sg

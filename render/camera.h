@@ -50,4 +50,15 @@ void frame_points(OrbitCamera& camera, const Eigen::Vector3d& target,
 std::optional<Eigen::Vector2d> project_to_pixel(const OrbitCamera& camera, int width, int height,
                                                 const Eigen::Vector3d& world);
 
+// A half-line in the world: origin + t * direction, t >= 0, direction of unit length.
+struct Ray {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d at(double t) const { return origin + t * direction; }
+};
+
+// The inverse of project_to_pixel: the ray from the eye through a pixel position (x right, y
+// down, in the width x height image), what a mouse click in the picture points at.
+Ray pixel_ray(const OrbitCamera& camera, int width, int height, const Eigen::Vector2d& pixel);
+
 }  // namespace sg

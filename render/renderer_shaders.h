@@ -50,6 +50,7 @@ in vec3 v_world;
 flat in vec3 v_color;  // the tile's colour, or the whole shape's (glVertexAttrib3f)
 uniform vec3 u_light_direction;  // towards the sun, unit
 uniform vec3 u_eye;
+uniform float u_alpha;  // 1 for solid shapes; a ghost's (GhostPosture) below
 out vec4 frag_color;
 
 #ifdef RECEIVES_SHADOW
@@ -97,7 +98,7 @@ void main() {
   float ambient = mix(0.22, 0.36, 0.5 + 0.5 * n.z);
   float head = max(dot(n, to_eye), 0.0);
   vec3 c = v_color * (ambient + 0.50 * sun + 0.32 * head);
-  frag_color = vec4(min(c, vec3(1.0)), 1.0);
+  frag_color = vec4(min(c, vec3(1.0)), u_alpha);
 }
 )";
 

@@ -160,6 +160,7 @@ struct RobotRenderer::Impl {
       p->set("u_view_projection", view_projection);
       p->set("u_eye", Eigen::Vector3f(camera.eye().cast<float>()));
       p->set("u_light_direction", Eigen::Vector3f(sun_direction().cast<float>()));
+      p->set("u_alpha", 1.0f);
     }
     shadow_map.bind_texture(0);
     lit_shadowed.set_sampler("u_shadow_map", 0);
@@ -317,6 +318,41 @@ struct RobotRenderer::Impl {
     }
   }
 
+  // The robot's shapes in one posture, in one colour, with the program in use.
+  void draw_shapes(const ShaderProgram& program, const RobotModel& robot,
+                   const std::vector<Eigen::Isometry3d>& poses, const Rgb& color) const {
+    for (size_t i = 0; i < robot.links.size(); ++i)
+      for (const CollisionShape& s : robot.links[i].shapes)
+        draw_lit(program, mesh_of(s), scaled(shape_world_pose(s, poses[i]), mesh_scale(s)), color);
+  }
+
+  // Onion-skin ghosts, each a translucent robot: first its depth alone, then its colour where
+  // that depth won (GL_LEQUAL), so only its nearest surface is blended, once — not every box
+  // behind it, which would make overlaps darker than the rest. Pushed back a few depth units:
+  // where a ghost's link lies exactly where the robot's does, the robot is drawn by another
+  // program whose depths may round the other way, and must win. Expects blending on.
+  void draw_ghosts(const Scene& scene) const {
+    const RobotModel& robot = *scene.robot;
+    lit_plain.use();
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2.0f, 8.0f);
+    for (const GhostPosture& g : scene.ghosts) {
+      if (g.link_poses.size() != robot.links.size()) continue;
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      glDepthMask(GL_TRUE);
+      glDepthFunc(GL_LESS);
+      draw_shapes(lit_plain, robot, g.link_poses, g.color);
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      glDepthMask(GL_FALSE);
+      glDepthFunc(GL_LEQUAL);
+      lit_plain.set("u_alpha", g.alpha);
+      draw_shapes(lit_plain, robot, g.link_poses, g.color);
+      lit_plain.set("u_alpha", 1.0f);
+    }
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDepthFunc(GL_LESS);
+  }
+
   // Only the shadow, on a ground plane that is not drawn (thumbnails on white or clear): where
   // it can be seen only, since elsewhere it would blend fully transparent black.
   void draw_shadow_catcher(const Scene& scene, const OrbitCamera& camera) const {
@@ -432,6 +468,7 @@ void RobotRenderer::draw(const Scene& scene, const OrbitCamera& camera, int widt
   r.flat.use();
   r.flat.set("u_view_projection", view_projection);
   if (scene.terrain && scene.draw_ground_plane && scene.draw_grid) r.draw_grid(scene, camera);
+  if (scene.robot && !scene.ghosts.empty()) r.draw_ghosts(scene);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   if (scene.com_trail.size() >= 2) r.draw_trail(scene, camera);

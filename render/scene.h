@@ -13,6 +13,14 @@
 
 namespace sg {
 
+// A posture drawn as a translucent robot of one colour over the scene (the editor's onion
+// skin: the keys before and after the playhead).
+struct GhostPosture {
+  std::vector<Eigen::Isometry3d> link_poses;  // one per link of Scene::robot
+  Rgb color{0.5, 0.5, 0.5};
+  float alpha = 0.35f;
+};
+
 struct Scene {
   // The robot: not owned, may be null (terrain only). link_poses: world pose of each link.
   const RobotModel* robot = nullptr;
@@ -29,6 +37,10 @@ struct Scene {
   double grid_spacing = 0.1;  // m; every fifth line is darker
   // The robot's shadow from the sun, on the terrain and on itself (shadow_map.h).
   bool draw_shadow = true;
+
+  // Drawn after everything solid and the grid, depth-tested against them: a ghost hidden
+  // behind the robot does not show, one in front tints what it covers.
+  std::vector<GhostPosture> ghosts;
 
   std::vector<Eigen::Vector3d> com_trail;  // world points, oldest first; drawn as a ribbon
   Rgb trail_color{0.10, 0.35, 0.95};

@@ -47,10 +47,17 @@ bool ScenePicture::shows(const Scene& b, const OrbitCamera& camera, int width, i
     return x.matrix() == y.matrix();
   };
   const auto same_colour = [](const Rgb& x, const Rgb& y) { return same(x, y); };
+  const auto same_ghost = [&](const GhostPosture& x, const GhostPosture& y) {
+    return same(x.color, y.color) && x.alpha == y.alpha &&
+           std::equal(x.link_poses.begin(), x.link_poses.end(), y.link_poses.begin(),
+                      y.link_poses.end(), same_pose);
+  };
   return std::equal(a.link_poses.begin(), a.link_poses.end(), b.link_poses.begin(),
                     b.link_poses.end(), same_pose) &&
          std::equal(a.shape_colors.begin(), a.shape_colors.end(), b.shape_colors.begin(),
                     b.shape_colors.end(), same_colour) &&
+         std::equal(a.ghosts.begin(), a.ghosts.end(), b.ghosts.begin(), b.ghosts.end(),
+                    same_ghost) &&
          a.com_trail == b.com_trail;
 }
 

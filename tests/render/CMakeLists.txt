@@ -29,6 +29,7 @@ target_compile_definitions(test_sweep_command PRIVATE SG_SENSEGRAPH="$<TARGET_FI
 add_dependencies(test_sweep_command sensegraph)
 sg_add_test(test_osmesa_context test_osmesa_context.cpp LIBS sensegraph_render)
 sg_add_test(test_render_geometry test_render_geometry.cpp LIBS sensegraph_render)
+sg_add_test(test_link_pick test_link_pick.cpp LIBS sensegraph_render)
 sg_add_test(test_shadow_region test_shadow_region.cpp LIBS sensegraph_render)
 sg_add_test(test_robot_render test_robot_render.cpp LIBS sensegraph_render)
 # Runs the sensegraph executable itself.

@@ -334,6 +334,38 @@ TEST_F(RobotRender, TrailIsDrawnInItsColour) {
   EXPECT_LT(c[0], 60);
 }
 
+// An onion-skin ghost (Scene::ghosts) of the robot with its right arm forward: where the arm
+// sticks out, the ground shows through a blue tint (neither the ground nor the solid arm);
+// where the ghost's head coincides with the solid one, the solid robot is untouched.
+TEST_F(RobotRender, AGhostIsATranslucentTintDepthTestedAgainstTheRobot) {
+  const RobotModel& r = humanoid();
+  Eigen::VectorXd raised = zero_posture();
+  raised[r.joint_index("r_shoulder_pitch")] = -M_PI / 2;
+  const Scene plain = standing(zero_posture(), &flat_);
+  Scene ghosted = plain;
+  const Rgb blue{0.1, 0.3, 1.0};
+  ghosted.ghosts.push_back({standing(raised, nullptr).link_poses, blue, 0.4f});
+  const Scene solid_raised = standing(raised, &flat_);
+  const OrbitCamera camera = camera_for(plain);
+  const Image a = render(plain, camera), g = render(ghosted, camera),
+              s = render(solid_raised, camera);
+  keep(g, "robot_ghost");
+  const auto centre_of = [&](const char* link, const std::vector<Eigen::Isometry3d>& poses) {
+    const int i = r.link_index(link);
+    return *project_to_pixel(camera, kWidth, kHeight,
+                             shape_world_pose(r.links[i].shapes.at(0), poses[i]).translation());
+  };
+  const Eigen::Vector2d forearm = centre_of("r_forearm", ghosted.ghosts[0].link_poses);
+  const auto tinted = pixel_at(g, forearm), under = pixel_at(a, forearm);
+  EXPECT_GT(channel_difference(tinted, under), 25) << "no ghost where its arm is";
+  EXPECT_GT(channel_difference(tinted, pixel_at(s, forearm)), 25) << "the ghost is opaque";
+  EXPECT_GT(tinted[2] - tinted[0], under[2] - under[0] + 10) << "not tinted blue";
+  const Eigen::Vector2d head = centre_of("head", plain.link_poses);
+  EXPECT_EQ(pixel_at(g, head), pixel_at(a, head)) << "a ghost drew over the solid robot";
+  // Far from the robot nothing changes.
+  EXPECT_EQ(g.at(2, 2), a.at(2, 2));
+}
+
 TEST(PostureImage, StandsOnTheGround) {
   const auto poses = grounded_posture(humanoid(), zero_posture(), Eigen::Vector3d(0, 0.3, 0));
   EXPECT_NEAR(lowest_point_z(humanoid(), poses), 0, 1e-12);

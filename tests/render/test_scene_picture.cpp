@@ -43,6 +43,17 @@ TEST(ScenePicture, AnyChangeTheRendererWouldShowIsANewPicture) {
   Scene no_shadow = scene;
   no_shadow.draw_shadow = false;
   EXPECT_FALSE(picture.shows(no_shadow, camera, 640, 480));
+  Scene ghosted = scene;
+  ghosted.ghosts.push_back({scene.link_poses, {0.2, 0.4, 1.0}, 0.35f});
+  EXPECT_FALSE(picture.shows(ghosted, camera, 640, 480));
+  const ScenePicture ghost_picture(ghosted, camera, 640, 480);
+  EXPECT_TRUE(ghost_picture.shows(ghosted, camera, 640, 480));
+  Scene fainter = ghosted;
+  fainter.ghosts[0].alpha = 0.3f;
+  EXPECT_FALSE(ghost_picture.shows(fainter, camera, 640, 480));
+  Scene ghost_moved = ghosted;
+  ghost_moved.ghosts[0].link_poses[0].translate(Eigen::Vector3d(0, 1e-12, 0));
+  EXPECT_FALSE(ghost_picture.shows(ghost_moved, camera, 640, 480));
   Scene no_ground = scene;
   no_ground.terrain = nullptr;
   EXPECT_FALSE(picture.shows(no_ground, camera, 640, 480));
