@@ -37,6 +37,7 @@ add_library(sensegraph_gui STATIC
   messages.cpp
   motion_document.cpp
   panel_layout.cpp
+  pose_drag.cpp
   sim_worker.cpp
   key_chord.cpp
   ui_script.cpp
@@ -63,6 +64,7 @@ add_library(sensegraph_gui STATIC
   pose_panel.cpp
   transport_panel.cpp
   viewport_panel.cpp
+  viewport_posing.cpp
   viewport_scene.cpp
 )
 target_include_directories(sensegraph_gui PUBLIC ${PROJECT_SOURCE_DIR})

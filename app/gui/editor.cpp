@@ -9,6 +9,7 @@
 #include "keyframes/io/input_error.h"
 #include "keyframes/io/name_suggestion.h"
 #include "keyframes/motion_edit.h"
+#include "keyframes/motion_validate.h"
 
 namespace sg {
 
@@ -37,7 +38,7 @@ void Editor::replace_document(MotionDocument document) {
   clear_selection();
   joint_ = 0;
   playhead_ = 0;
-  dragged_.reset();
+  dragged_.clear();
 }
 
 void Editor::select_key(std::size_t key, bool add_to_selection) {
@@ -224,8 +225,39 @@ void Editor::keep_selection_valid() {
 std::vector<double> Editor::preview_pose() const {
   const Eigen::VectorXd q = motion().sample(playhead_);
   std::vector<double> pose(q.data(), q.data() + q.size());
-  if (dragged_ && dragged_->first < pose.size()) pose[dragged_->first] = dragged_->second;
+  for (const auto& [joint, radians] : dragged_)
+    if (joint < pose.size()) pose[joint] = radians;
   return pose;
+}
+
+std::optional<std::size_t> Editor::key_at_playhead() const {
+  const std::vector<Key>& keys = motion().keys;
+  if (key_ && *key_ < keys.size() && keys[*key_].time == playhead_) return key_;
+  for (std::size_t k = 0; k < keys.size(); ++k)
+    if (keys[k].time == playhead_) return k;
+  return std::nullopt;
+}
+
+std::size_t Editor::set_angles_at_playhead(std::vector<std::pair<std::size_t, double>> angles,
+                                           const std::string& label) {
+  std::size_t key = 0;
+  if (const auto k = key_at_playhead()) {
+    key = *k;
+    document_.history().perform(std::make_unique<SetAngles>(key, std::move(angles), label));
+  } else {
+    // q(playhead) may leave a joint's limits where a cubic segment overshoots: clamped in.
+    std::vector<double> pose = copy_pose_at(motion(), playhead_);
+    for (std::size_t j = 0; j < pose.size(); ++j)
+      if (const JointLimit* limit = find_joint(limits_, motion().joints[j]))
+        pose[j] = std::clamp(pose[j], limit->lower, limit->upper);
+    for (const auto& [joint, radians] : angles)
+      if (joint < pose.size()) pose[joint] = radians;
+    key = document_.history()
+              .perform(std::make_unique<InsertKey>(playhead_, std::move(pose), label))
+              .index();
+  }
+  select_key(key);
+  return key;
 }
 
 }  // namespace sg

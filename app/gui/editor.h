@@ -74,12 +74,26 @@ class Editor {
   // The joint's index by name or 0-based number; InputError with a suggestion otherwise.
   std::size_t joint_index(const std::string& joint) const;
 
-  // q(t) to preview: the motion at the playhead, with an angle being dragged in the pose panel
-  // shown before it becomes an edit.
+  // q(t) to preview: the motion at the playhead, with angles being dragged (a slider of the pose
+  // panel, a limb in the viewport) shown before they become an edit.
   std::vector<double> preview_pose() const;
   void set_dragged_angle(std::optional<std::pair<std::size_t, double>> joint_radians) {
-    dragged_ = joint_radians;
+    dragged_.clear();
+    if (joint_radians) dragged_.push_back(*joint_radians);
   }
+  void set_dragged_angles(std::vector<std::pair<std::size_t, double>> joint_radians) {
+    dragged_ = std::move(joint_radians);
+  }
+  const std::vector<std::pair<std::size_t, double>>& dragged_angles() const { return dragged_; }
+
+  // The key whose pose the viewport shows: the selected key when the playhead is at its time,
+  // else a key at the playhead's time, else none (the playhead is between keys).
+  std::optional<std::size_t> key_at_playhead() const;
+  // Angles posed at the playhead, as one undoable edit labelled `label`: on key_at_playhead(),
+  // or on a new key at the playhead (q(playhead) with these angles). The key becomes selected;
+  // returns it.
+  std::size_t set_angles_at_playhead(std::vector<std::pair<std::size_t, double>> joint_radians,
+                                     const std::string& label);
 
  private:
   void keep_selection_valid();
@@ -93,7 +107,7 @@ class Editor {
   int joint_ = 0;
   double playhead_ = 0;
   std::vector<double> clipboard_;
-  std::optional<std::pair<std::size_t, double>> dragged_;
+  std::vector<std::pair<std::size_t, double>> dragged_;
 };
 
 // A new motion for the robot: one key at t = 0 with every joint at 0 (clamped into its limits).

@@ -384,7 +384,8 @@ void GuiApp::render_offscreen() {
                                       scene.link_poses, centre, w, h);
     viewport.camera_set = true;
     viewport.reframe = false;
-  } else if (viewport.follow) {
+  } else if (viewport.follow && !viewport.pose_drag) {
+    // Held while a limb is dragged: the picture must not slide under the mouse.
     viewport.camera.target = centre;
   }
   if (viewport_picture_ && pictured_robot_ == robot &&

@@ -25,6 +25,7 @@
 #include "app/gui/panel_state.h"
 #include "app/gui/path_dialog.h"
 #include "app/gui/platform.h"
+#include "app/gui/pose_drag.h"
 #include "render/camera.h"
 #include "render/scene_picture.h"
 
@@ -77,6 +78,12 @@ struct ViewportState {
   bool fsr_colors = false;
   std::string preset = "three_quarter";
   int width = 0, height = 0;  // pixels asked for by the panel this frame
+  // Posing (viewport_posing.h): a link being dragged, and the link last picked (highlighted
+  // while its joint is the selected one) in the document it was picked in.
+  std::optional<PoseDrag> pose_drag;
+  std::optional<int> picked_link;
+  std::uint64_t picked_document = 0;
+  bool onion_skin = false;  // ghosts of the keys before and after the playhead
 };
 
 class GuiApp {

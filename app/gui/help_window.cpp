@@ -25,7 +25,10 @@ const Shortcut kShortcuts[] = {
 };
 
 const Shortcut kMouse[] = {
-    {"Viewport: left drag", "orbit the camera"},
+    {"Viewport: click a link", "select its joint (again: the joint above a bracket)"},
+    {"Viewport: drag a link", "turn its joint (editor pose; one undoable edit)"},
+    {"Viewport: Shift + drag a link", "move it by IK over its limb"},
+    {"Viewport: left drag elsewhere", "orbit the camera (Ctrl + drag: anywhere)"},
     {"Viewport: right drag", "pan (stops following the robot)"},
     {"Viewport: wheel", "zoom"},
     {"Dope sheet: click a key", "select it (Ctrl: add to the selection)"},

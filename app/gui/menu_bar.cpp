@@ -1,5 +1,6 @@
 // The main menu: files, edits, windows and help. Every entry names its shortcut.
 #include "app/gui/panels.h"
+#include "app/gui/viewport_posing.h"
 
 namespace sg {
 
@@ -47,6 +48,9 @@ void edit_menu(GuiApp& app) {
     app.attempt("mirror key", [&] { ed.mirror_key(); });
   if (ImGui::MenuItem("Mirror whole motion"))
     app.attempt("mirror motion", [&] { ed.mirror_motion(); });
+  if (ImGui::MenuItem("Key from simulation", nullptr, false,
+                      app.experiment.view().joint_angles.size() > 0))
+    app.attempt("key from simulation", [&] { key_from_simulation(app); });
   ImGui::EndMenu();
 }
 

@@ -95,7 +95,11 @@ void draw_pose_panel(GuiApp& app) {
     ImGui::PopID();
     ImGui::Separator();
 
-    const std::vector<double> shown = key ? m.keys[*key].angles : ed.preview_pose();
+    // The key's angles, with those being dragged in the viewport as they are now.
+    std::vector<double> shown = key ? m.keys[*key].angles : ed.preview_pose();
+    if (w.active_joint < 0)
+      for (const auto& [joint, radians] : ed.dragged_angles())
+        if (joint < shown.size()) shown[joint] = radians;
     w.degrees.resize(m.joints.size());
     const std::vector<JointLimit>& limits = ed.limits();
     bool any_active = false;
@@ -137,7 +141,8 @@ void draw_pose_panel(GuiApp& app) {
       ImGui::PopID();
     }
     ImGui::EndChild();
-    if (!any_active) {
+    // A slider let go: its preview ends (a limb being dragged in the viewport keeps its own).
+    if (!any_active && w.active_joint >= 0) {
       w.active_joint = -1;
       ed.set_dragged_angle(std::nullopt);
     }

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "app/gui/viewport_posing.h"
 #include "keyframes/io/input_error.h"
 #include "render/png_io.h"
 
@@ -178,6 +179,9 @@ void ScriptRunner::run(GuiApp& app, const UiAction& a) {
       app.click_button(a.text);
       click_ = next_ - 1;
       frames_left_ = 1;  // the frame that draws the button
+      break;
+    case UiActionKind::KeyFromSim:
+      key_from_simulation(app);
       break;
   }
 }

@@ -181,6 +181,7 @@ void SimWorker::sync(SimView& view) const {
   view.time = shared_.time;
   view.duration = shared_.duration;
   view.link_poses = shared_.link_poses;
+  view.joint_angles = shared_.joint_angles;
   view.fsr_forces = shared_.fsr_forces;
   view.com_trail = std::move(trail);
   view.velocity_cm_s = std::move(velocity);
@@ -258,6 +259,7 @@ bool SimWorker::publish_and_continue(JobState& job, const Simulation& sim, doubl
     std::lock_guard lock(mutex_);
     shared_.time = time;
     shared_.link_poses = sim.link_poses();
+    shared_.joint_angles = sim.joint_angles();
     shared_.fsr_forces = sim.fsr_forces();
     if (job.player) shared_.current_node = job.current_node;
     if (!shared_.terrain) shared_.terrain = std::make_shared<const Terrain>(sim.terrain());

@@ -54,6 +54,7 @@ struct SimView {
   double time = 0;     // simulated motion time of the job, s
   double duration = 0;
   std::vector<Eigen::Isometry3d> link_poses;  // empty before the first job
+  Eigen::VectorXd joint_angles;               // the encoders' readings, rad (empty likewise)
   Eigen::VectorXd fsr_forces;
   std::vector<Eigen::Vector3d> com_trail;  // one point per 20 ms
   std::vector<float> velocity_cm_s;        // v(t) per 10 ms from 2T on (plot)

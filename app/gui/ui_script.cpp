@@ -53,6 +53,7 @@ const Spec kSpecs[] = {
     {"type", UiActionKind::Type, Args::Text},
     {"menu", UiActionKind::Menu, Args::Word},
     {"click", UiActionKind::Click, Args::Text},
+    {"keyfromsim", UiActionKind::KeyFromSim, Args::None},
 };
 
 // The File menu's items, as `menu` names them.

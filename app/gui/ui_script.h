@@ -26,6 +26,7 @@
 //   menu ITEM                     choose File > ITEM: new, open, save, save_as, save_graph, quit
 //   click LABEL                   press the button LABEL (the rest of the line) of the dialog
 //                                 on screen ("Save and quit", "Cancel", "OK")
+//   keyfromsim                    the simulated posture as the key at the playhead
 //
 // Parsing checks every line before anything runs, so a bad script fails with
 // `file:line: reason` and does nothing.
@@ -60,6 +61,7 @@ enum class UiActionKind {
   Type,
   Menu,
   Click,
+  KeyFromSim,
 };
 
 struct UiAction {

@@ -1,10 +1,13 @@
 // The 3D viewport: the robot (editor pose, simulation or a graph node's posture) drawn by
 // RobotRenderer into a texture after ImGui::Render (GuiApp::render_offscreen), shown here with
-// the orbit camera on the mouse.
+// the orbit camera on the mouse, and posing on the editor's posture (viewport_posing.h): a left
+// drag on a link turns its joint (Shift: moves the limb by IK), elsewhere (or with Ctrl) it
+// orbits.
 #include <algorithm>
 #include <cmath>
 
 #include "app/gui/panels.h"
+#include "app/gui/viewport_posing.h"
 #include "render/camera.h"
 
 namespace sg {
@@ -41,8 +44,43 @@ void toolbar(GuiApp& app) {
   ImGui::SameLine();
   ImGui::Checkbox("Follow", &v.follow);
   ImGui::SameLine();
+  if (v.source == ViewportSource::Editor) {
+    ImGui::Checkbox("Onion", &v.onion_skin);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("the keys before (blue) and after (orange) the playhead, as ghosts");
+    return;
+  }
   ImGui::Checkbox("FSR", &v.fsr_colors);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("colour each shape by its touch sensor's force");
+  if (v.source == ViewportSource::Simulation) {
+    ImGui::SameLine();
+    ImGui::BeginDisabled(app.experiment.view().joint_angles.size() == 0);
+    if (ImGui::Button("Key")) app.attempt("key from simulation", [&] { key_from_simulation(app); });
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+      ImGui::SetTooltip(
+          "the simulated posture as the key at the playhead (Edit > Key from simulation)");
+  }
+}
+
+// Posing with the left button on the editor's posture: a press on a link starts a drag of it
+// (Ctrl: the camera's instead); the drag goes on until the button is let go, wherever the
+// mouse is. Returns whether a pose drag has the mouse (the camera then keeps still).
+bool pose_input(GuiApp& app, const ImVec2& origin) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 scale = io.DisplayFramebufferScale;
+  const Eigen::Vector2d pixel((io.MousePos.x - origin.x) * scale.x,
+                              (io.MousePos.y - origin.y) * scale.y);
+  if (ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyCtrl &&
+      viewport_press(app, pixel, io.KeyShift))
+    app.viewport.pose_drag->by_mouse = true;
+  if (!app.viewport.pose_drag) return false;
+  if (!app.viewport.pose_drag->by_mouse) return true;
+  if (ImGui::IsMouseDown(ImGuiMouseButton_Left))
+    viewport_drag(app, pixel);
+  else
+    viewport_release(app);
+  return true;
 }
 
 // Orbit (left drag), pan (right or middle drag), zoom (wheel) over the picture.
@@ -87,7 +125,7 @@ void draw_viewport_panel(GuiApp& app) {
       ImGui::InvisibleButton("##view", size,
                              ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                                  ImGuiButtonFlags_MouseButtonMiddle);
-      camera_input(app.viewport);
+      if (!pose_input(app, p0)) camera_input(app.viewport);
       const ImVec2 p1(p0.x + size.x, p0.y + size.y);
       ImDrawList* dl = ImGui::GetWindowDrawList();
       // The texture is drawn after ImGui::Render, before the draw lists: this frame's picture.

@@ -1,5 +1,6 @@
 #include "app/gui/viewport_scene.h"
 
+#include "app/gui/viewport_posing.h"
 #include "core/experiment/open_loop_run.h"
 #include "render/posture_image.h"
 #include "render/scene_colors.h"
@@ -10,8 +11,18 @@ namespace {
 
 constexpr double kMaxFsrForce = 10;  // N drawn fully red, as `snapshot --color fsr`
 
-Eigen::VectorXd to_vector(const std::vector<double>& v) {
-  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+// The link colours, with one link's shapes lit up: the link picked for posing.
+std::vector<Rgb> highlighted_colors(const RobotModel& robot, int link) {
+  const Rgb light{1.0, 0.93, 0.45};
+  std::vector<Rgb> colors = link_colors(robot);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < robot.links.size(); ++i)
+    for (std::size_t s = 0; s < robot.links[i].shapes.size(); ++s, ++k)
+      if (static_cast<int>(i) == link && k < colors.size()) {
+        Rgb& c = colors[k];
+        c = {0.3 * c.r + 0.7 * light.r, 0.3 * c.g + 0.7 * light.g, 0.3 * c.b + 0.7 * light.b};
+      }
+  return colors;
 }
 
 }  // namespace
@@ -56,9 +67,10 @@ Scene viewport_scene(const GuiApp& app, const Terrain& flat_ground) {
       break;
     }
     case ViewportSource::Editor: {
-      const Motion& m = app.editor.motion();
-      scene.link_poses =
-          grounded_posture(robot, to_vector(app.editor.preview_pose()), start_rpy(m));
+      scene.link_poses = editor_link_poses(app);
+      if (const int picked = highlighted_link(app); picked >= 0)
+        scene.shape_colors = highlighted_colors(robot, picked);
+      scene.ghosts = onion_ghosts(app);
       break;
     }
   }

@@ -39,3 +39,7 @@ sg_add_test(test_app_job_engines test_job_engines.cpp LIBS sensegraph_core RESOU
 target_compile_definitions(test_app_job_engines PRIVATE
   SG_SENSEGRAPH_EXE="$<TARGET_FILE:sensegraph>")
 add_dependencies(test_app_job_engines sensegraph)
+# Posing in the 3D viewport, keying the simulated posture and the onion skin, in the headless app.
+sg_add_test(test_app_viewport_posing test_viewport_posing.cpp LIBS sensegraph_gui
+  ENVIRONMENT ${SG_APP_TEST_ENV})
+target_compile_definitions(test_app_viewport_posing PRIVATE SG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -240,6 +240,38 @@ TEST(GuiHeadless, AnEditIsSavedAndUndoThenSaveRestoresIt) {
   EXPECT_FALSE(std::filesystem::exists(dir / ".crawl.json.autosave.json"));
 }
 
+// `keyfromsim`: after a play, the simulated posture replaces the key at the playhead (one
+// undo takes it back); before any simulation it fails with the script's line, and the motion
+// is kept.
+TEST(GuiHeadless, KeyFromSimMakesTheSimulatedPostureTheKeyAtThePlayhead) {
+  TempDir dir("gui_key_from_sim");
+  const std::string doc = copy_crawl(dir);
+  const Outcome r = run_headless(dir, "load " + doc + "\nselect l_elbow_pitch 4\nplay 0.6\nwait\n" +
+                                          "keyfromsim\nsave " + (dir / "keyed.json") +
+                                          "\nundo\nsave " + (dir / "undone.json") + "\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto limits = test::humanoid().joint_limits();
+  const Motion original = test::crawl_motion();
+  const Motion keyed = load_motion(dir / "keyed.json", limits);  // loads: within the limits
+  ASSERT_EQ(keyed.keys.size(), original.keys.size());
+  double changed = 0;
+  for (std::size_t j = 0; j < keyed.joints.size(); ++j)
+    changed = std::max(changed, std::abs(keyed.keys[4].angles[j] - original.keys[4].angles[j]));
+  EXPECT_GT(changed, 0.01);
+  for (std::size_t k = 0; k < keyed.keys.size(); ++k)
+    if (k != 4) {
+      EXPECT_EQ(keyed.keys[k], original.keys[k]) << "key " << k;
+    }
+  EXPECT_EQ(load_motion(dir / "undone.json", limits), original);
+
+  const Outcome early =
+      run_headless(dir, "load " + doc + "\nkeyfromsim\nsave " + (dir / "kept.json") + "\n");
+  EXPECT_EQ(early.code, 2);
+  EXPECT_NE(early.err.find(dir / "script.txt" + ":2: no simulated posture yet"), std::string::npos)
+      << early.err;
+  EXPECT_EQ(load_motion(dir / "kept.json", limits), original);
+}
+
 TEST(GuiHeadless, ABadScriptExitsWith2AndFileLineBeforeAnythingRuns) {
   TempDir dir("gui_bad_script");
   const std::string shot = dir / "never.png";
