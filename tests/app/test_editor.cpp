@@ -51,6 +51,65 @@ TEST(Editor, BadSelectionsAndAnglesAreErrorsThatChangeNothing) {
   EXPECT_FALSE(ed.document().history().can_undo());
 }
 
+// What the viewport's edits land on: the key shown at the playhead, else a new key there.
+TEST(Editor, AnglesPosedAtThePlayheadGoToTheKeyShownOrANewKey) {
+  Editor ed = crawl_editor();
+  const Motion before = ed.motion();
+  const std::size_t knee = ed.joint_index("l_knee_pitch"), elbow = ed.joint_index("l_elbow_pitch");
+  ed.select("l_knee_pitch", 2);
+  EXPECT_EQ(ed.key_at_playhead(), 2u);
+  EXPECT_EQ(ed.set_angles_at_playhead({{knee, 1.0}, {elbow, -0.5}}, "Reach with l_shin"), 2u);
+  EXPECT_EQ(ed.motion().keys[2].angles[knee], 1.0);
+  EXPECT_EQ(ed.motion().keys[2].angles[elbow], -0.5);
+  EXPECT_EQ(ed.document().history().undo_count(), 1u);
+  EXPECT_EQ(ed.document().history().undo_label(), "Reach with l_shin");
+  ASSERT_TRUE(ed.undo());
+  EXPECT_EQ(ed.motion(), before);
+
+  // The selected key elsewhere in time is not the one shown: the key at the playhead is.
+  ed.select_key(5);
+  ed.set_playhead(before.keys[7].time);
+  EXPECT_EQ(ed.key_at_playhead(), 7u);
+  // Between keys: a new key there, q(t) with the posed angle, selected; one undo removes it.
+  const double t = 0.5 * (before.keys[3].time + before.keys[4].time);
+  ed.set_playhead(t);
+  EXPECT_FALSE(ed.key_at_playhead());
+  const Eigen::VectorXd q = before.sample(t);
+  const std::size_t k = ed.set_angles_at_playhead({{knee, 0.7}}, "Turn l_knee_pitch");
+  EXPECT_EQ(k, 4u);
+  EXPECT_EQ(ed.selected_key(), 4u);
+  ASSERT_EQ(ed.motion().keys.size(), before.keys.size() + 1);
+  EXPECT_EQ(ed.motion().keys[4].time, t);
+  for (std::size_t j = 0; j < ed.motion().joints.size(); ++j)
+    EXPECT_EQ(ed.motion().keys[4].angles[j], j == knee ? 0.7 : q[static_cast<Eigen::Index>(j)]);
+  EXPECT_EQ(ed.document().history().undo_count(), 1u);
+  ASSERT_TRUE(ed.undo());
+  EXPECT_EQ(ed.motion(), before);
+  // An angle beyond the limits changes nothing.
+  ed.select("l_knee_pitch", 2);
+  EXPECT_THROW(ed.set_angles_at_playhead({{knee, 5.0}}, "Turn l_knee_pitch"),
+               std::invalid_argument);
+  EXPECT_EQ(ed.motion(), before);
+}
+
+// Several joints dragged at once show in the preview, and clearing them shows the motion.
+TEST(Editor, DraggedAnglesShowInThePreview) {
+  Editor ed = crawl_editor();
+  ed.select("l_knee_pitch", 2);
+  const std::vector<double> shown = ed.preview_pose();
+  ed.set_dragged_angles({{1, 0.25}, {3, 0.5}});
+  std::vector<double> want = shown;
+  want[1] = 0.25;
+  want[3] = 0.5;
+  EXPECT_EQ(ed.preview_pose(), want);
+  ed.set_dragged_angle(std::make_pair(std::size_t{3}, 0.1));
+  want = shown;
+  want[3] = 0.1;
+  EXPECT_EQ(ed.preview_pose(), want);
+  ed.set_dragged_angles({});
+  EXPECT_EQ(ed.preview_pose(), shown);
+}
+
 TEST(Editor, JointsCanBeNamedByIndex) {
   Editor ed = crawl_editor();
   EXPECT_EQ(ed.joint_index("0"), 0u);

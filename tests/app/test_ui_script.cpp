@@ -237,5 +237,13 @@ TEST(UiScript, ABinaryFileIsAnInputError) {
   std::filesystem::remove(path);
 }
 
+TEST(UiScript, ParsesKeyFromSim) {
+  const auto a = parse_ui_script("play 1\nwait\nkeyfromsim   # the posture as a key\n", "s.txt");
+  ASSERT_EQ(a.size(), 3u);
+  EXPECT_EQ(a[2].kind, UiActionKind::KeyFromSim);
+  EXPECT_STREQ(ui_action_name(a[2].kind), "keyfromsim");
+  expect_rejected("keyfromsim 3\n", 1, "keyfromsim takes 0 arguments, got 1");
+}
+
 }  // namespace
 }  // namespace sg
