@@ -77,13 +77,16 @@ InsertKey::InsertKey(double time, std::vector<double> pose, Interpolation interp
       interp_(interp),
       set_(std::move(set)) {}
 
+InsertKey::InsertKey(double time, std::vector<double> pose, std::string label)
+    : time_(time), sample_pose_(false), pose_(std::move(pose)), label_(std::move(label)) {}
+
 void InsertKey::apply(Motion& motion, const std::vector<JointLimit>& limits) {
   check_key_time(motion, time_, label());
   Key key;
   key.time = time_;
   // Sampling the same state again on redo gives the same pose, so nothing needs keeping.
   key.angles = sample_pose_ ? copy_pose_at(motion, time_) : pose_;
-  key.interp = sample_pose_ ? segment_interpolation(motion, time_) : interp_;
+  key.interp = sample_pose_ || !interp_ ? segment_interpolation(motion, time_) : *interp_;
   if (!sample_pose_) key.set = set_;
   check_key_angles(motion, key, limits, label());
   normalise_key(key);
@@ -195,6 +198,33 @@ void UnsetJoint::apply(Motion& motion, const std::vector<JointLimit>&) {
 
 void UnsetJoint::revert(Motion& motion) const {
   motion.keys[key_] = old_;
+}
+
+SetAngles::SetAngles(std::size_t key, std::vector<std::pair<std::size_t, double>> angles,
+                     std::string label)
+    : key_(key), angles_(std::move(angles)), label_(std::move(label)) {}
+
+void SetAngles::apply(Motion& motion, const std::vector<JointLimit>& limits) {
+  check_key_index(motion, key_, label());
+  std::vector<double> pose = motion.keys[key_].angles;
+  if (pose.size() != motion.joints.size())
+    reject(label(), "key " + std::to_string(key_) + " does not have one angle per joint");
+  std::vector<bool> seen(pose.size(), false);
+  for (const auto& [joint, radians] : angles_) {
+    if (joint >= pose.size()) {
+      reject(label(), "no joint " + std::to_string(joint) + " (the motion has " +
+                          std::to_string(pose.size()) + ")");
+    }
+    if (seen[joint]) reject(label(), "joint \"" + motion.joints[joint] + "\" is set twice");
+    seen[joint] = true;
+    pose[joint] = radians;
+  }
+  check_pose(motion, pose, limits, label());
+  old_angles_ = std::exchange(motion.keys[key_].angles, std::move(pose));
+}
+
+void SetAngles::revert(Motion& motion) const {
+  motion.keys[key_].angles = old_angles_;
 }
 
 SetInterpolation::SetInterpolation(std::size_t key, Interpolation interp)

@@ -37,6 +37,7 @@ add_library(sensegraph_gui STATIC
   messages.cpp
   motion_document.cpp
   panel_layout.cpp
+  pose_drag.cpp
   sim_worker.cpp
   key_chord.cpp
   mouse_action.cpp
@@ -68,6 +69,7 @@ add_library(sensegraph_gui STATIC
   pose_panel.cpp
   transport_panel.cpp
   viewport_panel.cpp
+  viewport_posing.cpp
   viewport_scene.cpp
   widget_names.cpp
 )

@@ -98,10 +98,14 @@ void draw_pose_panel(GuiApp& app) {
     ImGui::PopID();
     ImGui::Separator();
 
-    // A partial key shows the angles its unset joints have there, from their own keys.
-    const std::vector<double> shown = !key                     ? ed.preview_pose()
-                                      : m.keys[*key].is_full() ? m.keys[*key].angles
-                                                               : copy_pose(m, *key);
+    // A partial key shows the angles its unset joints have there, from their own keys; the
+    // angles being dragged in the viewport show as they are now.
+    std::vector<double> shown = !key                     ? ed.preview_pose()
+                                : m.keys[*key].is_full() ? m.keys[*key].angles
+                                                         : copy_pose(m, *key);
+    if (w.active_joint < 0)
+      for (const auto& [joint, radians] : ed.dragged_angles())
+        if (joint < shown.size()) shown[joint] = radians;
     w.degrees.resize(m.joints.size());
     const std::vector<JointLimit>& limits = ed.limits();
     bool any_active = false;
@@ -157,7 +161,8 @@ void draw_pose_panel(GuiApp& app) {
       ImGui::PopID();
     }
     ImGui::EndChild();
-    if (!any_active) {
+    // A slider let go: its preview ends (a limb being dragged in the viewport keeps its own).
+    if (!any_active && w.active_joint >= 0) {
       w.active_joint = -1;
       ed.set_dragged_angle(std::nullopt);
     }

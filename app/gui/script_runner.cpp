@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "app/gui/viewport_posing.h"
 #include "keyframes/io/input_error.h"
 #include "render/png_io.h"
 
@@ -206,6 +207,9 @@ void ScriptRunner::run(GuiApp& app, const UiAction& a) {
       // actions before opened are laid out in the first (and hidden in it, if they size
       // themselves), in place in the second.
       frames_left_ = kScreenshotFrames;
+      break;
+    case UiActionKind::KeyFromSim:
+      key_from_simulation(app);
       break;
   }
 }

@@ -55,6 +55,7 @@ const Spec kSpecs[] = {
     {"menu", UiActionKind::Menu, Args::Word},
     {"click", UiActionKind::Click, Args::Text},
     {"mouse", UiActionKind::Mouse, Args::Mouse},
+    {"keyfromsim", UiActionKind::KeyFromSim, Args::None},
 };
 
 // The File menu's items, as `menu` names them.

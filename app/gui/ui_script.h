@@ -30,6 +30,7 @@
 //   mouse GESTURE ...             the mouse through Dear ImGui's input: move, click, double,
 //                                 drag, down, up, wheel, hwheel, leave at targets such as
 //                                 viewport@0.5,0.5 or key:3:l_hip_pitch (mouse_action.h)
+//   keyfromsim                    the simulated posture as the key at the playhead
 //
 // Parsing checks every line before anything runs, so a bad script fails with
 // `file:line: reason` and does nothing.
@@ -67,6 +68,7 @@ enum class UiActionKind {
   Menu,
   Click,
   Mouse,
+  KeyFromSim,
 };
 
 struct UiAction {
