@@ -41,16 +41,20 @@ void toolbar(GuiApp& app) {
     v.reframe = true;
     v.follow = true;
   }
+  name_widget(app, "button:Frame");
   ImGui::SameLine();
   ImGui::Checkbox("Follow", &v.follow);
+  name_widget(app, "checkbox:Follow");
   ImGui::SameLine();
   if (v.source == ViewportSource::Editor) {
     ImGui::Checkbox("Onion", &v.onion_skin);
+    name_widget(app, "checkbox:Onion");
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("the keys before (blue) and after (orange) the playhead, as ghosts");
     return;
   }
   ImGui::Checkbox("FSR", &v.fsr_colors);
+  name_widget(app, "checkbox:FSR");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("colour each shape by its touch sensor's force");
   if (v.source == ViewportSource::Simulation) {
     ImGui::SameLine();
