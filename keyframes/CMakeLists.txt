@@ -9,11 +9,16 @@ add_library(sensegraph_keyframes STATIC
   key_range_edit.cpp
   mirror.cpp
   motion.cpp
+  motion_csv.cpp
   motion_edit.cpp
   motion_edit_checks.cpp
+  motion_interchange.cpp
   motion_parse.cpp
   motion_validate.cpp
   motion_write.cpp
+  pose_decimation.cpp
+  unkeyed_joints.cpp
+  webots_motion.cpp
 )
 # The parent of this directory, so that includes read "keyframes/motion.h" whichever project
 # (the sensegraph tree or a stand-alone build) adds this directory.

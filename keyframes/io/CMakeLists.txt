@@ -5,6 +5,7 @@
 # lowest layer of the fixed top level; it depends on nothing of sensegraph.
 add_library(sensegraph_io STATIC
   atomic_file.cpp
+  comma_fields.cpp
   input_error.cpp
   input_file.cpp
   json_document.cpp

@@ -8,6 +8,7 @@ sg_add_test(keyframes_tests
   test_key_range_edit.cpp
   test_mirror.cpp
   test_motion_bad_input.cpp
+  test_motion_csv.cpp
   test_motion_edit.cpp
   test_motion_file.cpp
   test_motion_sample.cpp
@@ -15,4 +16,5 @@ sg_add_test(keyframes_tests
   test_motion_write.cpp
   test_name_suggestion.cpp
   test_partial_keys.cpp
+  test_webots_motion.cpp
   LIBS sensegraph_keyframes)
