@@ -2,6 +2,7 @@
 add_subdirectory(gui)
 add_executable(sensegraph
   cli_args.cpp
+  cmd_convert.cpp
   cmd_figures.cpp
   cmd_gui.cpp
   cmd_inspect.cpp

@@ -22,5 +22,6 @@ int cmd_timestep_study(const Arguments& args);
 int cmd_sweep(const Arguments& args);
 int cmd_run_job(const Arguments& args);
 int cmd_tune_noise(const Arguments& args);
+int cmd_convert(const Arguments& args);
 
 }  // namespace sg

@@ -33,6 +33,8 @@ const Command kCommands[] = {
      "the paper's genetic algorithm for the servo noise eta(v) (Sec. III-C), on the engines"},
     {"run-job", sg::cmd_run_job,
      "one job of paper or sweep, as --engine slurm or parallel runs it (docs/scaling.md)"},
+    {"convert", sg::cmd_convert,
+     "convert a motion between JSON, Webots .motion and CSV of q(t), by file extension"},
 };
 
 void print_usage(std::FILE* out) {

@@ -178,8 +178,8 @@ class PoseList {
     auto [it, inserted] = poses_.try_emplace(ms, Pose{t, std::vector<bool>(joints_), true});
     Pose& pose = it->second;
     if (!inserted && pose.anchored && pose.t != t) {
-      throw std::invalid_argument("poses at " + shortest_text(pose.t) + " s and " +
-                                  shortest_text(t) + " s would both fall on " +
+      throw std::invalid_argument("poses at " + rounded_text(pose.t, 6) + " s and " +
+                                  rounded_text(t, 6) + " s would both fall on " +
                                   webots_time_text(ms) + " (Webots times are whole milliseconds)");
     }
     pose.t = t;

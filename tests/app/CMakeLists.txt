@@ -22,6 +22,12 @@ sg_add_test(test_app_bad_input_commands test_bad_input_commands.cpp LIBS sensegr
 target_compile_definitions(test_app_bad_input_commands PRIVATE
   SG_SENSEGRAPH_EXE="$<TARGET_FILE:sensegraph>")
 add_dependencies(test_app_bad_input_commands sensegraph)
+# sensegraph convert between JSON, Webots .motion and CSV.
+sg_add_test(test_app_convert_command test_convert_command.cpp LIBS sensegraph_core
+  ENVIRONMENT ${SG_APP_TEST_ENV})
+target_compile_definitions(test_app_convert_command PRIVATE
+  SG_SENSEGRAPH_EXE="$<TARGET_FILE:sensegraph>")
+add_dependencies(test_app_convert_command sensegraph)
 # Kills a headless edit session with SIGKILL and recovers its autosave in the next one.
 sg_add_test(test_app_gui_crash_recovery test_gui_crash_recovery.cpp LIBS sensegraph_gui
   ENVIRONMENT ${SG_APP_TEST_ENV})

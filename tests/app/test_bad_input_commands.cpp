@@ -339,7 +339,7 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
                    "--condition: ", "'noise' applies to graph replay");
   expect_bad_input(run(dir, "frobnicate --json " + out), "sensegraph: ",
                    "unknown command 'frobnicate' (commands: play, record, replay, paper, figures, "
-                   "snapshot, gui, inspect, timestep-study, sweep, tune-noise, run-job)");
+                   "snapshot, gui, inspect, timestep-study, sweep, tune-noise, run-job, convert)");
   EXPECT_FALSE(fs::exists(out));
   const std::string study = "timestep-study --out " + (dir / "study") + " ";
   expect_bad_input(run(dir, study + "--settings 1:20"),
@@ -372,6 +372,43 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
   expect_bad_input(run(dir, sweep + "--duration 3"),
                    "sensegraph sweep: ", "--duration must be over 8 s");
   EXPECT_FALSE(fs::exists(dir / "sweep"));
+}
+
+TEST(BadInputCommands, ConvertNamesTheBadLineAndLeavesTheOutputAlone) {
+  const TempDir dir("bad_convert");
+  const std::string out = dir / "out.json";
+  write(out, "old");  // a failed conversion must not touch it
+  const std::string webots = dir / "bad.motion";
+  write(webots, "#WEBOTS_MOTION,V1.0,l_knee_pich\n00:00:000,P,0\n");
+  expect_bad_input(run(dir, "convert " + webots + " " + out), webots + ":1: ",
+                   "unknown joint \"l_knee_pich\" (did you mean \"l_knee_pitch\"?)");
+  write(webots, "#WEBOTS_MOTION,V1.0,l_knee_pitch\n00:01:000,P,0\n00:00:500,Q,0\n");
+  expect_bad_input(run(dir, "convert " + webots + " " + out),
+                   webots + ":3: ", "time 00:00:500 is not after the previous pose's 00:01:000");
+  const std::string csv = dir / "bad.csv";
+  write(csv, "time_s,l_knee_pitch\n0,10\n1,400\n");
+  expect_bad_input(run(dir, "convert " + csv + " " + out),
+                   csv + ":3: ", "\"l_knee_pitch\" is 400 deg, outside its limits");
+  // Keys 0.4 ms apart: Webots times are whole milliseconds.
+  const std::string close = dir / "close.json";
+  write(close, replaced(crawl_text(), "\"time\": 0.0,", "\"time\": 0.0004,"));
+  expect_bad_input(run(dir, "convert " + close + " " + (dir / "close.motion")), close + ": ",
+                   "cannot be written as Webots motion: poses at 0 s and 0.0004 s would both fall "
+                   "on 00:00:000");
+  EXPECT_FALSE(fs::exists(dir / "close.motion"));
+  const std::string good = test::asset("assets/motions/crawl.json");
+  expect_bad_input(run(dir, "convert " + good + " " + (dir / "out.txt")), dir / "out.txt: ",
+                   "unknown motion file extension; expected .json, .motion or .csv");
+  expect_bad_input(run(dir, "convert " + good + " " + out + " --rate 0"),
+                   "sensegraph convert: ", "option '--rate' must be > 0, got '0'");
+  expect_bad_input(run(dir, "convert " + good + " " + out + " --tolerance -1"),
+                   "sensegraph convert: ", "option '--tolerance' must be >= 0, got '-1'");
+  expect_bad_input(run(dir, "convert " + good),
+                   "sensegraph convert: ", "expected IN and OUT files, got 1 arguments");
+  expect_bad_input(run(dir, "convert " + (dir / "none.motion") + " " + out),
+                   dir / "none.motion: ", "cannot open");
+  EXPECT_EQ(read(out), "old");
+  EXPECT_FALSE(fs::exists(dir / "out.txt"));
 }
 
 }  // namespace

@@ -27,6 +27,7 @@ endfunction()
 
 add_custom_target(fuzz_targets)
 sg_add_fuzzer(fuzz_motion fuzz_motion.cpp LIBS sensegraph_core)
+sg_add_fuzzer(fuzz_webots_motion fuzz_webots_motion.cpp LIBS sensegraph_core)
 sg_add_fuzzer(fuzz_robot_urdf fuzz_robot_urdf.cpp LIBS sensegraph_core
               SEEDS ${PROJECT_SOURCE_DIR}/tests/core/data/two_links.urdf)
 sg_add_fuzzer(fuzz_robot_side_file fuzz_robot_side_file.cpp LIBS sensegraph_core)

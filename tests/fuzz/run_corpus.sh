@@ -20,6 +20,7 @@ mkdir -p "$artifacts"
 # the same as the SEEDS of tests/fuzz/CMakeLists.txt), relative to the repository.
 targets=(
   "motion 65536"
+  "webots_motion 65536"
   "robot_urdf 65536 tests/core/data/two_links.urdf"
   "robot_side_file 65536"
   "graph 65536"
