@@ -70,6 +70,8 @@ FileKind file_kind(const fs::path& path) {
   const std::string ext = lower(path.extension().string());
   if (ext == ".urdf") return FileKind::Robot;
   if (ext == ".json") return json_kind(path);
+  if (ext == ".motion" || ext == ".csv")
+    return FileKind::Motion;  // imported (motion_interchange.h)
   return FileKind::Other;
 }
 

@@ -14,6 +14,8 @@
 #include "core/graph/graph_file.h"
 #include "core/sim/terrain.h"
 #include "keyframes/io/input_error.h"
+#include "keyframes/motion_interchange.h"
+#include "keyframes/unkeyed_joints.h"
 #include "render/robot_camera.h"
 #include "render/robot_renderer.h"
 
@@ -113,6 +115,19 @@ void GuiApp::open(const std::string& path) {
     graph_view.auto_fit = true;
     post("opened graph " + path + " (" + std::to_string(n) + " nodes, " + std::to_string(e) +
          " edges)");
+  } else if (motion_format_for_path(path).value_or(MotionFormat::Json) != MotionFormat::Json) {
+    std::vector<std::string> unkeyed;
+    editor.replace_document(MotionDocument::import(path, robot->joint_limits(), &unkeyed));
+    viewport.source = ViewportSource::Editor;
+    viewport.reframe = true;
+    std::string message = "imported " + path;
+    message += " as a new motion (Save writes it as JSON)";
+    if (!unkeyed.empty()) {
+      message += "; nothing set ";
+      message += unkeyed_joints_text(unkeyed);
+      message += ": held at 0";
+    }
+    post(message);
   } else {
     editor.replace_document(MotionDocument::open(path, robot->joint_limits()));
     viewport.source = ViewportSource::Editor;

@@ -4,7 +4,9 @@
 #include <system_error>
 
 #include "keyframes/io/atomic_file.h"
+#include "keyframes/motion_edit.h"
 #include "keyframes/motion_file.h"
+#include "keyframes/motion_interchange.h"
 
 namespace sg {
 
@@ -34,6 +36,18 @@ MotionDocument::MotionDocument(Motion motion, std::vector<JointLimit> limits, st
 MotionDocument MotionDocument::open(const std::string& path,
                                     const std::vector<JointLimit>& limits) {
   return MotionDocument(load_motion(path, limits), limits, path);
+}
+
+MotionDocument MotionDocument::import(const std::string& path,
+                                      const std::vector<JointLimit>& limits,
+                                      std::vector<std::string>* unkeyed) {
+  ImportedMotion imported = load_any_motion(path, limits);
+  if (unkeyed) *unkeyed = imported.unkeyed_joints;
+  MotionDocument doc(imported.motion, limits);
+  std::string label = "Import ";
+  label += fs::path(path).filename().string();
+  doc.history_.perform(std::make_unique<ReplaceMotion>(std::move(imported.motion), label));
+  return doc;
 }
 
 std::string MotionDocument::title() const {

@@ -27,6 +27,12 @@ class MotionDocument {
 
   // Throws InputError for a missing or invalid file.
   static MotionDocument open(const std::string& path, const std::vector<JointLimit>& limits);
+  // A Webots .motion or a CSV table (motion_interchange.h) as a new document: no path, so Save
+  // asks where to write its JSON and the foreign file is never overwritten; named after the
+  // file; dirty (an "Import" step), so it is autosaved and closing asks. The joints the file
+  // sets nowhere go to *unkeyed. Throws InputError for a bad file.
+  static MotionDocument import(const std::string& path, const std::vector<JointLimit>& limits,
+                               std::vector<std::string>* unkeyed = nullptr);
 
   EditHistory& history() { return history_; }
   const EditHistory& history() const { return history_; }

@@ -110,5 +110,11 @@ TEST(FileBrowser, AFolderThatCannotBeReadSaysWhy) {
   EXPECT_EQ(file_kind("x.json"), FileKind::Other);        // unreadable: not ours
 }
 
+TEST(FileBrowser, WebotsMotionsAndCsvTablesAreMotions) {
+  EXPECT_EQ(file_kind("walk.motion"), FileKind::Motion);
+  EXPECT_EQ(file_kind("q.CSV"), FileKind::Motion);
+  EXPECT_TRUE(shows(FileKind::MotionOrGraph, file_kind("walk.motion")));  // File > Open
+}
+
 }  // namespace
 }  // namespace sg

@@ -257,5 +257,36 @@ TEST_F(MotionDocumentTest, ANewDocumentAutosavesIntoTheCacheFolder) {
   EXPECT_FALSE(doc.dirty());
 }
 
+TEST_F(MotionDocumentTest, AWebotsMotionIsImportedAsANewDirtyDocumentThatAutosaves) {
+  const std::string webots = (dir_ / "wave.motion").string();
+  std::ofstream(webots) << "#WEBOTS_MOTION,V1.0,l_knee_pitch\n00:00:000,P1,0.5\n00:01:000,P2,1\n";
+  std::vector<std::string> unkeyed;
+  MotionDocument doc = MotionDocument::import(webots, limits(), &unkeyed);
+  EXPECT_EQ(doc.path(), "");  // Save asks where its JSON goes; wave.motion is never overwritten
+  EXPECT_TRUE(doc.dirty());
+  EXPECT_EQ(doc.motion().name, "wave");
+  EXPECT_EQ(doc.motion().keys.size(), 2u);
+  EXPECT_EQ(unkeyed.size(), limits().size() - 1);
+  EXPECT_TRUE(doc.autosave());
+  EXPECT_EQ(load_motion(doc.autosave_path(), limits()).keys.size(), 2u);
+  EXPECT_EQ(doc.autosave_path(), (dir_ / "cache" / "new-wave.autosave.json").string());
+  const std::string json = (dir_ / "wave.json").string();
+  doc.save_as(json);
+  EXPECT_FALSE(doc.dirty());
+  EXPECT_EQ(load_motion(json, limits()).name, "wave");
+  EXPECT_EQ(slurp(webots).rfind("#WEBOTS_MOTION", 0), 0u);
+}
+
+TEST_F(MotionDocumentTest, ABadImportThrowsWithItsLine) {
+  const std::string csv = (dir_ / "bad.csv").string();
+  std::ofstream(csv) << "time_s,l_knee_pitch\n0,10\n0,20\n";
+  try {
+    MotionDocument::import(csv, limits());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+  }
+}
+
 }  // namespace
 }  // namespace sg
