@@ -250,6 +250,28 @@ TEST(GuiHeadless, ABadScriptExitsWith2AndFileLineBeforeAnythingRuns) {
   EXPECT_FALSE(std::filesystem::exists(shot));
 }
 
+// File > Open of a Webots motion imports it as a new motion; saving it writes JSON elsewhere.
+TEST(GuiHeadless, AWebotsMotionOpensAsANewMotionAndSavesAsJson) {
+  TempDir dir("gui_import_webots");
+  const std::string webots = dir / "wave.motion";
+  const std::string text =
+      "#WEBOTS_MOTION,V1.0,l_shoulder_pitch,r_shoulder_pitch\n"
+      "00:00:000,Pose1,0,0\n00:00:500,Pose2,1.5,*\n00:01:000,Pose3,0,1.5\n";
+  std::ofstream(webots) << text;
+  const std::string shot = dir / "imported.png", saved = dir / "wave.json";
+  const Outcome r =
+      run_headless(dir, "load " + webots + "\nscreenshot " + shot + "\nsave " + saved + "\n");
+  EXPECT_EQ(r.code, 0) << r.err;
+  const auto info = frame_info(shot);
+  EXPECT_EQ(info["document"], "wave (new)*");
+  EXPECT_TRUE(message_shown(info, "imported " + webots + " as a new motion")) << info.dump();
+  const Motion m = load_motion(saved, test::humanoid().joint_limits());
+  ASSERT_EQ(m.keys.size(), 3u);
+  EXPECT_NEAR(angle_deg(m, 1, "l_shoulder_pitch"), radians_to_degrees(1.5), 1e-9);
+  EXPECT_FALSE(m.keys[1].sets(static_cast<std::size_t>(m.joint_index("r_shoulder_pitch"))));
+  EXPECT_EQ(slurp(webots), text);  // the foreign file is never written
+}
+
 TEST(GuiHeadless, ABadFileIsAMessageAndTheOpenDocumentIsKept) {
   TempDir dir("gui_bad_file");
   const std::string doc = copy_crawl(dir);
