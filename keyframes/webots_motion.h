@@ -25,7 +25,7 @@ ImportedMotion parse_webots_motion(std::string_view text, const std::string& fil
 
 // The pose list that Webots' linear playback turns back into motion.sample(t), for t from 0 to
 // motion.duration(): every joint at 0 and at the end, each joint's keys, a step's hold 1 ms
-// before the next key, cubic segments sampled every kWebotsCubicStep; "*" for a joint a pose
+// before the next key, cubic segments sampled every kWebotsCubicStepMs; "*" for a joint a pose
 // does not need. Times are whole milliseconds. Throws std::invalid_argument when two poses
 // would fall on the same millisecond (keys less than 1 ms apart, or a step shorter than 2 ms).
 std::string webots_motion_text(const Motion& motion);
