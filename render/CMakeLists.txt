@@ -62,6 +62,7 @@ add_library(sensegraph_render STATIC
   graph_figure_render.cpp
   graph_figures.cpp
   graph_layout.cpp
+  edge_splines.cpp
   graphviz_readback.cpp
   graphviz_session.cpp
   online_placement.cpp

@@ -7,6 +7,8 @@
 #include <string>
 #include <tuple>
 
+#include "core/graph/heaviest_route.h"
+
 namespace sg {
 
 namespace {
@@ -50,18 +52,11 @@ void check_node(const MotionGraph& graph, NodeId id) {
 
 GraphRegion heaviest_walk(const MotionGraph& graph, NodeId start, int steps) {
   check_node(graph, start);
-  std::vector<NodeId> walk{start};
+  const HeaviestRoute route =
+      heaviest_route(graph, start, static_cast<std::size_t>(std::max(steps, 0)));
   std::vector<bool> seen(graph.node_count(), false);
-  seen[start] = true;
-  for (int i = 0; i < steps; ++i) {
-    const std::optional<EdgeId> e = graph.heaviest_out_edge(walk.back());
-    if (!e) break;
-    const NodeId next = graph.edge(*e).to;
-    if (seen[next]) break;
-    seen[next] = true;
-    walk.push_back(next);
-  }
-  GraphRegion region{walk, {}};
+  for (const NodeId n : route.nodes) seen[n] = true;
+  GraphRegion region{route.nodes, {}};
   for (EdgeId e = 0; e < graph.edge_count(); ++e)
     if (seen[graph.edge(e).from] && seen[graph.edge(e).to]) region.edges.push_back(e);
   return region;

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "render/edge_splines.h"
 #include "render/graphviz_readback.h"
 #include "render/graphviz_session.h"
 
@@ -70,33 +71,41 @@ std::string engine_name(LayoutEngine engine) {
 
 GraphLayout layout_graph(const MotionGraph& graph, const LayoutOptions& options) {
   const LayoutEngine engine = choose_engine(graph.node_count(), options);
-  GraphvizSession gv("layout");
-  Agraph_t* g = gv.graph();
-  set_engine_attributes(g, engine, options);
-  const std::string diameter = number(options.node_diameter_in);
-  set_default_attribute(g, AGNODE, "shape", "circle");
-  set_default_attribute(g, AGNODE, "fixedsize", "true");
-  set_default_attribute(g, AGNODE, "width", diameter);
-  set_default_attribute(g, AGNODE, "height", diameter);
-  set_default_attribute(g, AGNODE, "fontsize", number(options.font_size));
-
-  std::vector<Agnode_t*> nodes;
-  nodes.reserve(graph.node_count());
-  for (const Node& n : graph.nodes()) nodes.push_back(gv.node(std::to_string(n.id)));
-  std::vector<Agedge_t*> edges;
-  edges.reserve(graph.edge_count());
-  for (const Edge& e : graph.edges()) edges.push_back(gv.edge(nodes[e.from], nodes[e.to]));
-
-  gv.layout(engine_name(engine));
   GraphLayout out;
-  out.engine = engine_name(engine);
-  out.bounds = bounds_of(g);
-  out.nodes.reserve(nodes.size());
-  for (std::size_t i = 0; i < nodes.size(); ++i) out.nodes.push_back(placement_of(nodes[i], i));
-  if (options.edge_curves) {
-    out.edges.reserve(edges.size());
-    for (std::size_t i = 0; i < edges.size(); ++i)
-      out.edges.push_back(curve_of(edges[i], graph.edge(i).from, graph.edge(i).to));
+  {
+    GraphvizSession gv("layout");
+    Agraph_t* g = gv.graph();
+    set_engine_attributes(g, engine, options);
+    const std::string diameter = number(options.node_diameter_in);
+    set_default_attribute(g, AGNODE, "shape", "circle");
+    set_default_attribute(g, AGNODE, "fixedsize", "true");
+    set_default_attribute(g, AGNODE, "width", diameter);
+    set_default_attribute(g, AGNODE, "height", diameter);
+    set_default_attribute(g, AGNODE, "fontsize", number(options.font_size));
+
+    std::vector<Agnode_t*> nodes;
+    nodes.reserve(graph.node_count());
+    for (const Node& n : graph.nodes()) nodes.push_back(gv.node(std::to_string(n.id)));
+    std::vector<Agedge_t*> edges;
+    edges.reserve(graph.edge_count());
+    for (const Edge& e : graph.edges()) edges.push_back(gv.edge(nodes[e.from], nodes[e.to]));
+
+    gv.layout(engine_name(engine));
+    out.engine = engine_name(engine);
+    out.bounds = bounds_of(g);
+    out.nodes.reserve(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i) out.nodes.push_back(placement_of(nodes[i], i));
+    if (options.edge_curves && !options.route_splines) {
+      out.edges.reserve(edges.size());
+      for (std::size_t i = 0; i < edges.size(); ++i)
+        out.edges.push_back(curve_of(edges[i], graph.edge(i).from, graph.edge(i).to));
+    }
+  }  // the session's lock goes before the router's output is read (under the same lock)
+  if (options.edge_curves && options.route_splines) {
+    const SplineRouting r = route_edge_splines(graph, out, options.spline_timeout_s);
+    out.spline_note = r.problem.empty() ? std::to_string(r.routed) + " of " +
+                                              std::to_string(graph.edge_count()) + " edges routed"
+                                        : r.problem;
   }
   return out;
 }

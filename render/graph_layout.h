@@ -45,6 +45,10 @@ struct NodePlacement {
 struct EdgeCurve {
   NodeId from = 0, to = 0;
   std::vector<LayoutPoint> bezier;  // cubic Bezier control points (1 + 3k), tail to head
+  // Graphviz's "e" point: where the arrowhead's tip touches the head node. The spline then
+  // ends at the arrowhead's base, short of the node. Without one, the spline runs to the node.
+  bool has_arrow_tip = false;
+  LayoutPoint arrow_tip;
 };
 
 struct GraphLayout {
@@ -52,6 +56,7 @@ struct GraphLayout {
   LayoutBox bounds;                  // covers every node (and, in a figure, labels and legend)
   std::vector<NodePlacement> nodes;  // one per graph node, in id order
   std::vector<EdgeCurve> edges;      // in the graph's edge order (empty without curves)
+  std::string spline_note;           // route_splines: how many were routed, or why none
 
   // The placement of node id, or nullptr when the layout has none.
   const NodePlacement* find(NodeId id) const;
@@ -66,6 +71,10 @@ struct LayoutOptions {
   double font_size = 10;                // points
   double separation_pt = 4;             // extra clearance kept between nodes
   bool edge_curves = true;              // fill GraphLayout::edges
+  // Route the edges as splines around the nodes (edge_splines.h: neato's router, in a child
+  // process with this timeout) rather than reading back the straight edges of the layout.
+  bool route_splines = false;
+  double spline_timeout_s = 10;
   // How neato and sfdp keep nodes from overlapping (Graphviz's "overlap" attribute). Voronoi
   // gives the figures' clean drawings but its cost grows steeply with size (minutes for sfdp
   // at 2,000 nodes here); "false" keeps the force layout as it came out, which the desktop
@@ -78,7 +87,8 @@ LayoutEngine choose_engine(std::size_t node_count, const LayoutOptions& options)
 std::string engine_name(LayoutEngine engine);
 
 // Lays the graph out (nodes as fixed-size circles labelled with their ids, every edge).
-// Throws std::runtime_error when Graphviz fails.
+// Throws std::runtime_error when Graphviz fails. With route_splines, an edge the router gave no
+// curve (it failed or timed out: spline_note says why) has an empty bezier.
 GraphLayout layout_graph(const MotionGraph& graph, const LayoutOptions& options = {});
 
 }  // namespace sg

@@ -21,6 +21,10 @@ EdgeCurve curve_of(Agedge_t* edge, NodeId from, NodeId to) {
   const bezier& piece = spl->list[0];
   c.bezier.reserve(piece.size);
   for (int i = 0; i < piece.size; ++i) c.bezier.push_back({piece.list[i].x, piece.list[i].y});
+  if (piece.eflag) {
+    c.has_arrow_tip = true;
+    c.arrow_tip = {piece.ep.x, piece.ep.y};
+  }
   return c;
 }
 

@@ -112,6 +112,32 @@ std::string GraphvizSession::render(const std::string& format) {
   return out;
 }
 
+void read_dot(const std::string& text, const std::function<void(Agraph_t*)>& visit) {
+  std::lock_guard lock(graphviz_mutex());
+  collected_messages().clear();
+  agseterrf(collect_message);
+  Agraph_t* g = agmemread(text.c_str());
+  if (!g) {
+    const std::string why = collected_messages();
+    agseterrf(nullptr);
+    throw std::runtime_error("Graphviz cannot read the DOT text: " + why);
+  }
+  try {
+    visit(g);
+  } catch (...) {
+    agclose(g);
+    agseterrf(nullptr);
+    throw;
+  }
+  agclose(g);
+  agseterrf(nullptr);
+}
+
+std::string attribute(void* object, const char* name) {
+  const char* value = agget(object, const_cast<char*>(name));
+  return value ? value : "";
+}
+
 std::string GraphvizSession::errors() const {
   return collected_messages();
 }

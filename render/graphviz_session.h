@@ -15,6 +15,7 @@
 
 #include <gvc.h>
 
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -53,6 +54,13 @@ class GraphvizSession {
   Agraph_t* graph_ = nullptr;
   bool laid_out_ = false;
 };
+
+// Parses DOT text (Graphviz's own output, say) into a graph and hands it to visit, under the
+// session's lock (cgraph's parser keeps its state in globals). Throws std::runtime_error when
+// the text does not parse.
+void read_dot(const std::string& text, const std::function<void(Agraph_t*)>& visit);
+// The attribute's value, or "" when the object has none.
+std::string attribute(void* object, const char* name);
 
 // agsafeset(object, name, value, "") without the casts: cgraph 2.43 takes char* for strings
 // it never modifies.

@@ -121,6 +121,12 @@ GraphLayout place_online_nodes(const MotionGraph& trace, const GraphLayout& offl
   }
   std::sort(out.nodes.begin(), out.nodes.end(),
             [](const NodePlacement& a, const NodePlacement& b) { return a.id < b.id; });
+  // The offline edges keep their curves (a trace lists them first, in the offline order).
+  for (std::size_t i = 0; i < offline_layout.edges.size() && i < trace.edge_count(); ++i) {
+    const EdgeCurve& c = offline_layout.edges[i];
+    if (c.from != trace.edge(i).from || c.to != trace.edge(i).to) break;
+    out.edges.push_back(c);
+  }
   out.bounds = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                 -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   for (const NodePlacement& p : out.nodes) {

@@ -20,7 +20,8 @@ NodeId nearest_offline_node(const MotionGraph& graph, NodeId id);
 // A layout of every node of trace: offline nodes where offline_layout has them, online nodes
 // beside their nearest offline node, at least one node diameter plus gap_pt apart from every
 // other node. Throws std::invalid_argument unless every Offline node of the trace has a
-// placement in offline_layout. Edge curves are not computed.
+// placement in offline_layout. The offline edges keep offline_layout's curves; the edges met
+// online get none (drawn straight).
 GraphLayout place_online_nodes(const MotionGraph& trace, const GraphLayout& offline_layout,
                                double gap_pt = 4);
 

@@ -18,12 +18,16 @@ std::size_t offline_node_count(const MotionGraph& graph) {
 
 LayoutOptions layout_options_for(std::size_t nodes) {
   LayoutOptions o;
-  o.edge_curves = false;  // the view draws straight edges
   if (nodes > kVoronoiUpToNodes) {
+    // Straight edges: the router needs the nodes apart (no overlap removal here), and at this
+    // size a drawing zoomed out to fit shows no curve anyway.
+    o.edge_curves = false;
     o.engine = LayoutEngine::Sfdp;
     o.overlap = "false";
   } else {
     o.engine = LayoutEngine::Neato;
+    o.route_splines = true;  // edges as Graphviz's splines (render/edge_splines.h)
+    o.spline_timeout_s = kSplineTimeoutSeconds;
   }
   return o;
 }

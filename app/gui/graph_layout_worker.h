@@ -19,7 +19,9 @@
 // with Voronoi 8 s at 1,000 and minutes at 2,000; sfdp without overlap removal 0.67 s at 1,000
 // and 1.5 s at 2,000. Hence neato + Voronoi (the figures' drawing) up to 600 nodes, sfdp with
 // overlaps left in above: in a view that zooms, a few touching nodes cost less than a frozen
-// graph.
+// graph. Up to 600 nodes the edges are then routed as splines around the nodes
+// (render/edge_splines.h, in a child process that is killed after kSplineTimeoutSeconds);
+// above, and for an edge the router gave nothing, the view draws a straight line.
 #pragma once
 
 #include <chrono>
@@ -90,6 +92,8 @@ class GraphLayoutWorker {
 // The layout settings the app uses for a graph of this many nodes (see above).
 LayoutOptions layout_options_for(std::size_t nodes);
 inline constexpr std::size_t kVoronoiUpToNodes = 600;
+// The longest wait for the edges' splines; past it the layout comes with straight edges.
+inline constexpr double kSplineTimeoutSeconds = 8;
 
 // Offline nodes of a graph (recorded, not met only online).
 std::size_t offline_node_count(const MotionGraph& graph);

@@ -56,8 +56,10 @@ void align_layout(GraphLayout& layout, const GraphLayout& previous) {
     p.y = q.y();
   };
   for (NodePlacement& n : layout.nodes) move(n.centre);
-  for (EdgeCurve& e : layout.edges)
+  for (EdgeCurve& e : layout.edges) {
     for (LayoutPoint& p : e.bezier) move(p);
+    move(e.arrow_tip);
+  }
   layout.bounds = node_bounds(layout);
 }
 

@@ -12,6 +12,7 @@ target_sources(sensegraph_core PRIVATE
   graph_pruning.cpp
   edge_shape.cpp
   graph_recorder.cpp
+  heaviest_route.cpp
   kd_tree_index.cpp
   linear_scan_index.cpp
   motion_graph.cpp

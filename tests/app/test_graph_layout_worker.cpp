@@ -60,12 +60,15 @@ TEST(GraphLayoutWorker, NewerRequestsReplaceOlderOnesWhileThrottled) {
   EXPECT_EQ(r.graph, graphs[4]);  // only the newest was laid out
 }
 
-TEST(GraphLayoutWorker, LargeGraphsGetTheFastEngineWithoutOverlapRemoval) {
+TEST(GraphLayoutWorker, LargeGraphsGetTheFastEngineWithoutOverlapRemovalOrSplines) {
   EXPECT_EQ(layout_options_for(100).engine, LayoutEngine::Neato);
   EXPECT_EQ(layout_options_for(100).overlap, "voronoi");
   EXPECT_EQ(layout_options_for(kVoronoiUpToNodes + 1).engine, LayoutEngine::Sfdp);
   EXPECT_EQ(layout_options_for(2000).overlap, "false");
-  EXPECT_FALSE(layout_options_for(10).edge_curves);
+  // Splines up to the Voronoi size, straight edges above.
+  EXPECT_TRUE(layout_options_for(10).edge_curves);
+  EXPECT_TRUE(layout_options_for(10).route_splines);
+  EXPECT_FALSE(layout_options_for(kVoronoiUpToNodes + 1).edge_curves);
 }
 
 }  // namespace

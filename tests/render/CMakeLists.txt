@@ -35,3 +35,6 @@ sg_add_test(test_robot_render test_robot_render.cpp LIBS sensegraph_render)
 sg_add_test(test_snapshot_command test_snapshot_command.cpp LIBS sensegraph_render)
 target_compile_definitions(test_snapshot_command PRIVATE SG_SENSEGRAPH_EXE="$<TARGET_FILE:sensegraph>")
 add_dependencies(test_snapshot_command sensegraph)
+# Edges routed as splines by neato in a child process, read back from their "pos" attribute.
+sg_add_test(test_edge_splines test_edge_splines.cpp LIBS sensegraph_render
+  ENVIRONMENT ${SG_RENDER_TEST_ENV})
