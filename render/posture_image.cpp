@@ -22,6 +22,29 @@ std::vector<Eigen::Isometry3d> grounded_posture(const RobotModel& robot, const E
   return poses;
 }
 
+Scene posture_scene(const RobotModel& robot, const Eigen::VectorXd& q,
+                    const Eigen::Vector3d& start_rpy, const Terrain* ground,
+                    const PostureImageOptions& options) {
+  Scene scene;
+  scene.robot = &robot;
+  scene.link_poses = grounded_posture(robot, q, start_rpy);
+  scene.terrain = options.shadow ? ground : nullptr;
+  scene.draw_ground_plane = false;
+  scene.draw_grid = false;
+  // Transparent: black at alpha 0, so the blended shadow stays black at its own alpha.
+  scene.background =
+      options.transparent ? std::array<float, 4>{0, 0, 0, 0} : std::array<float, 4>{1, 1, 1, 1};
+  return scene;
+}
+
+OrbitCamera posture_camera(const RobotModel& robot, const Scene& scene, int width, int height,
+                           const PostureImageOptions& options) {
+  OrbitCamera camera = camera_on_robot(options.camera, robot, scene.link_poses,
+                                       robot_box_center(robot, scene.link_poses), width, height);
+  if (options.fixed_distance > 0) camera.distance = options.fixed_distance;
+  return camera;
+}
+
 struct PostureRenderer::Impl {
   OsMesaContext context{64, 64};
   RobotRenderer renderer{still_image_options()};
@@ -43,18 +66,9 @@ Image PostureRenderer::render(const RobotModel& robot, const Eigen::VectorXd& q,
                               const PostureImageOptions& options) {
   impl_->context.make_current();
   impl_->context.resize(width, height);
-  Scene scene;
-  scene.robot = &robot;
-  scene.link_poses = grounded_posture(robot, q, start_rpy);
-  scene.terrain = options.shadow ? &impl_->flat_ground : nullptr;
-  scene.draw_ground_plane = false;
-  scene.draw_grid = false;
-  // Transparent: black at alpha 0, so the blended shadow stays black at its own alpha.
-  scene.background =
-      options.transparent ? std::array<float, 4>{0, 0, 0, 0} : std::array<float, 4>{1, 1, 1, 1};
-  OrbitCamera camera = camera_on_robot(options.camera, robot, scene.link_poses,
-                                       robot_box_center(robot, scene.link_poses), width, height);
-  if (options.fixed_distance > 0) camera.distance = options.fixed_distance;
+  const Scene scene =
+      posture_scene(robot, q, start_rpy, options.shadow ? &impl_->flat_ground : nullptr, options);
+  const OrbitCamera camera = posture_camera(robot, scene, width, height, options);
   impl_->renderer.draw(scene, camera, width, height);
   return impl_->context.read_pixels();
 }

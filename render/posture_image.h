@@ -10,6 +10,7 @@
 #include "core/robot/robot_model.h"
 #include "render/camera.h"
 #include "render/image.h"
+#include "render/scene.h"
 
 namespace sg {
 
@@ -26,6 +27,15 @@ struct PostureImageOptions {
 // lifted so the lowest point of any shape is at z = 0.
 std::vector<Eigen::Isometry3d> grounded_posture(const RobotModel& robot, const Eigen::VectorXd& q,
                                                 const Eigen::Vector3d& start_rpy);
+
+// What a posture picture draws, for a RobotRenderer on a context of one's own (the desktop
+// app's): the grounded posture over `ground` (for its shadow; null for none) without the
+// ground plane or grid, and the camera that frames it at width x height.
+Scene posture_scene(const RobotModel& robot, const Eigen::VectorXd& q,
+                    const Eigen::Vector3d& start_rpy, const Terrain* ground,
+                    const PostureImageOptions& options);
+OrbitCamera posture_camera(const RobotModel& robot, const Scene& scene, int width, int height,
+                           const PostureImageOptions& options);
 
 // Renders many postures with one offscreen context and one set of shaders (creating those is
 // most of the cost of a single image). Not thread-safe; one per thread. render() leaves its own

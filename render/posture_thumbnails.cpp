@@ -10,6 +10,13 @@
 
 namespace sg {
 
+PostureImageOptions posture_thumbnail_options() {
+  PostureImageOptions options;
+  options.camera = CameraPreset::Side;
+  options.fixed_distance = 0.75;
+  return options;
+}
+
 PostureProvider rendered_postures(const MotionGraph& graph, const RobotModel& robot,
                                   const std::string& dir) {
   if (graph.metadata().joint_names != robot.joint_names())
@@ -22,11 +29,7 @@ PostureProvider rendered_postures(const MotionGraph& graph, const RobotModel& ro
                  e.what());
     return posture_sketches(graph, robot, dir);
   }
-  PostureImageOptions options;
-  options.camera = CameraPreset::Side;
-  // One scale for every thumbnail: a distance that frames the crawling robot (35 cm long)
-  // with a margin; a standing posture may be cut at the top.
-  options.fixed_distance = 0.75;
+  const PostureImageOptions options = posture_thumbnail_options();
   const Eigen::Vector3d rpy = graph.metadata().start_rpy;
   auto model = std::make_shared<const RobotModel>(robot);
   return [renderer, model, options, rpy, dir](const Node& node) {

@@ -31,9 +31,11 @@ add_library(sensegraph_gui STATIC
   experiment.cpp
   frame_info.cpp
   graph_layout_worker.cpp
+  edge_filter.cpp
   graph_node_style.cpp
   graph_view_transform.cpp
   layout_alignment.cpp
+  node_search.cpp
   messages.cpp
   motion_document.cpp
   panel_layout.cpp
@@ -53,11 +55,13 @@ add_library(sensegraph_gui STATIC
   dope_sheet_panel.cpp
   experiment_panel.cpp
   graph_panel.cpp
+  node_thumbnails.cpp
   gui_app.cpp
   help_window.cpp
   menu_bar.cpp
   path_dialog.cpp
   file_browser.cpp
+  graph_view_actions.cpp
   message_banner.cpp
   node_panel.cpp
   pose_panel.cpp

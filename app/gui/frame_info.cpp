@@ -37,6 +37,15 @@ std::string frame_info_json(const FrameInfo& info) {
     j["dialog"] = {{"folder", info.dialog_folder},
                    {"entries", info.dialog_entries},
                    {"selected", info.dialog_selected}};
+  j["graph_edges_shown"] = info.graph_edges_shown;
+  j["route"] = {{"nodes", info.route_nodes},
+                {"current", info.route_current ? nlohmann::json(*info.route_current) : nullptr},
+                {"playing", info.route_playing}};
+  j["search_found"] = info.search_found;
+  j["tooltip"] = info.tooltip_node ? nlohmann::json{{"node", *info.tooltip_node},
+                                                    {"rect", rect(info.tooltip)},
+                                                    {"thumbnail", info.tooltip_thumbnail}}
+                                   : nlohmann::json(nullptr);
   nlohmann::json nodes = nlohmann::json::array();
   for (const DrawnNode& n : info.nodes)
     nodes.push_back({{"id", n.id},

@@ -54,6 +54,17 @@ struct FrameInfo {
   std::string dialog_folder;
   std::vector<std::string> dialog_entries;
   std::string dialog_selected;
+  // The graph view's tools: the edges drawn once the weight filter hid some, the route shown
+  // (its nodes, the playback's node and whether it plays), the search's matches, and the node
+  // whose tooltip shows, where, and whether its posture picture was in it yet.
+  std::size_t graph_edges_shown = 0;
+  std::vector<NodeId> route_nodes;
+  std::optional<NodeId> route_current;
+  bool route_playing = false;
+  std::vector<NodeId> search_found;
+  std::optional<NodeId> tooltip_node;
+  PanelRect tooltip;
+  bool tooltip_thumbnail = false;
 };
 
 std::string frame_info_json(const FrameInfo& info);

@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "app/gui/layout_alignment.h"
+#include "render/edge_splines.h"
 #include "render/online_placement.h"
 
 namespace sg {
@@ -26,7 +27,10 @@ LayoutOptions layout_options_for(std::size_t nodes) {
     o.overlap = "false";
   } else {
     o.engine = LayoutEngine::Neato;
-    o.route_splines = true;  // edges as Graphviz's splines (render/edge_splines.h)
+    // Edges as Graphviz's splines (render/edge_splines.h), routed by the worker once the
+    // positions are out (compute_splines).
+    o.edge_curves = false;
+    o.route_splines = nodes <= kSplinesUpToNodes;
     o.spline_timeout_s = kSplineTimeoutSeconds;
   }
   return o;
@@ -96,13 +100,46 @@ void GraphLayoutWorker::thread_main() {
       last_start_ = Clock::now();
     }
     LayoutResult result = compute(request);
+    // The positions go out at once; the splines follow in a second result for the same graph,
+    // unless a newer graph is waiting (a recording grows faster than its edges are routed).
+    const bool route = result.full && result.layout &&
+                       layout_options_for(request.graph->node_count()).route_splines;
+    bool routing = false;
     {
       std::lock_guard lock(mutex_);
-      finished_ = std::move(result);
+      finished_ = result;
+      routing = route && !pending_ && !quit_;
+      computing_ = routing;
+    }
+    changed_.notify_all();
+    if (!routing) continue;
+    LayoutResult curved = compute_splines(result);
+    {
+      std::lock_guard lock(mutex_);
+      if (!pending_) finished_ = std::move(curved);  // replaces the positions if not taken yet
       computing_ = false;
     }
     changed_.notify_all();
   }
+}
+
+LayoutResult GraphLayoutWorker::compute_splines(const LayoutResult& positions) {
+  const auto start = Clock::now();
+  GraphLayout layout = *positions.layout;
+  const SplineRouting r = route_edge_splines(*positions.graph, layout, kSplineTimeoutSeconds);
+  layout.spline_note = r.problem.empty()
+                           ? std::to_string(r.routed) + " of " +
+                                 std::to_string(positions.graph->edge_count()) + " edges routed"
+                           : r.problem;
+  LayoutResult out = positions;
+  out.layout = std::make_shared<const GraphLayout>(std::move(layout));
+  out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  out.full = false;
+  out.splines = true;
+  // A trace of this graph reuses the curved layout.
+  if (offline_layout_ == positions.layout) offline_layout_ = out.layout;
+  if (last_layout_ == positions.layout) last_layout_ = out.layout;
+  return out;
 }
 
 LayoutResult GraphLayoutWorker::compute(const LayoutRequest& request) {

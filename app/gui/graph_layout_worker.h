@@ -19,9 +19,11 @@
 // with Voronoi 8 s at 1,000 and minutes at 2,000; sfdp without overlap removal 0.67 s at 1,000
 // and 1.5 s at 2,000. Hence neato + Voronoi (the figures' drawing) up to 600 nodes, sfdp with
 // overlaps left in above: in a view that zooms, a few touching nodes cost less than a frozen
-// graph. Up to 600 nodes the edges are then routed as splines around the nodes
-// (render/edge_splines.h, in a child process that is killed after kSplineTimeoutSeconds);
-// above, and for an edge the router gave nothing, the view draws a straight line.
+// graph. Up to kSplinesUpToNodes the edges are then routed as splines around the nodes
+// (render/edge_splines.h, in a child process that is killed after kSplineTimeoutSeconds): the
+// positions are published first, the curved layout after them unless a newer graph waits, and
+// wait_idle() waits for both. Above, and for an edge the router gave nothing, the view draws
+// a straight line.
 #pragma once
 
 #include <chrono>
@@ -46,8 +48,9 @@ struct LayoutResult {
   std::shared_ptr<const GraphLayout> layout;  // null when it failed
   std::shared_ptr<const MotionGraph> graph;   // the graph it was computed for
   std::uint64_t base = 0;
-  double seconds = 0;  // wall time it took
-  bool full = false;   // a Graphviz layout (false: reused the offline layout)
+  double seconds = 0;    // wall time it took
+  bool full = false;     // a Graphviz layout (false: reused the offline layout)
+  bool splines = false;  // the last full layout again, its edges now routed as splines
   std::string error;
 };
 
@@ -70,6 +73,7 @@ class GraphLayoutWorker {
  private:
   void thread_main();
   LayoutResult compute(const LayoutRequest& request);
+  LayoutResult compute_splines(const LayoutResult& positions);
 
   const double min_interval_s_;
   mutable std::mutex mutex_;
@@ -92,7 +96,10 @@ class GraphLayoutWorker {
 // The layout settings the app uses for a graph of this many nodes (see above).
 LayoutOptions layout_options_for(std::size_t nodes);
 inline constexpr std::size_t kVoronoiUpToNodes = 600;
-// The longest wait for the edges' splines; past it the layout comes with straight edges.
+// Splines up to this size: neato's router costs about a second at 43 nodes and 115 edges
+// here, and grows faster than the edges times the nodes. The longest wait for them; past it
+// the layout keeps straight edges.
+inline constexpr std::size_t kSplinesUpToNodes = 200;
 inline constexpr double kSplineTimeoutSeconds = 8;
 
 // Offline nodes of a graph (recorded, not met only online).

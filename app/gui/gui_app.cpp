@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/gui/canvas_layer.h"
+#include "app/gui/node_thumbnails.h"
 #include "app/gui/offscreen_texture.h"
 #include "app/gui/panels.h"
 #include "app/gui/viewport_scene.h"
@@ -74,6 +75,7 @@ GuiApp::~GuiApp() {
   renderer_.reset();
   texture_.reset();
   graph_layer_.reset();
+  thumbnails_.reset();
 }
 
 const AppSettings& GuiApp::settings() const {
@@ -271,6 +273,7 @@ void GuiApp::select_node(NodeId id) {
     throw std::invalid_argument("no node " + std::to_string(id) + " in the graph shown");
   graph_view.selected = id;
   graph_view.selected_edge.reset();  // the node panel picks the heaviest out-edge
+  stop_route();                      // the viewport shows this node, not a route's end
   viewport.source = ViewportSource::GraphNode;
   viewport.reframe = true;
 }
@@ -293,7 +296,10 @@ void GuiApp::sync_and_layout() {
       graph_view.layout = r->layout;
       graph_view.layout_base = r->base;
       char note[128];
-      std::snprintf(note, sizeof note, "%s, %.2f s", r->full ? r->layout->engine.c_str() : "reused",
+      std::snprintf(note, sizeof note, "%s, %.2f s",
+                    r->splines ? "splines"
+                    : r->full  ? r->layout->engine.c_str()
+                               : "reused",
                     r->seconds);
       graph_view.layout_note = note;
     } else {
@@ -322,6 +328,17 @@ PanelRect GuiApp::panel_rect(Panel panel) const {
 void GuiApp::frame(Platform& platform) {
   messages.tick(ImGui::GetIO().DeltaTime);
   sync_and_layout();
+  if (graph_view.route.playing && graph_view.route.played_s && graph_view.route.route &&
+      graph_view.route.graph) {
+    // The route's clock: frame time, so a headless run (1/60 s a frame) plays it the same way.
+    double& t = *graph_view.route.played_s;
+    t += ImGui::GetIO().DeltaTime;
+    const double end = route_seconds(*graph_view.route.graph, *graph_view.route.route);
+    if (t >= end) {
+      t = end;
+      graph_view.route.playing = false;
+    }
+  }
   handle_shortcuts(platform);
   autosave_tick();
   frame_info = FrameInfo{};
@@ -368,13 +385,15 @@ CanvasLayer& GuiApp::graph_layer() {
 
 void GuiApp::render_offscreen() {
   if (graph_layer_) graph_layer_->render();
-  if (viewport.width < 2 || viewport.height < 2) return;
-  if (!renderer_) {
+  if (thumbnails_) {
     // Multisampling costs 2-4x the frame on llvmpipe (docs/rendering.md): a window on a GPU
     // gets it, the headless software path does not.
-    renderer_ = std::make_unique<RobotRenderer>(RendererOptions{headless ? 0 : 4});
-    texture_ = std::make_unique<OffscreenTexture>();
+    if (!renderer_) renderer_ = std::make_unique<RobotRenderer>(RendererOptions{headless ? 0 : 4});
+    thumbnails_->render_pending(*renderer_, *robot, *flat_ground_);
   }
+  if (viewport.width < 2 || viewport.height < 2) return;
+  if (!renderer_) renderer_ = std::make_unique<RobotRenderer>(RendererOptions{headless ? 0 : 4});
+  if (!texture_) texture_ = std::make_unique<OffscreenTexture>();
   const Scene scene = viewport_scene(*this, *flat_ground_);
   const int w = viewport.width, h = viewport.height;
   const Eigen::Vector3d centre = robot_box_center(*robot, scene.link_poses);

@@ -7,6 +7,7 @@
 // same ones (script_runner.h).
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "app/gui/app_settings.h"
+#include "app/gui/edge_filter.h"
 #include "app/gui/editor.h"
 #include "app/gui/experiment.h"
 #include "app/gui/frame_info.h"
@@ -25,12 +27,14 @@
 #include "app/gui/panel_state.h"
 #include "app/gui/path_dialog.h"
 #include "app/gui/platform.h"
+#include "core/graph/heaviest_route.h"
 #include "render/camera.h"
 #include "render/scene_picture.h"
 
 namespace sg {
 
 class CanvasLayer;
+class NodeThumbnails;
 class RobotRenderer;
 class OffscreenTexture;
 struct Terrain;
@@ -45,12 +49,37 @@ struct GraphCanvasPicture {
   std::shared_ptr<const MotionGraph> graph;
   std::shared_ptr<const GraphLayout> layout;
   bool trace = false;
+  EdgeFilter filter;
   LayoutPoint centre;
   double zoom = 0;
   ScreenPoint canvas_min, canvas_size, framebuffer_scale;
   std::vector<DrawnNode> nodes;  // what it drew, for frame_info
+  std::size_t edges_shown = 0;   // edges the filter let through
 
   bool shows(const GraphCanvasPicture& other) const;  // all but nodes equal
+};
+
+// The graph view's route (core/graph/heaviest_route.h): the heaviest edges from the selected
+// node, highlighted while `shown`, and its playback in the viewport.
+struct GraphRouteState {
+  bool shown = false;                        // the Route toggle
+  std::shared_ptr<const MotionGraph> graph;  // the graph it follows (recorded weights)
+  std::optional<HeaviestRoute> route;
+  // Seconds into the playback since Play; kept at the end when it is over, so the viewport
+  // stays on the last posture until another node is picked. None: not played.
+  std::optional<double> played_s;
+  bool playing = false;
+};
+inline constexpr std::size_t kRouteMaxEdges = 200;
+
+// The graph view's search field (node_search.h).
+struct GraphSearchState {
+  std::array<char, 64> text{};
+  std::string query;          // what was last searched
+  std::vector<NodeId> found;  // highlighted
+  std::size_t next = 0;       // the match the same query again selects
+  std::string message;
+  bool failed = false;
 };
 
 // The graph view's state between frames.
@@ -65,6 +94,12 @@ struct GraphViewState {
   std::optional<EdgeId> selected_edge;
   bool dragging = false;
   std::optional<GraphCanvasPicture> canvas_picture;  // in the layer, or none yet
+  EdgeFilter filter;
+  GraphSearchState search;
+  GraphRouteState route;
+  // The node whose posture the tooltip shows: under the mouse, or as a script or test asks
+  // (hover_node), when the mouse is elsewhere.
+  std::optional<NodeId> hovered, hover_asked;
 };
 
 // The viewport's state between frames.
@@ -130,6 +165,20 @@ class GuiApp {
   // The layer the graph panel draws its canvas on (made on first use; GL context current).
   CanvasLayer& graph_layer();
   void select_node(NodeId id);
+  // The graph view's search field: selects, centres and highlights what `query` finds
+  // (node_search.h); the same query again moves to the next match. Throws
+  // std::invalid_argument when nothing is found (the message says why).
+  void search_graph(const std::string& query);
+  // Plays the heaviest route from the selected node in the viewport (throws without one).
+  void play_route();
+  void stop_route();
+  // Shows the tooltip of node id (its posture) as when the mouse is over it; none: the mouse's.
+  void hover_node(std::optional<NodeId> id) { graph_view.hover_asked = id; }
+  // The posture thumbnails of the tooltips (made on first use; GL context current).
+  NodeThumbnails& node_thumbnails();
+  // The route the graph view shows (recomputed when the selection or the graph changed and it
+  // is not playing), or null.
+  const HeaviestRoute* current_route();
   // Blocks until the layout thread is idle (the script's `wait`).
   bool wait_layout(double timeout_s);
 
@@ -190,6 +239,7 @@ class GuiApp {
   std::unique_ptr<RobotRenderer> renderer_;
   std::unique_ptr<OffscreenTexture> texture_;
   std::unique_ptr<CanvasLayer> graph_layer_;
+  std::unique_ptr<NodeThumbnails> thumbnails_;
   // What the texture shows, and the robot it was drawn with, held so that the picture's
   // robot address stays its own (render/scene_picture.h).
   std::optional<ScenePicture> viewport_picture_;

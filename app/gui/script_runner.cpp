@@ -179,6 +179,23 @@ void ScriptRunner::run(GuiApp& app, const UiAction& a) {
       click_ = next_ - 1;
       frames_left_ = 1;  // the frame that draws the button
       break;
+    case UiActionKind::Search:
+      app.search_graph(a.text);
+      break;
+    case UiActionKind::Filter:
+      app.graph_view.filter = {a.text == "share" ? EdgeFilter::By::Share : EdgeFilter::By::Weight,
+                               a.text == "share" ? a.number / 100 : a.number};
+      break;
+    case UiActionKind::Route:
+      app.graph_view.route.shown = true;
+      break;
+    case UiActionKind::PlayRoute:
+      app.play_route();
+      break;
+    case UiActionKind::Tooltip:
+      app.hover_node(static_cast<NodeId>(a.number));
+      frames_left_ = 2;  // the tooltip asks for the posture, the next frame shows it
+      break;
   }
 }
 

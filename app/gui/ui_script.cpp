@@ -53,6 +53,11 @@ const Spec kSpecs[] = {
     {"type", UiActionKind::Type, Args::Text},
     {"menu", UiActionKind::Menu, Args::Word},
     {"click", UiActionKind::Click, Args::Text},
+    {"search", UiActionKind::Search, Args::Text},
+    {"filter", UiActionKind::Filter, Args::WordNumber, 0, kBig},
+    {"route", UiActionKind::Route, Args::None},
+    {"play_route", UiActionKind::PlayRoute, Args::None},
+    {"tooltip", UiActionKind::Tooltip, Args::Number, 0, kBig, true},
 };
 
 // The File menu's items, as `menu` names them.
@@ -158,6 +163,10 @@ std::vector<UiAction> parse_ui_script(const std::string& text, const std::string
     if (a.kind == UiActionKind::View && a.text != "viewport" && a.text != "graph" &&
         a.text != "both")
       throw InputError(file, line, "view: '" + a.text + "' is not viewport, graph or both");
+    if (a.kind == UiActionKind::Filter && a.text != "weight" && a.text != "share")
+      throw InputError(file, line, "filter: '" + a.text + "' is not weight or share");
+    if (a.kind == UiActionKind::Filter && a.text == "share" && a.number > 100)
+      throw InputError(file, line, "filter: a share is a percentage, 0 to 100");
     if (a.kind == UiActionKind::Menu &&
         std::find(std::begin(kMenuItems), std::end(kMenuItems), a.text) == std::end(kMenuItems))
       throw InputError(

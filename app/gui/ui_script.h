@@ -26,6 +26,11 @@
 //   menu ITEM                     choose File > ITEM: new, open, save, save_as, save_graph, quit
 //   click LABEL                   press the button LABEL (the rest of the line) of the dialog
 //                                 on screen ("Save and quit", "Cancel", "OK")
+//   search TEXT                   the graph view's search: a node id or a time (t=0.8, 0.8s)
+//   filter weight|share MIN       hide edges lighter than MIN (a weight, or a share in %)
+//   route                         highlight the heaviest route from the selected node
+//   play_route                    play that route in the viewport
+//   tooltip ID                    the tooltip of node ID (its posture), as under the mouse
 //
 // Parsing checks every line before anything runs, so a bad script fails with
 // `file:line: reason` and does nothing.
@@ -60,6 +65,12 @@ enum class UiActionKind {
   Type,
   Menu,
   Click,
+  // The graph view's tools (graph_panel.cpp).
+  Search,
+  Filter,
+  Route,
+  PlayRoute,
+  Tooltip,
 };
 
 struct UiAction {

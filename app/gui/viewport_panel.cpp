@@ -109,7 +109,13 @@ void draw_viewport_panel(GuiApp& app) {
                         sim.duration, sim.paused ? " (paused)" : "");
           break;
         case ViewportSource::GraphNode:
-          if (app.graph_view.selected)
+          if (const GraphRouteState& r = app.graph_view.route; r.played_s && r.route && r.graph) {
+            const RoutePoint p = route_point(*r.graph, *r.route, *r.played_s);
+            std::snprintf(label, sizeof label,
+                          "route from node %zu: node %zu -> %zu, %.2f / %.2f s",
+                          r.route->nodes.front(), p.tail, p.head, *r.played_s,
+                          route_seconds(*r.graph, *r.route));
+          } else if (app.graph_view.selected)
             std::snprintf(label, sizeof label, "posture of graph node %zu",
                           *app.graph_view.selected);
           else

@@ -40,7 +40,9 @@ Scene viewport_scene(const GuiApp& app, const Terrain& flat_ground) {
   const DisplayedGraph shown = app.experiment.displayed_graph();
   const bool node_ok = shown.graph && app.graph_view.selected &&
                        *app.graph_view.selected < shown.graph->node_count();
-  if (source == ViewportSource::GraphNode && !node_ok) source = ViewportSource::Editor;
+  const GraphRouteState& route = app.graph_view.route;
+  const bool route_on = route.played_s && route.route && route.graph;
+  if (source == ViewportSource::GraphNode && !node_ok && !route_on) source = ViewportSource::Editor;
 
   switch (source) {
     case ViewportSource::Simulation:
@@ -51,6 +53,12 @@ Scene viewport_scene(const GuiApp& app, const Terrain& flat_ground) {
         scene.shape_colors = fsr_force_colors(robot, sim.fsr_forces, kMaxFsrForce);
       break;
     case ViewportSource::GraphNode: {
+      if (route_on) {  // a route being played: the postures along it, interpolated
+        const RoutePoint p = route_point(*route.graph, *route.route, *route.played_s);
+        scene.link_poses = grounded_posture(robot, route_angles(*route.graph, p),
+                                            route.graph->metadata().start_rpy);
+        break;
+      }
       const Node& node = shown.graph->node(*app.graph_view.selected);
       scene.link_poses = grounded_posture(robot, node.angles, shown.graph->metadata().start_rpy);
       break;

@@ -1,7 +1,8 @@
 // The Scene (render/scene.h) the 3D viewport draws, by what it shows: the editor's pose at
 // the playhead (forward kinematics, standing on flat ground), the simulation's last published
 // state (its terrain, centre-of-mass trail and, optionally, FSR colours), or the posture of
-// the graph node selected in the graph view.
+// the graph node selected in the graph view (or, while its route plays or has played, the
+// postures along the route, core/graph/heaviest_route.h).
 #pragma once
 
 #include "app/gui/gui_app.h"

@@ -7,6 +7,7 @@ sg_add_test(test_app_editor test_editor.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_settings test_app_settings.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_file_browser test_file_browser.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_graph_view test_graph_view.cpp LIBS sensegraph_gui)
+sg_add_test(test_app_graph_view_tools test_graph_view_tools.cpp LIBS sensegraph_gui)
 sg_add_test(test_app_imgui_session test_imgui_session.cpp LIBS sensegraph_gui
   ENVIRONMENT ${SG_APP_TEST_ENV})
 sg_add_test(test_app_graph_layout_worker test_graph_layout_worker.cpp LIBS sensegraph_gui
@@ -39,3 +40,7 @@ sg_add_test(test_app_job_engines test_job_engines.cpp LIBS sensegraph_core RESOU
 target_compile_definitions(test_app_job_engines PRIVATE
   SG_SENSEGRAPH_EXE="$<TARGET_FILE:sensegraph>")
 add_dependencies(test_app_job_engines sensegraph)
+# The graph view's tools in the running app, by their pixels.
+sg_add_test(test_app_graph_view_app test_graph_view_app.cpp LIBS sensegraph_gui
+  ENVIRONMENT ${SG_APP_TEST_ENV})
+target_compile_definitions(test_app_graph_view_app PRIVATE SG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -65,10 +65,11 @@ TEST(GraphLayoutWorker, LargeGraphsGetTheFastEngineWithoutOverlapRemovalOrSpline
   EXPECT_EQ(layout_options_for(100).overlap, "voronoi");
   EXPECT_EQ(layout_options_for(kVoronoiUpToNodes + 1).engine, LayoutEngine::Sfdp);
   EXPECT_EQ(layout_options_for(2000).overlap, "false");
-  // Splines up to the Voronoi size, straight edges above.
-  EXPECT_TRUE(layout_options_for(10).edge_curves);
+  // Splines for small graphs, routed by the worker after the positions are out (so not by
+  // layout_graph itself: no curves read back there); straight edges above.
+  EXPECT_FALSE(layout_options_for(10).edge_curves);
   EXPECT_TRUE(layout_options_for(10).route_splines);
-  EXPECT_FALSE(layout_options_for(kVoronoiUpToNodes + 1).edge_curves);
+  EXPECT_FALSE(layout_options_for(kSplinesUpToNodes + 1).route_splines);
 }
 
 }  // namespace
