@@ -134,7 +134,6 @@ LayoutResult GraphLayoutWorker::compute_splines(const LayoutResult& positions) {
   LayoutResult out = positions;
   out.layout = std::make_shared<const GraphLayout>(std::move(layout));
   out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  out.full = false;
   out.splines = true;
   // A trace of this graph reuses the curved layout.
   if (offline_layout_ == positions.layout) offline_layout_ = out.layout;

@@ -50,7 +50,7 @@ struct LayoutResult {
   std::uint64_t base = 0;
   double seconds = 0;    // wall time it took
   bool full = false;     // a Graphviz layout (false: reused the offline layout)
-  bool splines = false;  // the last full layout again, its edges now routed as splines
+  bool splines = false;  // the full layout again, its edges now routed as splines
   std::string error;
 };
 

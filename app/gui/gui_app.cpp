@@ -296,11 +296,9 @@ void GuiApp::sync_and_layout() {
       graph_view.layout = r->layout;
       graph_view.layout_base = r->base;
       char note[128];
-      std::snprintf(note, sizeof note, "%s, %.2f s",
-                    r->splines ? "splines"
-                    : r->full  ? r->layout->engine.c_str()
-                               : "reused",
-                    r->seconds);
+      std::snprintf(note, sizeof note, "%s%s, %.2f s",
+                    r->full || r->splines ? r->layout->engine.c_str() : "reused",
+                    r->splines ? " splines" : "", r->seconds);
       graph_view.layout_note = note;
     } else {
       graph_view.layout_note = "layout failed: " + r->error;

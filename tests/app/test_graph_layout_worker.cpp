@@ -25,6 +25,17 @@ TEST(GraphLayoutWorker, LaysOutOffTheCallersThreadAndReusesTheOfflineLayoutForAT
   EXPECT_TRUE(offline.full);
   EXPECT_EQ(offline.layout->nodes.size(), 6u);
   EXPECT_EQ(offline.graph, ring);
+  // The splines follow in a second result, the same places with every edge curved (or came
+  // in the first, when it was taken after they were routed).
+  EXPECT_TRUE(worker.wait_idle(60));
+  const std::optional<LayoutResult> curved = worker.take();
+  const LayoutResult& routed = curved ? *curved : offline;
+  EXPECT_TRUE(routed.splines);
+  EXPECT_EQ(routed.graph, ring);
+  ASSERT_EQ(routed.layout->edges.size(), ring->edge_count()) << routed.layout->spline_note;
+  for (const EdgeCurve& c : routed.layout->edges) EXPECT_GE(c.bezier.size(), 4u);
+  for (NodeId i = 0; i < 6; ++i)
+    EXPECT_DOUBLE_EQ(routed.layout->nodes[i].centre.x, offline.layout->nodes[i].centre.x);
 
   // The same request again does nothing.
   worker.request({ring, 1});
@@ -46,6 +57,8 @@ TEST(GraphLayoutWorker, LaysOutOffTheCallersThreadAndReusesTheOfflineLayoutForAT
   auto again = std::make_shared<const MotionGraph>(test::ring());
   worker.request({again, 2});
   EXPECT_TRUE(next_result(worker).full);
+  // A trace keeps the offline edges' curves.
+  EXPECT_GE(traced.layout->edges.size(), 6u);
 }
 
 TEST(GraphLayoutWorker, NewerRequestsReplaceOlderOnesWhileThrottled) {

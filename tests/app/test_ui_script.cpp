@@ -98,6 +98,24 @@ TEST(UiScript, ParsesTheAppsOwnActions) {
   expect_rejected("node -1\n", 1, "outside");
 }
 
+TEST(UiScript, ParsesTheGraphViewsTools) {
+  const auto a = parse_ui_script(
+      "search t = 0.8\nfilter share 25\nfilter weight 3\nroute\nplay_route\ntooltip 5\n", "s.txt");
+  ASSERT_EQ(a.size(), 6u);
+  EXPECT_EQ(a[0].kind, UiActionKind::Search);
+  EXPECT_EQ(a[0].text, "t = 0.8");
+  EXPECT_EQ(a[1].kind, UiActionKind::Filter);
+  EXPECT_EQ(a[1].text, "share");
+  EXPECT_EQ(a[1].number, 25);
+  EXPECT_EQ(a[3].kind, UiActionKind::Route);
+  EXPECT_STREQ(ui_action_name(a[4].kind), "play_route");
+  EXPECT_EQ(a[5].number, 5);
+  expect_rejected("filter heavy 3\n", 1, "not weight or share");
+  expect_rejected("filter share 120\n", 1, "a percentage");
+  expect_rejected("tooltip 1.5\n", 1, "not a whole number");
+  expect_rejected("route now\n", 1, "takes 0 arguments, got 1");
+}
+
 TEST(UiScript, ParsesTheDialogActions) {
   const auto a = parse_ui_script(
       "menu save_as\ntype /tmp/a b.json\nclick Save  and quit   # the button\nmenu quit\n",
