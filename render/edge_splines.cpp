@@ -78,7 +78,8 @@ struct TempFile {
 };
 
 // Runs `neato -n2 -Tdot -o out in`, output and messages discarded; empty on success, else why.
-std::string run_neato(const std::string& in, const std::string& out, double timeout_s) {
+std::string run_neato(const std::string& in, const std::string& out, double timeout_s,
+                      const std::function<bool()>& cancel) {
   posix_spawn_file_actions_t files;
   posix_spawn_file_actions_init(&files);
   posix_spawn_file_actions_addopen(&files, 0, "/dev/null", O_RDONLY, 0);
@@ -99,6 +100,11 @@ std::string run_neato(const std::string& in, const std::string& out, double time
     const pid_t done = waitpid(pid, &status, WNOHANG);
     if (done == pid) break;
     if (done < 0) return "lost the neato process";
+    if (cancel && cancel()) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      return "cancelled";
+    }
     if (std::chrono::steady_clock::now() > deadline) {
       kill(pid, SIGKILL);
       waitpid(pid, &status, 0);
@@ -153,7 +159,8 @@ std::optional<EdgePos> parse_edge_pos(std::string_view pos) {
   return out;
 }
 
-SplineRouting route_edge_splines(const MotionGraph& graph, GraphLayout& layout, double timeout_s) {
+SplineRouting route_edge_splines(const MotionGraph& graph, GraphLayout& layout, double timeout_s,
+                                 const std::function<bool()>& cancel) {
   layout.edges.assign(graph.edge_count(), EdgeCurve{});
   // Each pair a->b, b->a once: the edge made first is routed, the other follows it back.
   std::vector<bool> routed(graph.edge_count(), true);
@@ -190,7 +197,7 @@ SplineRouting route_edge_splines(const MotionGraph& graph, GraphLayout& layout, 
     result.problem = "cannot write the spline router's input";
     return result;
   }
-  result.problem = run_neato(in.path, out.path, timeout_s);
+  result.problem = run_neato(in.path, out.path, timeout_s, cancel);
   if (!result.problem.empty()) return result;
   std::ifstream file(out.path, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());

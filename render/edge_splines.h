@@ -14,6 +14,7 @@
 // 30-60 times slower). Details and times: docs/interpretation.md.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -41,7 +42,9 @@ struct SplineRouting {
 
 // Sets layout.edges to one curve per graph edge, in the graph's edge order, routed around the
 // layout's nodes; an edge the router gave nothing has an empty bezier. Waits at most timeout_s
-// for the router (then kills it). layout must place every node of graph.
-SplineRouting route_edge_splines(const MotionGraph& graph, GraphLayout& layout, double timeout_s);
+// for the router, and kills it sooner when `cancel` (polled every few milliseconds) says so.
+// layout must place every node of graph.
+SplineRouting route_edge_splines(const MotionGraph& graph, GraphLayout& layout, double timeout_s,
+                                 const std::function<bool()>& cancel = {});
 
 }  // namespace sg

@@ -45,6 +45,7 @@ GraphLayoutWorker::~GraphLayoutWorker() {
     std::lock_guard lock(mutex_);
     quit_ = true;
     pending_.reset();
+    splines_unwanted_ = true;
   }
   changed_.notify_all();
   thread_.join();  // a Graphviz layout in progress cannot be interrupted: it finishes first
@@ -57,6 +58,7 @@ void GraphLayoutWorker::request(LayoutRequest request) {
     if (request.graph == last_requested_) return;
     last_requested_ = request.graph;
     pending_ = std::move(request);
+    splines_unwanted_ = true;
   }
   changed_.notify_all();
 }
@@ -110,6 +112,7 @@ void GraphLayoutWorker::thread_main() {
       finished_ = result;
       routing = route && !pending_ && !quit_;
       computing_ = routing;
+      splines_unwanted_ = !routing;
     }
     changed_.notify_all();
     if (!routing) continue;
@@ -126,7 +129,8 @@ void GraphLayoutWorker::thread_main() {
 LayoutResult GraphLayoutWorker::compute_splines(const LayoutResult& positions) {
   const auto start = Clock::now();
   GraphLayout layout = *positions.layout;
-  const SplineRouting r = route_edge_splines(*positions.graph, layout, kSplineTimeoutSeconds);
+  const SplineRouting r = route_edge_splines(*positions.graph, layout, kSplineTimeoutSeconds,
+                                             [this] { return splines_unwanted_.load(); });
   layout.spline_note = r.problem.empty()
                            ? std::to_string(r.routed) + " of " +
                                  std::to_string(positions.graph->edge_count()) + " edges routed"
@@ -135,9 +139,11 @@ LayoutResult GraphLayoutWorker::compute_splines(const LayoutResult& positions) {
   out.layout = std::make_shared<const GraphLayout>(std::move(layout));
   out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   out.splines = true;
-  // A trace of this graph reuses the curved layout.
-  if (offline_layout_ == positions.layout) offline_layout_ = out.layout;
-  if (last_layout_ == positions.layout) last_layout_ = out.layout;
+  // A trace of this graph reuses the curved layout (a cancelled routing left it straight).
+  if (r.problem.empty()) {
+    if (offline_layout_ == positions.layout) offline_layout_ = out.layout;
+    if (last_layout_ == positions.layout) last_layout_ = out.layout;
+  }
   return out;
 }
 

@@ -22,10 +22,11 @@
 // graph. Up to kSplinesUpToNodes the edges are then routed as splines around the nodes
 // (render/edge_splines.h, in a child process that is killed after kSplineTimeoutSeconds): the
 // positions are published first, the curved layout after them unless a newer graph waits, and
-// wait_idle() waits for both. Above, and for an edge the router gave nothing, the view draws
-// a straight line.
+// wait_idle() waits for both; a newer request or the worker's end stops the router. Above, and for
+// an edge the router gave nothing, the view draws a straight line.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -83,6 +84,9 @@ class GraphLayoutWorker {
   std::optional<LayoutResult> finished_;
   bool computing_ = false;
   bool quit_ = false;
+  // Set with pending_ or quit_ (under the mutex) and read by the spline router's wait, which
+  // gives up: the curves of a graph already replaced, or of an app closing, are not wanted.
+  std::atomic<bool> splines_unwanted_{false};
   // Worker-thread only: the last full layout and the last result, for reuse and alignment.
   std::shared_ptr<const GraphLayout> offline_layout_;
   std::uint64_t offline_base_ = 0;

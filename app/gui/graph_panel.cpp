@@ -130,7 +130,7 @@ void legend(GuiApp& app, bool trace) {
     swatch(node_style(offline, 0.33, true), "not visited");
     swatch(node_style(online, 0.33, true), "met only online");
   } else {
-    ImGui::TextDisabled("hue = node time: 0");
+    ImGui::TextDisabled("hue = time: 0");
     ImGui::SameLine();
     for (int i = 0; i < 12; ++i) {
       const ImVec2 p = ImGui::GetCursorScreenPos();

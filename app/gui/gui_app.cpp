@@ -298,7 +298,7 @@ void GuiApp::sync_and_layout() {
       char note[128];
       std::snprintf(note, sizeof note, "%s%s, %.2f s",
                     r->full || r->splines ? r->layout->engine.c_str() : "reused",
-                    r->splines ? " splines" : "", r->seconds);
+                    r->splines ? "+splines" : "", r->seconds);
       graph_view.layout_note = note;
     } else {
       graph_view.layout_note = "layout failed: " + r->error;

@@ -104,5 +104,15 @@ TEST(EdgeSplines, LaidOutEdgesStartAtTheTailAndEndAtTheHead) {
   EXPECT_NEAR(distance(back.bezier.back(), there.bezier.front()), 0, 1e-9);
 }
 
+TEST(EdgeSplines, ACancelledRoutingStopsTheRouterAndLeavesTheEdgesStraight) {
+  const MotionGraph g = test::ring();
+  GraphLayout layout = layout_graph(g);
+  const SplineRouting r = route_edge_splines(g, layout, 30, [] { return true; });
+  EXPECT_EQ(r.problem, "cancelled");
+  EXPECT_EQ(r.routed, 0u);
+  ASSERT_EQ(layout.edges.size(), g.edge_count());
+  for (const EdgeCurve& c : layout.edges) EXPECT_TRUE(c.bezier.empty());
+}
+
 }  // namespace
 }  // namespace sg
