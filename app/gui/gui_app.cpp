@@ -112,6 +112,8 @@ void GuiApp::open(const std::string& path) {
     graph_path_id_ = experiment.graph_id();
     graph_view.selected.reset();
     graph_view.selected_edge.reset();  // an edge id of the graph before
+    graph_view.search.found.clear();   // node ids of the graph before
+    graph_view.search.message.clear();
     graph_view.auto_fit = true;
     post("opened graph " + path + " (" + std::to_string(n) + " nodes, " + std::to_string(e) +
          " edges)");
@@ -243,6 +245,8 @@ void GuiApp::start_record(int runs) {
   viewport.reframe = true;
   graph_view.selected.reset();
   graph_view.selected_edge.reset();
+  graph_view.search.found.clear();
+  graph_view.search.message.clear();
   graph_view.auto_fit = true;
 }
 
