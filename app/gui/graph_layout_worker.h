@@ -19,9 +19,14 @@
 // with Voronoi 8 s at 1,000 and minutes at 2,000; sfdp without overlap removal 0.67 s at 1,000
 // and 1.5 s at 2,000. Hence neato + Voronoi (the figures' drawing) up to 600 nodes, sfdp with
 // overlaps left in above: in a view that zooms, a few touching nodes cost less than a frozen
-// graph.
+// graph. Up to kSplinesUpToNodes the edges are then routed as splines around the nodes
+// (render/edge_splines.h, in a child process that is killed after kSplineTimeoutSeconds): the
+// positions are published first, the curved layout after them unless a newer graph waits, and
+// wait_idle() waits for both; a newer request or the worker's end stops the router. Above, and for
+// an edge the router gave nothing, the view draws a straight line.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -44,8 +49,9 @@ struct LayoutResult {
   std::shared_ptr<const GraphLayout> layout;  // null when it failed
   std::shared_ptr<const MotionGraph> graph;   // the graph it was computed for
   std::uint64_t base = 0;
-  double seconds = 0;  // wall time it took
-  bool full = false;   // a Graphviz layout (false: reused the offline layout)
+  double seconds = 0;    // wall time it took
+  bool full = false;     // a Graphviz layout (false: reused the offline layout)
+  bool splines = false;  // the full layout again, its edges now routed as splines
   std::string error;
 };
 
@@ -68,6 +74,7 @@ class GraphLayoutWorker {
  private:
   void thread_main();
   LayoutResult compute(const LayoutRequest& request);
+  LayoutResult compute_splines(const LayoutResult& positions);
 
   const double min_interval_s_;
   mutable std::mutex mutex_;
@@ -77,6 +84,9 @@ class GraphLayoutWorker {
   std::optional<LayoutResult> finished_;
   bool computing_ = false;
   bool quit_ = false;
+  // Set with pending_ or quit_ (under the mutex) and read by the spline router's wait, which
+  // gives up: the curves of a graph already replaced, or of an app closing, are not wanted.
+  std::atomic<bool> splines_unwanted_{false};
   // Worker-thread only: the last full layout and the last result, for reuse and alignment.
   std::shared_ptr<const GraphLayout> offline_layout_;
   std::uint64_t offline_base_ = 0;
@@ -90,6 +100,11 @@ class GraphLayoutWorker {
 // The layout settings the app uses for a graph of this many nodes (see above).
 LayoutOptions layout_options_for(std::size_t nodes);
 inline constexpr std::size_t kVoronoiUpToNodes = 600;
+// Splines up to this size: neato's router costs about a second at 43 nodes and 115 edges
+// here, and grows faster than the edges times the nodes. The longest wait for them; past it
+// the layout keeps straight edges.
+inline constexpr std::size_t kSplinesUpToNodes = 200;
+inline constexpr double kSplineTimeoutSeconds = 8;
 
 // Offline nodes of a graph (recorded, not met only online).
 std::size_t offline_node_count(const MotionGraph& graph);

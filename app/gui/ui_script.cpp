@@ -56,6 +56,11 @@ const Spec kSpecs[] = {
     {"click", UiActionKind::Click, Args::Text},
     {"mouse", UiActionKind::Mouse, Args::Mouse},
     {"keyfromsim", UiActionKind::KeyFromSim, Args::None},
+    {"search", UiActionKind::Search, Args::Text},
+    {"filter", UiActionKind::Filter, Args::WordNumber, 0, kBig},
+    {"route", UiActionKind::Route, Args::None},
+    {"play_route", UiActionKind::PlayRoute, Args::None},
+    {"tooltip", UiActionKind::Tooltip, Args::Number, 0, kBig, true},
 };
 
 // The File menu's items, as `menu` names them.
@@ -175,6 +180,10 @@ std::vector<UiAction> parse_ui_script(const std::string& text, const std::string
         a.text != "both" && a.text != "curves" && a.text != "keys")
       throw InputError(file, line,
                        "view: '" + a.text + "' is not viewport, graph, both, curves or keys");
+    if (a.kind == UiActionKind::Filter && a.text != "weight" && a.text != "share")
+      throw InputError(file, line, "filter: '" + a.text + "' is not weight or share");
+    if (a.kind == UiActionKind::Filter && a.text == "share" && a.number > 100)
+      throw InputError(file, line, "filter: a share is a percentage, 0 to 100");
     if (a.kind == UiActionKind::Menu &&
         std::find(std::begin(kMenuItems), std::end(kMenuItems), a.text) == std::end(kMenuItems))
       throw InputError(

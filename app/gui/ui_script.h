@@ -31,6 +31,11 @@
 //                                 drag, down, up, wheel, hwheel, leave at targets such as
 //                                 viewport@0.5,0.5 or key:3:l_hip_pitch (mouse_action.h)
 //   keyfromsim                    the simulated posture as the key at the playhead
+//   search TEXT                   the graph view's search: a node id or a time (t=0.8, 0.8s)
+//   filter weight|share MIN       hide edges lighter than MIN (a weight, or a share in %)
+//   route                         highlight the heaviest route from the selected node
+//   play_route                    play that route in the viewport
+//   tooltip ID                    the tooltip of node ID (its posture), as under the mouse
 //
 // Parsing checks every line before anything runs, so a bad script fails with
 // `file:line: reason` and does nothing.
@@ -69,6 +74,12 @@ enum class UiActionKind {
   Click,
   Mouse,
   KeyFromSim,
+  // The graph view's tools (graph_panel.cpp).
+  Search,
+  Filter,
+  Route,
+  PlayRoute,
+  Tooltip,
 };
 
 struct UiAction {

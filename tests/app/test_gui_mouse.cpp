@@ -314,8 +314,14 @@ TEST(GuiMouse, ClickingAGraphNodeSelectsItAndTheNodePanelShowsIt) {
   EXPECT_EQ(a.app.viewport.source, ViewportSource::GraphNode);
   const Image selected = a.picture("graph_node");
   // The blue ring around it (graph_panel.cpp), and the node panel filled in.
-  const auto ring = test::pixel(selected, pick->x + pick->radius + 4, pick->y);
-  EXPECT_TRUE(ring[2] > 200 && ring[0] < 90) << int(ring[0]) << "," << int(ring[1]);
+  // (Looked for 2 to 7 px outside the node's circle: the ring's width is the panel's choice.)
+  bool ring_found = false;
+  for (int dx = 2; dx <= 7 && !ring_found; ++dx) {
+    const auto ring =
+        test::pixel(selected, pick->x + pick->radius + static_cast<float>(dx), pick->y);
+    ring_found = ring[2] > 200 && ring[0] < 90;
+  }
+  EXPECT_TRUE(ring_found);
   EXPECT_GT(differing_pixels(before, selected, a.widget("node")), 300u);
 
   // A click on empty paper deselects.
