@@ -16,6 +16,7 @@ add_library(sensegraph_keyframes STATIC
   motion_parse.cpp
   motion_validate.cpp
   motion_write.cpp
+  robot_joint_names.cpp
   pose_decimation.cpp
   unkeyed_joints.cpp
   webots_motion.cpp

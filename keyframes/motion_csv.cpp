@@ -1,15 +1,14 @@
 // CSV tables of q(t): writing samples, reading and decimating them.
 #include "keyframes/motion_csv.h"
+#include "keyframes/robot_joint_names.h"
 
 #include <cmath>
 #include <stdexcept>
-#include <unordered_map>
 
 #include "keyframes/angle_units.h"
 #include "keyframes/io/comma_fields.h"
 #include "keyframes/io/input_error.h"
 #include "keyframes/io/json_fields.h"
-#include "keyframes/io/name_suggestion.h"
 #include "keyframes/io/number_text.h"
 #include "keyframes/motion_validate.h"
 #include "keyframes/pose_decimation.h"
@@ -39,12 +38,7 @@ struct CsvTable {
 class CsvReader {
  public:
   CsvReader(const std::string& file, const std::vector<JointLimit>& robot_joints)
-      : file_(file), robot_joints_(robot_joints) {
-    for (std::size_t j = 0; j < robot_joints.size(); ++j) {
-      robot_names_.push_back(robot_joints[j].name);
-      slots_.emplace(robot_joints[j].name, j);
-    }
-  }
+      : file_(file), robot_joints_(robot_joints), joints_(robot_joints) {}
 
   CsvTable read(std::string_view text) {
     const std::vector<TextLine> lines = non_blank_lines(text);
@@ -72,15 +66,11 @@ class CsvReader {
     std::vector<bool> listed(robot_joints_.size(), false);
     for (std::size_t f = 1; f < fields.size(); ++f) {
       const std::string joint(fields[f]);
-      const auto slot = slots_.find(joint);
-      if (slot == slots_.end()) {
-        fail(line.number,
-             "unknown joint " + json_quoted(joint) + did_you_mean(joint, robot_names_));
-      }
-      if (listed[slot->second])
-        fail(line.number, "joint " + json_quoted(joint) + " is listed twice");
-      listed[slot->second] = true;
-      table_.columns.push_back(slot->second);
+      const auto slot = joints_.find(joint);
+      if (!slot) fail(line.number, joints_.unknown(joint));
+      if (listed[*slot]) fail(line.number, "joint " + json_quoted(joint) + " is listed twice");
+      listed[*slot] = true;
+      table_.columns.push_back(*slot);
     }
   }
 
@@ -118,8 +108,7 @@ class CsvReader {
 
   const std::string& file_;
   const std::vector<JointLimit>& robot_joints_;
-  std::vector<std::string> robot_names_;
-  std::unordered_map<std::string, std::size_t> slots_;
+  RobotJointNames joints_;
   CsvTable table_;
 };
 

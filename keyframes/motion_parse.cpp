@@ -1,6 +1,5 @@
 // Reading motion files: every check that turns a bad file into "file:line: reason".
 #include <algorithm>
-#include <unordered_map>
 
 #include "keyframes/angle_units.h"
 #include "keyframes/io/json_document.h"
@@ -8,6 +7,7 @@
 #include "keyframes/io/name_suggestion.h"
 #include "keyframes/io/number_text.h"
 #include "keyframes/motion_file.h"
+#include "keyframes/robot_joint_names.h"
 
 namespace sg {
 
@@ -24,12 +24,7 @@ constexpr std::size_t kMaxNamesListed = 6;
 class MotionReader {
  public:
   MotionReader(const JsonDocument& doc, const std::vector<JointLimit>& robot_joints)
-      : input_(doc), robot_joints_(robot_joints) {
-    for (std::size_t j = 0; j < robot_joints.size(); ++j) {
-      robot_names_.push_back(robot_joints[j].name);
-      joint_slots_.emplace(robot_joints[j].name, j);
-    }
-  }
+      : input_(doc), robot_joints_(robot_joints), joints_(robot_joints) {}
 
   Motion read() {
     const JsonObject root = json_root_object(input_, "motion");
@@ -37,7 +32,7 @@ class MotionReader {
     root.allow_only(kTopLevelFields);
 
     Motion motion;
-    motion.joints = robot_names_;
+    motion.joints = joints_.names();
     motion.name = root.get("name").non_empty_string();
     motion.description = root.string_or("description", motion.description);
     motion.loop = root.boolean_or("loop", motion.loop);
@@ -114,10 +109,10 @@ class MotionReader {
   // Version 2's partial keys could leave a joint to no key, and then it would have no curve.
   void check_every_joint_is_set(const JsonArray& keys, const Motion& motion) const {
     std::vector<std::string> unset;
-    for (std::size_t j = 0; j < robot_names_.size(); ++j) {
+    for (std::size_t j = 0; j < joints_.names().size(); ++j) {
       if (std::none_of(motion.keys.begin(), motion.keys.end(),
                        [&](const Key& key) { return key.sets(j); }))
-        unset.push_back(robot_names_[j]);
+        unset.push_back(joints_.names()[j]);
     }
     if (!unset.empty()) keys.fail("no key sets " + joint_list_text(unset));
   }
@@ -138,20 +133,18 @@ class MotionReader {
     std::vector<bool> given(robot_joints_.size(), false);
     for (const JsonField& member : pose.members()) {
       const std::string& name = member.pointer().back();
-      const auto slot = joint_slots_.find(name);
-      if (slot == joint_slots_.end()) {
-        member.fail("unknown joint " + json_quoted(name) + did_you_mean(name, robot_names_));
-      }
-      const JointLimit& joint = robot_joints_[slot->second];
+      const auto slot = joints_.find(name);
+      if (!slot) member.fail(joints_.unknown(name));
+      const JointLimit& joint = robot_joints_[*slot];
       const double degrees = member.number();
       const double radians = degrees_to_radians(degrees);
       if (auto problem = angle_limit_problem(joint, radians, degrees)) member.fail(*problem);
-      angles[slot->second] = radians;
-      given[slot->second] = true;
+      angles[*slot] = radians;
+      given[*slot] = true;
     }
     std::vector<std::string> missing;
     for (std::size_t j = 0; j < given.size(); ++j) {
-      if (!given[j]) missing.push_back(robot_names_[j]);
+      if (!given[j]) missing.push_back(joints_.names()[j]);
     }
     if (version_ < 2 && !missing.empty()) {
       field.fail("\"pose\" is missing " + joint_list_text(missing) +
@@ -178,8 +171,7 @@ class MotionReader {
   const JsonInput input_;
   std::int64_t version_ = kMotionFormatVersion;  // of the file being read
   const std::vector<JointLimit>& robot_joints_;
-  std::vector<std::string> robot_names_;
-  std::unordered_map<std::string, std::size_t> joint_slots_;  // name -> index in robot_joints_
+  RobotJointNames joints_;
 };
 
 }  // namespace

@@ -1,16 +1,15 @@
 // Webots .motion files: reading the pose list into keys, writing a motion as a pose list.
 #include "keyframes/webots_motion.h"
+#include "keyframes/robot_joint_names.h"
 
 #include <cmath>
 #include <limits>
 #include <map>
 #include <stdexcept>
-#include <unordered_map>
 
 #include "keyframes/io/comma_fields.h"
 #include "keyframes/io/input_error.h"
 #include "keyframes/io/json_fields.h"
-#include "keyframes/io/name_suggestion.h"
 #include "keyframes/io/number_text.h"
 #include "keyframes/motion_validate.h"
 #include "keyframes/unkeyed_joints.h"
@@ -61,12 +60,7 @@ std::string webots_time_text(long long ms) {
 class WebotsReader {
  public:
   WebotsReader(const std::string& file, const std::vector<JointLimit>& robot_joints)
-      : file_(file), robot_joints_(robot_joints) {
-    for (std::size_t j = 0; j < robot_joints.size(); ++j) {
-      robot_names_.push_back(robot_joints[j].name);
-      slots_.emplace(robot_joints[j].name, j);
-    }
-  }
+      : file_(file), robot_joints_(robot_joints), joints_(robot_joints) {}
 
   ImportedMotion read(std::string_view text, const std::string& name) {
     const std::vector<TextLine> lines = non_blank_lines(text);
@@ -78,7 +72,7 @@ class WebotsReader {
     ImportedMotion result;
     Motion& motion = result.motion;
     motion.name = name;
-    motion.joints = robot_names_;
+    motion.joints = joints_.names();
     for (std::size_t i = 1; i < lines.size(); ++i) motion.keys.push_back(read_pose(lines[i]));
     result.unkeyed_joints = set_unkeyed_joints_to_rest(motion, robot_joints_);
     return result;
@@ -104,16 +98,12 @@ class WebotsReader {
     std::vector<bool> listed(robot_joints_.size(), false);
     for (std::size_t f = 2; f < fields.size(); ++f) {
       const std::string joint(fields[f]);
-      const auto slot = slots_.find(joint);
+      const auto slot = joints_.find(joint);
       if (joint.empty()) fail(line.number, "joint " + std::to_string(f - 1) + " has no name");
-      if (slot == slots_.end()) {
-        fail(line.number,
-             "unknown joint " + json_quoted(joint) + did_you_mean(joint, robot_names_));
-      }
-      if (listed[slot->second])
-        fail(line.number, "joint " + json_quoted(joint) + " is listed twice");
-      listed[slot->second] = true;
-      columns_.push_back(slot->second);
+      if (!slot) fail(line.number, joints_.unknown(joint));
+      if (listed[*slot]) fail(line.number, "joint " + json_quoted(joint) + " is listed twice");
+      listed[*slot] = true;
+      columns_.push_back(*slot);
     }
   }
 
@@ -160,8 +150,7 @@ class WebotsReader {
 
   const std::string& file_;
   const std::vector<JointLimit>& robot_joints_;
-  std::vector<std::string> robot_names_;
-  std::unordered_map<std::string, std::size_t> slots_;
+  RobotJointNames joints_;
   std::vector<std::size_t> columns_;  // the robot joint of each value column
   std::optional<long long> previous_ms_;
 };
