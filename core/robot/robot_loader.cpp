@@ -352,6 +352,8 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& file,
   check_same_robot(outline, *parsed, file);
   Converter c{*parsed, outline, file, {}, {}, {}};
   c.convert();
+  c.model.warnings.insert(c.model.warnings.begin(), outline.warnings.begin(),
+                          outline.warnings.end());
   return std::move(c.model);
 }
 

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
 #include <sstream>
 #include <vector>
 
@@ -23,6 +24,38 @@ struct NumericAttribute {
   int count;      // how many numbers the attribute holds
   bool required;  // urdfdom refuses the element without it (and does not say where)
 };
+
+// Where urdfdom reads each of those elements: under one of these parents. Anywhere else (a
+// <mass> straight under a <link>, as the Poppy Humanoid's URDF has one) urdfdom, and its
+// check_urdf, ignore it, so it is a warning and not an error.
+struct ReadUnder {
+  const char* element;
+  std::initializer_list<const char*> parents;
+};
+const ReadUnder kReadUnder[] = {
+    {"origin", {"inertial", "visual", "collision", "joint"}},
+    {"mass", {"inertial"}},
+    {"inertia", {"inertial"}},
+    {"box", {"geometry"}},
+    {"cylinder", {"geometry"}},
+    {"sphere", {"geometry"}},
+    {"axis", {"joint"}},
+    {"limit", {"joint"}},
+    {"dynamics", {"joint"}},
+};
+
+// Whether urdfdom reads the element where it is; true for elements it reads anywhere or not at
+// all (those kNumeric does not name).
+bool read_where_it_is(const XMLElement& e) {
+  const XMLElement* parent = e.Parent() ? e.Parent()->ToElement() : nullptr;
+  for (const ReadUnder& r : kReadUnder) {
+    if (std::strcmp(e.Name(), r.element) != 0) continue;
+    if (!parent) return false;
+    return std::any_of(r.parents.begin(), r.parents.end(),
+                       [&](const char* name) { return std::strcmp(parent->Name(), name) == 0; });
+  }
+  return true;
+}
 
 // What urdfdom parses as numbers, by element name (wherever the element appears in a link or a
 // joint). The optional ones default to 0 or identity.
@@ -96,7 +129,8 @@ void check_attributes(const XMLElement& e, const std::string& owner, const std::
 
 }  // namespace
 
-void check_urdf_numbers(const XMLElement& robot, const std::string& file) {
+std::vector<std::string> check_urdf_numbers(const XMLElement& robot, const std::string& file) {
+  std::vector<std::string> warnings;
   // Only links and joints: urdfdom ignores <gazebo> and <transmission>, whose contents follow
   // other rules. Depth first in document order, with an explicit stack (a fuzzed file can
   // nest deeply). The owner's name is made once per link or joint, not copied per element (a
@@ -111,6 +145,13 @@ void check_urdf_numbers(const XMLElement& robot, const std::string& file) {
     while (!stack.empty()) {
       const XMLElement* e = stack.back();
       stack.pop_back();
+      if (!read_where_it_is(*e)) {
+        const XMLElement* parent = e->Parent()->ToElement();
+        warnings.push_back(file + ":" + std::to_string(e->GetLineNum()) + ": " + owner + ": <" +
+                           e->Name() + "> in <" + (parent ? parent->Name() : "") +
+                           "> is not where URDF reads it; ignored");
+        continue;  // nor its children: urdfdom reads none of them
+      }
       check_attributes(*e, owner, file);
       const std::size_t first_child = stack.size();
       for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
@@ -118,6 +159,7 @@ void check_urdf_numbers(const XMLElement& robot, const std::string& file) {
       std::reverse(stack.begin() + static_cast<std::ptrdiff_t>(first_child), stack.end());
     }
   }
+  return warnings;
 }
 
 }  // namespace sg

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace tinyxml2 {
 class XMLElement;
@@ -15,7 +16,10 @@ namespace sg {
 // document order, that urdfdom reads as numbers (origin xyz/rpy, axis xyz, limit, mass,
 // inertia, collision and visual sizes, dynamics) and that is missing where urdfdom requires it
 // or is not that many finite numbers; for a negative mass; for an <inertial> without <mass> or
-// <inertia>.
-void check_urdf_numbers(const tinyxml2::XMLElement& robot, const std::string& file_label);
+// <inertia>. Only where urdfdom reads those elements (a <mass> under <inertial>, a <box> under
+// <geometry>, ...): one elsewhere, which urdfdom and its check_urdf ignore, is returned as a
+// warning "file:line: link 'x': <mass> in <link> is not where URDF reads it; ignored".
+std::vector<std::string> check_urdf_numbers(const tinyxml2::XMLElement& robot,
+                                            const std::string& file_label);
 
 }  // namespace sg

@@ -289,7 +289,7 @@ UrdfOutline check_urdf_structure(const std::string& text, const std::string& fil
   parse_xml(doc, text, file);
   UrdfOutline out;
   const XMLElement& robot = robot_element(doc, file, out);
-  check_urdf_numbers(robot, file);  // phase 4
+  out.warnings = check_urdf_numbers(robot, file);  // phase 4
   read_links(robot, file, out);
   const ParentOf parent_of = read_joints(robot, file, out);
   check_one_tree(out, parent_of, file);

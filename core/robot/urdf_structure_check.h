@@ -29,6 +29,7 @@ struct UrdfOutline {
   std::map<std::string, int> link_line;
   std::map<std::string, int> joint_line;
   std::map<std::string, JointOutline> joints;
+  std::vector<std::string> warnings;  // what urdfdom ignores (check_urdf_numbers)
 };
 
 // Throws InputError(file_label, line, reason) on the first structural problem.

@@ -107,6 +107,22 @@ void expect_rejected_with(const std::string& text, const RobotSizeLimits& limits
   }
 }
 
+// Issue 16: a URDF that urdfdom's check_urdf accepts must load. The Poppy Humanoid's has a
+// <mass> straight under a <link> (no value attribute, outside <inertial>), which urdfdom
+// ignores: a warning with its line, and the link's real mass is what its <inertial> says.
+TEST(RobotLoader, AnElementWhereUrdfDoesNotReadItIsAWarningNotAnError) {
+  const std::string text = with("</link>", "  <mass>0.18508</mass>\n</link>");
+  const RobotModel r = parse_robot_urdf(text, "stray.urdf");
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("stray.urdf:"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("<mass> in <link> is not where URDF reads it; ignored"),
+            std::string::npos)
+      << r.warnings[0];
+  EXPECT_NEAR(r.total_mass(), 1.5, 1e-12);  // as without it
+  // Where urdfdom does read it, the same <mass> without a value is still an error.
+  expect_rejected(with("<mass value=", "<mass valu="), 4, "<mass> has no value attribute");
+}
+
 TEST(RobotLoader, RejectsMalformedXml) {
   // tinyxml2 reports a mismatched closing tag at the element it fails to close.
   expect_rejected(with("</robot>", "</robt>"), 2, "malformed XML: mismatched element");
