@@ -111,6 +111,31 @@ inline void expect_input_error(const std::string& text, int line, const std::str
   }
 }
 
+// A bad file and what its reader must say: InputError(file, line, a reason containing this).
+struct BadInputCase {
+  std::string text;
+  int line;
+  std::string reason;
+};
+
+// Each case read by `read` must be refused with an InputError naming `file` and the case's
+// line, with its reason in the message.
+template <typename Read>
+void expect_each_refused(const std::vector<BadInputCase>& cases, const std::string& file,
+                         Read read) {
+  for (const BadInputCase& c : cases) {
+    SCOPED_TRACE(c.text);
+    try {
+      read(c.text);
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), file);
+      EXPECT_EQ(e.line(), c.line) << e.what();
+      EXPECT_NE(e.reason().find(c.reason), std::string::npos) << e.what();
+    }
+  }
+}
+
 inline std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());

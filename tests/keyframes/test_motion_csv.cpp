@@ -107,11 +107,7 @@ TEST(MotionCsv, ColumnsMayBeASubsetInAnyOrder) {
 
 TEST(MotionCsv, EveryBadLineIsNamed) {
   const std::string header = "time_s,l_knee_pitch\n";
-  const struct {
-    std::string text;
-    int line;
-    std::string reason;
-  } cases[] = {
+  const std::vector<test::BadInputCase> cases = {
       {"", 0, "the file is empty"},
       {"t,l_knee_pitch\n", 1, "the first column is \"t\"; expected \"time_s\""},
       {"time_s\n0\n", 1, "names no joints"},
@@ -125,17 +121,7 @@ TEST(MotionCsv, EveryBadLineIsNamed) {
       {header + "0,nan\n", 2, "\"l_knee_pitch\": \"nan\" is not a finite number of degrees"},
       {header + "0,1\n1,140\n", 3, "\"l_knee_pitch\" is 140 deg, outside its limits [0, 130] deg"},
   };
-  for (const auto& c : cases) {
-    SCOPED_TRACE(c.text);
-    try {
-      read_csv(c.text);
-      ADD_FAILURE() << "no error";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.file(), "test.csv");
-      EXPECT_EQ(e.line(), c.line) << e.what();
-      EXPECT_NE(e.reason().find(c.reason), std::string::npos) << e.what();
-    }
-  }
+  test::expect_each_refused(cases, "test.csv", [](const std::string& text) { read_csv(text); });
 }
 
 TEST(PoseDecimation, AStraightLineKeepsItsEnds) {

@@ -85,11 +85,7 @@ TEST(WebotsMotion, AnUnkeyedJointGetsZeroClampedIntoItsLimits) {
 
 TEST(WebotsMotion, EveryBadLineIsNamed) {
   const std::string header = "#WEBOTS_MOTION,V1.0,l_knee_pitch,r_knee_pitch\n";
-  const struct {
-    std::string text;
-    int line;
-    std::string reason;
-  } cases[] = {
+  const std::vector<test::BadInputCase> cases = {
       {"", 0, "the file is empty"},
       {"time,a\n", 1, "not a Webots motion"},
       {"#WEBOTS_MOTION,V2.0,l_knee_pitch\n00:00:000,P,0\n", 1, "unsupported Webots motion version"},
@@ -108,17 +104,8 @@ TEST(WebotsMotion, EveryBadLineIsNamed) {
       {header + "00:00:000,P,3,0\n", 2, "outside its limits [0, 130] deg (3 rad)"},
       {header + "00:00:000,P,*,*\n", 2, "the pose sets no joint"},
   };
-  for (const auto& c : cases) {
-    SCOPED_TRACE(c.text);
-    try {
-      read_webots(c.text);
-      ADD_FAILURE() << "no error";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.file(), "test.motion");
-      EXPECT_EQ(e.line(), c.line) << e.what();
-      EXPECT_NE(e.reason().find(c.reason), std::string::npos) << e.what();
-    }
-  }
+  test::expect_each_refused(cases, "test.motion",
+                            [](const std::string& text) { read_webots(text); });
 }
 
 TEST(WebotsMotion, ALinearMotionComesBackExactlyAtItsKeys) {
