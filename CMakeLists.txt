@@ -76,6 +76,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+# Mesh files (STL, OBJ, DAE) of foreign robots' collision and visual shapes.
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 
 add_subdirectory(keyframes)
 add_subdirectory(core)

@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 preset="${1:-release}"
 
 packages=(cmake g++ pkg-config libode-dev libeigen3-dev libimgui-dev libglfw3-dev libosmesa6-dev
-  libgraphviz-dev graphviz liburdfdom-dev libtinyxml2-dev nlohmann-json3-dev libpng-dev libcairo2-dev
+  libgraphviz-dev graphviz liburdfdom-dev libtinyxml2-dev libassimp-dev nlohmann-json3-dev libpng-dev libcairo2-dev
   python3 python3-glad xvfb xauth libgtest-dev libbenchmark-dev parallel slurm-wlm munge)
 # libFuzzer comes with clang's runtime (the fuzz preset only).
 [ "$preset" = fuzz ] && packages+=(clang libclang-rt-14-dev)

@@ -19,6 +19,7 @@ namespace sg {
 namespace {
 const std::vector<OptionSpec> kOptions = {
     sim_option::robot(),
+    sim_option::package_path(),
     {"rate", true, "HZ", "samples per second when writing a .csv (default 100)"},
     {"tolerance", true, "DEG",
      "when reading a .csv: the largest deviation of the kept keys from a sample (default 0.5)"},
@@ -79,7 +80,7 @@ int cmd_convert(const Arguments& argv) {
   const MotionFormat in_format = format_of(in_path);
   const MotionFormat out_format = format_of(out_path);
   const InterchangeOptions options = read_options(args);
-  const RobotModel robot = load_robot(args.get("robot", builtin_robot_path()));
+  const RobotModel robot = load_robot_option(args);
 
   const ImportedMotion in = load_any_motion(in_path, robot.joint_limits(), options);
   std::string text;

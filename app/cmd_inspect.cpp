@@ -4,13 +4,15 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/sim_options.h"
 #include "core/robot/robot_loader.h"
 
 namespace sg {
 
 namespace {
 const std::vector<OptionSpec> kOptions = {
-    {"robot", true, "URDF", "robot file (default: the built-in humanoid22)"},
+    sim_option::robot(),
+    sim_option::package_path(),
     {"side", true, "JSON", "side file with servo and sensor parameters (default: URDF with .json)"},
 };
 constexpr double kDeg = 180.0 / M_PI;
@@ -19,14 +21,14 @@ constexpr double kDeg = 180.0 / M_PI;
 int cmd_inspect(const Arguments& argv) {
   CliArgs args("inspect", argv, kOptions);
   if (args.help_requested()) {
-    std::printf("%s",
-                format_help("sensegraph inspect [--robot URDF] [--side JSON]",
-                            "Prints the joints, limits, masses and touch sensors of a robot file.",
-                            kOptions)
-                    .c_str());
+    std::printf(
+        "%s", format_help("sensegraph inspect [--robot URDF] [--package-path DIR]... [--side JSON]",
+                          "Prints the joints, limits, masses and touch sensors of a robot file.",
+                          kOptions)
+                  .c_str());
     return 0;
   }
-  const RobotModel robot = load_robot(args.get("robot", builtin_robot_path()), args.get("side"));
+  const RobotModel robot = load_robot_option(args, args.get("side"));
   std::printf("robot '%s' (%s)\n", robot.name.c_str(), robot.source_file.c_str());
   std::printf("  %zu links, %zu actuated joints, %d touch sensors (FSR), total mass %.3f kg\n\n",
               robot.links.size(), robot.joints.size(), robot.fsr_count(), robot.total_mass());
@@ -50,12 +52,20 @@ int cmd_inspect(const Arguments& argv) {
     for (const CollisionShape& s : l.shapes) {
       const char* kind = s.kind == CollisionShape::Kind::Box      ? "box"
                          : s.kind == CollisionShape::Kind::Sphere ? "sphere"
+                         : s.kind == CollisionShape::Kind::Mesh   ? "mesh"
                                                                   : "cylinder";
-      std::printf(" [%s %s]", s.name.c_str(), kind);
+      if (s.kind == CollisionShape::Kind::Mesh && s.mesh) {
+        std::printf(" [%s mesh %zu triangles]", s.name.c_str(), s.mesh->triangles.size());
+      } else {
+        std::printf(" [%s %s]", s.name.c_str(), kind);
+      }
     }
     std::printf("\n");
   }
-  std::printf("\nsensors: encoder sigma %.4f rad (%.2f deg), FSR sigma %.3f N, noise %s\n",
+  std::printf("\nservo and sensor parameters: %s\n",
+              robot.side_file.empty() ? "defaults (no side file; see the warning below)"
+                                      : ("side file " + robot.side_file).c_str());
+  std::printf("sensors: encoder sigma %.4f rad (%.2f deg), FSR sigma %.3f N, noise %s\n",
               robot.sensors.encoder_sigma, robot.sensors.encoder_sigma * kDeg,
               robot.sensors.fsr_sigma, robot.sensors.noise_enabled ? "on" : "off");
   for (const std::string& w : robot.warnings) std::printf("warning: %s\n", w.c_str());

@@ -23,6 +23,7 @@ const std::vector<OptionSpec> kOptions = {
     {"json", true, "OUT", "write the result as JSON (written atomically)"},
     {"series", false, "", "include the v(t), COM, torso roll and heading series in the JSON"},
     sim_option::robot(),
+    sim_option::package_path(),
 };
 
 const SimOptionRules kRules = {

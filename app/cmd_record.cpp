@@ -21,6 +21,7 @@ const std::vector<OptionSpec> kOptions = {
     sim_option::seed(),
     {"delta", true, "D", "node threshold Delta in normalised units (default 2, the paper's)"},
     sim_option::robot(),
+    sim_option::package_path(),
 };
 
 const SimOptionRules kRules = {"record", /*graph=*/false, /*duration=*/false,

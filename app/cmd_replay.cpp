@@ -29,6 +29,7 @@ const std::vector<OptionSpec> kOptions = {
     {"trace", true, "GRAPH",
      "write the replay's trace graph (offline nodes + online-only states, Fig. 4)"},
     sim_option::robot(),
+    sim_option::package_path(),
 };
 
 // Servo noise is allowed: --noise or 'noise' in --condition.

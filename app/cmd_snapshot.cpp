@@ -35,6 +35,7 @@ const std::vector<OptionSpec> kOptions = {
      "links (a colour per limb, default) or fsr (grey to red by touch-sensor force)"},
     {"fsr-max", true, "N", "force in newtons drawn fully red with --color fsr (default 10)"},
     sim_option::robot(),
+    sim_option::package_path(),
     {"out", true, "PNG", "the image to write (written atomically)"},
 };
 

@@ -12,6 +12,12 @@ namespace sim_option {
 OptionSpec robot() {
   return {"robot", true, "URDF", "robot file (default: the built-in humanoid22)"};
 }
+OptionSpec package_path() {
+  return {"package-path", true, "DIR",
+          "folder to look for package:// mesh packages in, after the robot file's folders "
+          "(repeatable; then ROS_PACKAGE_PATH)",
+          true};
+}
 OptionSpec motion(std::string help) {
   return {"motion", true, "M", std::move(help)};
 }
@@ -35,9 +41,13 @@ OptionSpec noise() {
 
 }  // namespace sim_option
 
+RobotModel load_robot_option(const CliArgs& args, const std::string& side_file) {
+  return load_robot(args.get("robot", builtin_robot_path()), side_file, args.all("package-path"));
+}
+
 SimInputs parse_sim_options(const CliArgs& args, const SimOptionRules& rules) {
   const std::string graph_path = rules.graph ? args.require("graph") : "";
-  SimInputs in{load_robot(args.get("robot", builtin_robot_path())), {}, {}, {}, {}, {}};
+  SimInputs in{load_robot_option(args), {}, {}, {}, {}, {}};
   if (rules.graph) {
     in.graph = load_graph_for_robot(graph_path, in.robot.joint_names(), in.robot.fsr_names());
   } else {

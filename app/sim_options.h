@@ -26,6 +26,7 @@ inline constexpr const char* kConditionHelp =
 inline constexpr const char* kSeedHelp = "random seed (default 1)";
 
 OptionSpec robot();
+OptionSpec package_path();  // repeatable: where package:// mesh paths are looked for
 OptionSpec motion(std::string help = kMotionHelp);
 OptionSpec graph();
 OptionSpec condition(std::string help = kConditionHelp);
@@ -54,6 +55,9 @@ struct SimInputs {
   SimConfig config;  // the seed from --seed, the rest default
   double duration = kDefaultDuration;
 };
+
+// Loads --robot (default: the built-in robot) with the --package-path folders the command has.
+RobotModel load_robot_option(const CliArgs& args, const std::string& side_file = "");
 
 // Reads and checks the robot, the motion or graph, the condition, the seed and the duration,
 // in that order (a graph's --graph is required before the robot is read, as the commands

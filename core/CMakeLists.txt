@@ -10,7 +10,7 @@ target_include_directories(sensegraph_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sensegraph_core PRIVATE SG_SOURCE_DIR_FOR_ASSETS="${PROJECT_SOURCE_DIR}")
 target_link_libraries(sensegraph_core
   PUBLIC sensegraph_keyframes Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::ODE Threads::Threads
-  PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML2)
+  PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML2 PkgConfig::ASSIMP)
 add_subdirectory(graph)
 add_subdirectory(robot)
 add_subdirectory(sim)

@@ -74,6 +74,7 @@ std::optional<double> ray_enters_shape(const Ray& ray, const CollisionShape& sha
   const Eigen::Vector3d d = to_shape.linear() * ray.direction;
   switch (shape.kind) {
     case CollisionShape::Kind::Box:
+    case CollisionShape::Kind::Mesh:  // its bounding box (shape_world_pose centres it)
       return enter_box(o, d, 0.5 * shape.size);
     case CollisionShape::Kind::Sphere:
       return enter_sphere(o, d, shape.size.x());

@@ -52,6 +52,7 @@ Eigen::Matrix4d scaled(const Eigen::Isometry3d& pose, const Eigen::Vector3d& sca
 Eigen::Vector3d mesh_scale(const CollisionShape& s) {
   switch (s.kind) {
     case CollisionShape::Kind::Box:
+    case CollisionShape::Kind::Mesh:  // its bounding box, centred by shape_world_pose
       return s.size;
     case CollisionShape::Kind::Sphere:
       return Eigen::Vector3d::Constant(s.size.x());
@@ -134,6 +135,7 @@ struct RobotRenderer::Impl {
       case CollisionShape::Kind::Cylinder:
         return cylinder;
       case CollisionShape::Kind::Box:
+      case CollisionShape::Kind::Mesh:
         break;
     }
     return box;

@@ -11,6 +11,7 @@ namespace {
 Eigen::Vector3d half_extents(const CollisionShape& shape) {
   switch (shape.kind) {
     case CollisionShape::Kind::Box:
+    case CollisionShape::Kind::Mesh:
       return 0.5 * shape.size;
     case CollisionShape::Kind::Sphere:
       return Eigen::Vector3d::Constant(shape.size.x());
@@ -24,6 +25,10 @@ Eigen::Vector3d half_extents(const CollisionShape& shape) {
 
 Eigen::Isometry3d shape_world_pose(const CollisionShape& shape,
                                    const Eigen::Isometry3d& link_pose) {
+  // A mesh is placed (and bounded, picked, drawn as a stand-in) as its bounding box, centred.
+  if (shape.kind == CollisionShape::Kind::Mesh && shape.mesh)
+    return link_pose * shape.origin *
+           Eigen::Translation3d(0.5 * (shape.mesh->lower + shape.mesh->upper));
   return link_pose * shape.origin;
 }
 
@@ -34,6 +39,7 @@ double lowest_point_z(const CollisionShape& shape, const Eigen::Isometry3d& link
   const Eigen::Vector3d z_row = pose.linear().row(2).transpose();
   switch (shape.kind) {
     case CollisionShape::Kind::Box:
+    case CollisionShape::Kind::Mesh:
       return centre_z - 0.5 * (z_row.cwiseAbs().dot(shape.size));
     case CollisionShape::Kind::Sphere:
       return centre_z - shape.size.x();

@@ -4,7 +4,9 @@
 target_sources(sensegraph_core PRIVATE
   chain_ik.cpp
   kinematics.cpp
+  mesh_file.cpp
   robot_loader.cpp
+  resource_path.cpp
   robot_model.cpp
   robot_side_file.cpp
   urdf_number_check.cpp

@@ -5,11 +5,14 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <mutex>
 
+#include "core/robot/mesh_file.h"
 #include "core/robot/robot_side_file.h"
 #include "core/robot/urdf_structure_check.h"
 #include "keyframes/io/input_error.h"
@@ -94,7 +97,11 @@ struct Converter {
   const urdf::ModelInterface& urdf;
   const UrdfOutline& outline;
   const std::string& file;
+  const ResourceSearch& search;
   RobotModel model;
+  // Mesh files already read, by resolved path and scale: links often share one.
+  std::map<std::pair<std::string, std::array<double, 3>>, std::shared_ptr<const TriangleMesh>>
+      meshes;
   std::vector<MassProps> mass;  // per output link, accumulated over merged links
 
   struct Pending {
@@ -106,10 +113,35 @@ struct Converter {
 
   // Adds the shapes of urdf link `src` to output link `dst`, src's frame being `t` in dst's
   // frame.
+  // A <mesh> collision: its file found (resource_path.h) and read (mesh_file.h); `line` is the
+  // <mesh> element's.
+  void load_mesh(CollisionShape& s, const urdf::Mesh& m, const std::string& link, int line) {
+    const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
+    if (!scale.allFinite() || (scale.array() <= 0).any())
+      throw InputError(file, line, "link '" + link + "': mesh scale must be positive");
+    try {
+      const ResolvedResource where = resolve_resource(m.filename, search);
+      if (!where.note.empty()) model.warnings.push_back("link '" + link + "': " + where.note);
+      auto& cached = meshes[{where.path, {scale.x(), scale.y(), scale.z()}}];
+      if (!cached) cached = std::make_shared<const TriangleMesh>(read_mesh_file(where.path, scale));
+      s.kind = CollisionShape::Kind::Mesh;
+      s.mesh = cached;
+      s.mesh_file = where.path;
+      s.size = cached->upper - cached->lower;
+    } catch (const ResourceNotFound& e) {
+      throw InputError(file, line, "link '" + link + "': " + e.what());
+    } catch (const MeshFileError& e) {
+      throw InputError(file, line, "link '" + link + "': " + e.what());
+    }
+  }
+
   void add_shapes(int dst, const urdf::Link& src, const Eigen::Isometry3d& t) {
     int index = 0;
-    for (const urdf::CollisionSharedPtr& c : src.collision_array) {
+    const std::vector<int>& lines = outline.collision_lines.at(src.name);
+    for (size_t k = 0; k < src.collision_array.size(); ++k) {
+      const urdf::CollisionSharedPtr& c = src.collision_array[k];
       if (!c || !c->geometry) continue;
+      const int line = k < lines.size() ? lines[k] : outline.link_line.at(src.name);
       CollisionShape s;
       s.origin = t * to_isometry(c->origin);
       s.name = src.name + "_" + std::to_string(index++);
@@ -132,12 +164,15 @@ struct Converter {
           s.size = Eigen::Vector3d(b.radius, 0, b.length);
           break;
         }
+        case urdf::Geometry::MESH:
+          load_mesh(s, static_cast<const urdf::Mesh&>(*c->geometry), src.name, line);
+          break;
         default:
           throw InputError(file, outline.link_line.at(src.name),
                            "link '" + src.name + "': unsupported collision geometry");
       }
       if (!s.size.allFinite() || (s.size.array() < 0).any() || s.size.maxCoeff() <= 0)
-        throw InputError(file, outline.link_line.at(src.name),
+        throw InputError(file, line,
                          "link '" + src.name + "': collision shape with a non-positive size");
       model.links[dst].shapes.push_back(s);
     }
@@ -324,10 +359,30 @@ void check_same_robot(const UrdfOutline& outline, const urdf::ModelInterface& ur
   }
 }
 
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+// What a robot without a side file gets, from the defaults themselves (robot_model.h).
+std::string default_parameters_text() {
+  const ServoParams s;
+  const SensorModel m;
+  std::string t = "default parameters: servos kp ";
+  t += number(s.kp) + " N m/rad, ki " + number(s.ki) + ", kd " + number(s.kd);
+  t += " N m s/rad, gearbox friction " + number(s.friction);
+  t += " N m, stall torque and no-load speed from each joint's <limit effort velocity> (else ";
+  t += number(s.max_torque) + " N m, " + number(s.max_speed) + " rad/s); encoder sigma ";
+  t += number(m.encoder_sigma) + " rad, FSR sigma " + number(m.fsr_sigma) + " N, FSR time ";
+  t += "constant " + number(m.fsr_time_constant) + " s; one touch sensor per collision shape";
+  return t;
+}
+
 }  // namespace
 
 RobotModel parse_robot_urdf(const std::string& text, const std::string& file,
-                            const RobotSizeLimits& limits) {
+                            const RobotSizeLimits& limits, const ResourceSearch& search) {
   const UrdfOutline outline = check_urdf_structure(text, file, limits);
   urdf::ModelInterfaceSharedPtr parsed;
   std::string urdf_error;
@@ -350,26 +405,30 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& file,
                          (urdf_error.empty() ? std::string("unknown reason") : urdf_error));
   }
   check_same_robot(outline, *parsed, file);
-  Converter c{*parsed, outline, file, {}, {}, {}};
+  Converter c{*parsed, outline, file, search, {}, {}, {}, {}};
   c.convert();
   c.model.warnings.insert(c.model.warnings.begin(), outline.warnings.begin(),
                           outline.warnings.end());
   return std::move(c.model);
 }
 
-RobotModel load_robot(const std::string& urdf_path, const std::string& side_file_path) {
-  RobotModel model = parse_robot_urdf(read_input_file(urdf_path), urdf_path);
+RobotModel load_robot(const std::string& urdf_path, const std::string& side_file_path,
+                      const std::vector<std::string>& package_path) {
+  ResourceSearch search{std::filesystem::path(urdf_path).parent_path(), package_path};
+  for (const std::string& dir : ros_package_path()) search.package_path.push_back(dir);
+  RobotModel model = parse_robot_urdf(read_input_file(urdf_path), urdf_path, {}, search);
   std::string side = side_file_path;
   if (side.empty()) {
     std::filesystem::path p(urdf_path);
     p.replace_extension(".json");
     side = p.string();
     if (!std::filesystem::exists(side)) {
-      model.warnings.push_back("no side file " + side + ": default servo and sensor parameters");
+      model.warnings.push_back("no side file " + side + ": " + default_parameters_text());
       return model;
     }
   }
   apply_side_file(model, side);
+  model.side_file = side;
   return model;
 }
 

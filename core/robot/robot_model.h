@@ -5,18 +5,25 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "core/robot/mesh_file.h"
 #include "keyframes/motion.h"
 
 namespace sg {
 
 struct CollisionShape {
-  enum class Kind { Box, Sphere, Cylinder };
+  enum class Kind { Box, Sphere, Cylinder, Mesh };
   Kind kind = Kind::Box;
   // Box: full extents x y z. Sphere: radius in x. Cylinder: radius in x, length (along z) in z.
+  // Mesh: the extents of the triangles' bounding box.
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  // Mesh: the triangles in the shape's frame (<mesh scale> applied), shared by the copies of a
+  // model; the mass and inertia are the link's <inertial>, never computed from the mesh.
+  std::shared_ptr<const TriangleMesh> mesh;
+  std::string mesh_file;  // Mesh: the file it was read from (after package:// resolution)
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // in the link frame
   std::string name;  // also the name of the FSR that covers this shape
 };
@@ -82,6 +89,7 @@ struct SensorModel {
 struct RobotModel {
   std::string name;
   std::string source_file;
+  std::string side_file;  // the side file applied; empty: the stated defaults (docs/robot.md)
   std::vector<RobotLink> links;    // links[0] is the root
   std::vector<RobotJoint> joints;  // actuated joints, in URDF document order
   SensorModel sensors;

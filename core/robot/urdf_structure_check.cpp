@@ -140,8 +140,11 @@ const XMLElement& robot_element(const tinyxml2::XMLDocument& doc, const std::str
   return *robot;
 }
 
+// The collision shapes of one link: each a geometry we simulate. A mesh's file is found and
+// read later (robot_loader.cpp); its line is kept for that message.
 void check_collision_geometry(const XMLElement* link, const std::string& link_name,
-                              const std::string& file) {
+                              const std::string& file, UrdfOutline& out) {
+  std::vector<int>& lines = out.collision_lines[link_name];
   for (const XMLElement* c = link->FirstChildElement("collision"); c;
        c = c->NextSiblingElement("collision")) {
     const XMLElement* g = c->FirstChildElement("geometry");
@@ -153,16 +156,15 @@ void check_collision_geometry(const XMLElement* link, const std::string& link_na
       throw InputError(file, g->GetLineNum(),
                        "collision of link '" + link_name + "' has an empty <geometry>");
     const std::string kind = shape->Name();
-    if (kind == "mesh") {
-      throw InputError(
-          file, shape->GetLineNum(),
-          "link '" + link_name + "': collision mesh '" + attr(shape, "filename") +
-              "' cannot be loaded (supported collision shapes: box, cylinder, sphere)");
+    if (kind == "mesh" && attr(shape, "filename").empty()) {
+      throw InputError(file, shape->GetLineNum(),
+                       "link '" + link_name + "': collision <mesh> without a filename");
     }
-    if (kind != "box" && kind != "cylinder" && kind != "sphere") {
+    if (kind != "box" && kind != "cylinder" && kind != "sphere" && kind != "mesh") {
       throw InputError(file, shape->GetLineNum(),
                        "link '" + link_name + "': unknown collision shape <" + kind + ">");
     }
+    lines.push_back(shape->GetLineNum());
   }
 }
 
@@ -177,7 +179,7 @@ void read_links(const XMLElement& robot, const std::string& file, UrdfOutline& o
       throw InputError(
           file, l->GetLineNum(),
           "duplicate link '" + name + "' (first at line " + std::to_string(at->second) + ")");
-    check_collision_geometry(l, name, file);
+    check_collision_geometry(l, name, file, out);
   }
   if (out.link_line.empty()) throw InputError(file, robot.GetLineNum(), "robot has no links");
 }

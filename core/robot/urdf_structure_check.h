@@ -1,7 +1,7 @@
 // A first pass over the URDF XML (tinyxml2, which keeps line numbers) that checks what urdfdom
 // would report without a usable location: joint types we cannot simulate, unknown or
-// duplicate names, links with two parents, cycles, disconnected trees, mesh collisions, and
-// robots beyond the size sensegraph simulates. Linear in the size of the file (times the log of
+// duplicate names, links with two parents, cycles, disconnected trees, unknown collision shapes,
+// and robots beyond the size sensegraph simulates. Linear in the size of the file (times the log of
 // the number of links, for the name lookups).
 #pragma once
 
@@ -29,6 +29,8 @@ struct UrdfOutline {
   std::map<std::string, int> link_line;
   std::map<std::string, int> joint_line;
   std::map<std::string, JointOutline> joints;
+  // Per link, the line of each collision's geometry element, in document order.
+  std::map<std::string, std::vector<int>> collision_lines;
   std::vector<std::string> warnings;  // what urdfdom ignores (check_urdf_numbers)
 };
 

@@ -14,6 +14,26 @@ Eigen::Matrix3d rotation_to_eigen(const dReal* r) {
   return m;
 }
 
+// ODE keeps pointers into the vertex and index arrays: they live as long as the data, which is
+// destroyed after the world's space (and with it the geoms) is.
+struct OdeRobot::TriMeshData {
+  std::vector<double> vertices;
+  std::vector<dTriIndex> indices;
+  dTriMeshDataID id = nullptr;
+  explicit TriMeshData(const TriangleMesh& mesh) {
+    for (const Eigen::Vector3d& v : mesh.vertices)
+      vertices.insert(vertices.end(), {v.x(), v.y(), v.z()});
+    for (const auto& t : mesh.triangles) indices.insert(indices.end(), {t[0], t[1], t[2]});
+    id = dGeomTriMeshDataCreate();
+    dGeomTriMeshDataBuildDouble(id, vertices.data(), 3 * sizeof(double),
+                                static_cast<int>(mesh.vertices.size()), indices.data(),
+                                static_cast<int>(indices.size()), 3 * sizeof(dTriIndex));
+  }
+  ~TriMeshData() { dGeomTriMeshDataDestroy(id); }
+  TriMeshData(const TriMeshData&) = delete;
+  TriMeshData& operator=(const TriMeshData&) = delete;
+};
+
 namespace {
 
 void to_ode(const Eigen::Matrix3d& m, dMatrix3 r) {
@@ -23,8 +43,12 @@ void to_ode(const Eigen::Matrix3d& m, dMatrix3 r) {
   }
 }
 
-dGeomID make_geom(dSpaceID space, const CollisionShape& s) {
+dGeomID make_geom(dSpaceID space, const CollisionShape& s,
+                  std::vector<std::shared_ptr<OdeRobot::TriMeshData>>& trimeshes) {
   switch (s.kind) {
+    case CollisionShape::Kind::Mesh:
+      trimeshes.push_back(std::make_shared<OdeRobot::TriMeshData>(*s.mesh));
+      return dCreateTriMesh(space, trimeshes.back()->id, nullptr, nullptr, nullptr);
     case CollisionShape::Kind::Box:
       return dCreateBox(space, s.size.x(), s.size.y(), s.size.z());
     case CollisionShape::Kind::Sphere:
@@ -55,7 +79,7 @@ void OdeRobot::build(dWorldID world, dSpaceID space, const RobotModel& robot, do
     bodies.push_back(b);
     link_com.push_back(link.com);
     for (const CollisionShape& s : link.shapes) {
-      dGeomID g = make_geom(space, s);
+      dGeomID g = make_geom(space, s, trimeshes);
       dGeomSetBody(g, b);
       // Geom offsets are relative to the body, which sits at the link's centre of mass.
       const Eigen::Vector3d offset = s.origin.translation() - link.com;

@@ -1,12 +1,14 @@
 // The robot's bodies, hinges and geoms in an ODE world, built from a RobotModel: one body per
 // link (at its centre of mass, oriented like the link frame), one hinge per joint created in
 // the zero posture (a hinge's zero angle is the pose when its axis is set), one geom per
-// collision shape, each geom tagged with its FSR index.
+// collision shape, each geom tagged with its FSR index. A mesh shape is an ODE trimesh (its
+// triangle data owned here: it must outlive the geom, which the space destroys).
 #pragma once
 
 #include <ode/ode.h>
 
 #include <Eigen/Geometry>
+#include <memory>
 #include <vector>
 
 #include "core/robot/robot_model.h"
@@ -21,6 +23,8 @@ struct OdeRobot {
   std::vector<int> geom_link;  // link of each geom
   std::vector<Eigen::Vector3d> link_com;  // centre of mass in the link frame
   double total_mass = 0;
+  struct TriMeshData;  // ODE's trimesh data and the arrays it points into
+  std::vector<std::shared_ptr<TriMeshData>> trimeshes;
 
   void build(dWorldID world, dSpaceID space, const RobotModel& robot, double mass_scale);
   // Moves every body to the given link-frame poses, with zero velocity.

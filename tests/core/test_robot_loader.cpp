@@ -129,10 +129,12 @@ TEST(RobotLoader, RejectsMalformedXml) {
   expect_rejected(with(R"(<axis xyz="0 1 0"/>)", R"(<axis xyz="0 1 0>)"), 14, "malformed XML");
 }
 
-TEST(RobotLoader, RejectsMeshCollisionNamingTheMeshFile) {
+// Meshes load (tests/core/test_mesh_robot.cpp); one whose package is nowhere is refused at its
+// <mesh> element's line.
+TEST(RobotLoader, RejectsAMeshCollisionWhosePackageIsNotFound) {
   expect_rejected(with(R"(<cylinder radius="0.02" length="0.2"/>)",
-                       R"(<mesh filename="package://arm/tip.stl"/>)"),
-                  9, "collision mesh 'package://arm/tip.stl' cannot be loaded");
+                       R"(<mesh filename="package://no_such_package_xyz/tip.stl"/>)"),
+                  9, "link 'tip': package 'no_such_package_xyz' not found (searched: ");
 }
 
 TEST(RobotLoader, RejectsPrismaticJoints) {
