@@ -270,5 +270,19 @@ TEST(PhysicsMesh, MeshCubeRestsOnRoughTilesAndASlope) {
   }
 }
 
+// The robot we did not make (issue 16, item 4): where the shared folder exists, Poppy loads
+// with its package:// meshes, one FSR per collision mesh and the masses of its <inertial>s.
+TEST(RobotMesh, ThePoppyHumanoidLoadsWithoutASideFile) {
+  const std::string poppy = "/work/shared/robots/poppy_humanoid/robots/Poppy_Humanoid.URDF";
+  if (!fs::exists(poppy)) GTEST_SKIP() << poppy << " is not on this machine";
+  const RobotModel r = load_robot(poppy);
+  EXPECT_EQ(r.joints.size(), 25u);
+  EXPECT_EQ(r.fsr_count(), 26);
+  EXPECT_NEAR(r.total_mass(), 2.607, 0.001);
+  EXPECT_TRUE(r.side_file.empty());
+  for (const RobotLink& l : r.links)
+    for (const CollisionShape& s : l.shapes) EXPECT_EQ(s.kind, CollisionShape::Kind::Mesh);
+}
+
 }  // namespace
 }  // namespace sg
