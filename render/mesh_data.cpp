@@ -1,6 +1,6 @@
 #include "render/mesh_data.h"
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace sg {
@@ -108,6 +108,33 @@ MeshData make_unit_quad() {
       {-0.5, -0.5, 0}, {0.5, -0.5, 0}, {0.5, 0.5, 0}, {-0.5, 0.5, 0}};
   add_quad(mesh, corners, Eigen::Vector3d::UnitZ());
   return mesh;
+}
+
+MeshData make_two_sided_mesh(const TriangleMesh& mesh) {
+  MeshData out;
+  out.vertices.reserve(mesh.triangles.size() * 6 * MeshData::kFloatsPerVertex);
+  out.indices.reserve(mesh.triangles.size() * 6);
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d& a = mesh.vertices[t[0]];
+    const Eigen::Vector3d& b = mesh.vertices[t[1]];
+    const Eigen::Vector3d& c = mesh.vertices[t[2]];
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    if (!(n.norm() > 0)) continue;  // degenerate: nothing to draw
+    for (const double side : {1.0, -1.0}) {
+      const Eigen::Vector3d normal = side * n.normalized();
+      const auto first = static_cast<std::uint32_t>(out.vertex_count());
+      for (const Eigen::Vector3d* p : {&a, &b, &c}) {
+        for (int k = 0; k < 3; ++k) out.vertices.push_back(static_cast<float>((*p)[k]));
+        for (int k = 0; k < 3; ++k) out.vertices.push_back(static_cast<float>(normal[k]));
+      }
+      if (side > 0) {
+        out.indices.insert(out.indices.end(), {first, first + 1, first + 2});
+      } else {
+        out.indices.insert(out.indices.end(), {first, first + 2, first + 1});
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace sg

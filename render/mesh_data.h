@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/robot/mesh_file.h"
+
 namespace sg {
 
 struct MeshData {
@@ -22,6 +24,10 @@ MeshData make_unit_box();
 MeshData make_unit_sphere(int slices = 24, int stacks = 12);
 // Cylinder of radius 1 and length 1 along z, centred at the origin, with flat caps.
 MeshData make_unit_cylinder(int slices = 24);
+// A mesh file's triangles as they are (a robot's <mesh> collision shape), flat-shaded and
+// two-sided: each triangle twice, once per winding with its normal, because mesh files do not
+// all wind their triangles alike (and some are not closed), so culling must not lose faces.
+MeshData make_two_sided_mesh(const TriangleMesh& mesh);
 // Square of side 1 in the z = 0 plane centred at the origin, facing +z.
 MeshData make_unit_quad();
 

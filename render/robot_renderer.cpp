@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -60,6 +62,13 @@ Eigen::Vector3d mesh_scale(const CollisionShape& s) {
       return Eigen::Vector3d(s.size.x(), s.size.x(), s.size.z());
   }
   return Eigen::Vector3d::Ones();
+}
+
+// The model matrix a shape is drawn with: a mesh's own triangles in its frame, the unit meshes
+// scaled to the shape.
+Eigen::Matrix4d shape_model(const CollisionShape& s, const Eigen::Isometry3d& link_pose) {
+  if (s.kind == CollisionShape::Kind::Mesh && s.mesh) return (link_pose * s.origin).matrix();
+  return scaled(shape_world_pose(s, link_pose), mesh_scale(s));
 }
 
 // Texture coordinates from clip space: [-1, 1] to [0, 1] on every axis.
@@ -128,7 +137,16 @@ struct RobotRenderer::Impl {
     return options.shadow_taps;
   }
 
+  // A mesh shape's triangles on the GPU, uploaded when first drawn (a context is current then)
+  // and kept while the renderer lives; keyed by the shared mesh, which the key keeps alive.
+  mutable std::map<std::shared_ptr<const TriangleMesh>, std::unique_ptr<GpuMesh>> shape_meshes;
+
   const GpuMesh& mesh_of(const CollisionShape& s) const {
+    if (s.kind == CollisionShape::Kind::Mesh && s.mesh) {
+      std::unique_ptr<GpuMesh>& m = shape_meshes[s.mesh];
+      if (!m) m = std::make_unique<GpuMesh>(make_two_sided_mesh(*s.mesh));
+      return *m;
+    }
     switch (s.kind) {
       case CollisionShape::Kind::Sphere:
         return sphere;
@@ -191,8 +209,7 @@ struct RobotRenderer::Impl {
     const RobotModel& robot = *scene.robot;
     for (size_t i = 0; i < robot.links.size(); ++i) {
       for (const CollisionShape& s : robot.links[i].shapes) {
-        const Eigen::Matrix4d model =
-            scaled(shape_world_pose(s, scene.link_poses[i]), mesh_scale(s));
+        const Eigen::Matrix4d model = shape_model(s, scene.link_poses[i]);
         depth.set("u_model", Eigen::Matrix4f(model.cast<float>()));
         mesh_of(s).draw();
       }
@@ -313,8 +330,8 @@ struct RobotRenderer::Impl {
       for (const CollisionShape& s : robot.links[i].shapes) {
         const Rgb color = k < colors.size() ? colors[k] : Rgb{0.7, 0.7, 0.7};
         ++k;
-        draw_lit(lit(footprint.has_value()), mesh_of(s),
-                 scaled(shape_world_pose(s, scene.link_poses[i]), mesh_scale(s)), color);
+        draw_lit(lit(footprint.has_value()), mesh_of(s), shape_model(s, scene.link_poses[i]),
+                 color);
       }
       glDisable(GL_POLYGON_OFFSET_FILL);
     }
@@ -325,7 +342,7 @@ struct RobotRenderer::Impl {
                    const std::vector<Eigen::Isometry3d>& poses, const Rgb& color) const {
     for (size_t i = 0; i < robot.links.size(); ++i)
       for (const CollisionShape& s : robot.links[i].shapes)
-        draw_lit(program, mesh_of(s), scaled(shape_world_pose(s, poses[i]), mesh_scale(s)), color);
+        draw_lit(program, mesh_of(s), shape_model(s, poses[i]), color);
   }
 
   // Onion-skin ghosts, each a translucent robot: first its depth alone, then its colour where

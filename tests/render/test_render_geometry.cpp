@@ -53,6 +53,24 @@ TEST(UnitMeshes, WindOutward) {
   expect_outward_winding(make_unit_cylinder(), "cylinder");
 }
 
+// A mesh file's triangle, drawn from both sides whatever its winding: twice, each copy wound
+// counter-clockwise around its own normal; a degenerate triangle is dropped.
+TEST(UnitMeshes, AMeshFilesTrianglesAreDrawnTwoSided) {
+  TriangleMesh tri;
+  tri.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}};
+  tri.triangles = {{0, 1, 2}, {0, 1, 3}};  // the second is a line
+  const MeshData m = make_two_sided_mesh(tri);
+  ASSERT_EQ(m.vertex_count(), 6);
+  ASSERT_EQ(m.indices.size(), 6u);
+  EXPECT_NEAR(normal(m, 0).z(), 1.0, 1e-9);
+  EXPECT_NEAR(normal(m, 3).z(), -1.0, 1e-9);
+  for (size_t t = 0; t < 6; t += 3) {
+    const auto a = m.indices[t], b = m.indices[t + 1], c = m.indices[t + 2];
+    const Eigen::Vector3d face = (vertex(m, b) - vertex(m, a)).cross(vertex(m, c) - vertex(m, a));
+    EXPECT_GT(face.dot(normal(m, a)), 0) << "triangle " << t / 3;
+  }
+}
+
 TEST(UnitMeshes, HaveUnitSize) {
   for (const MeshData& m : {make_unit_box(), make_unit_cylinder()}) {
     double max_z = 0;
