@@ -359,7 +359,7 @@ void check_same_robot(const UrdfOutline& outline, const urdf::ModelInterface& ur
   }
 }
 
-std::string number(double v) {
+std::string shortest_number(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", v);
   return text;
@@ -370,12 +370,16 @@ std::string default_parameters_text() {
   const ServoParams s;
   const SensorModel m;
   std::string t = "default parameters: servos kp ";
-  t += number(s.kp) + " N m/rad, ki " + number(s.ki) + ", kd " + number(s.kd);
-  t += " N m s/rad, gearbox friction " + number(s.friction);
+  t += shortest_number(s.kp) + " N m/rad, ki " + shortest_number(s.ki) + ", kd " +
+       shortest_number(s.kd);
+  t += " N m s/rad, gearbox friction " + shortest_number(s.friction);
   t += " N m, stall torque and no-load speed from each joint's <limit effort velocity> (else ";
-  t += number(s.max_torque) + " N m, " + number(s.max_speed) + " rad/s); encoder sigma ";
-  t += number(m.encoder_sigma) + " rad, FSR sigma " + number(m.fsr_sigma) + " N, FSR time ";
-  t += "constant " + number(m.fsr_time_constant) + " s; one touch sensor per collision shape";
+  t += shortest_number(s.max_torque) + " N m, " + shortest_number(s.max_speed) +
+       " rad/s); encoder sigma ";
+  t += shortest_number(m.encoder_sigma) + " rad, FSR sigma " + shortest_number(m.fsr_sigma) +
+       " N, FSR time ";
+  t += "constant " + shortest_number(m.fsr_time_constant) +
+       " s; one touch sensor per collision shape";
   return t;
 }
 

@@ -150,6 +150,24 @@ TEST(BadInputCommands, WrongTypesDuplicateJointsAndNonFiniteNumbersInAMotion) {
 // seed of the URDF fuzz corpus): the line numbers below are its lines.
 const std::string kArm = test::two_links_urdf();
 
+// A mesh collision whose package is not beside the robot file: refused at the <mesh> element's
+// line, found through --package-path (docs/robot.md, "Loading any URDF").
+TEST(BadInputCommands, AMeshPackageIsFoundThroughPackagePath) {
+  TempDir dir("mesh_package");
+  const std::string urdf = dir / "arm.urdf";
+  write(urdf, replaced(kArm, R"(<cylinder radius="0.02" length="0.2"/>)",
+                       R"(<mesh filename="package://parts/tip.stl"/>)"));
+  std::filesystem::create_directories(dir / "elsewhere/parts");
+  write(dir / "elsewhere/parts/tip.stl",
+        "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0.1 0 0\n"
+        "vertex 0 0.1 0\nendloop\nendfacet\nendsolid t\n");
+  expect_bad_input(run(dir, "inspect --robot " + urdf),
+                   urdf + ":9: ", "link 'tip': package 'parts' not found (searched: ");
+  const Outcome found =
+      run(dir, "inspect --robot " + urdf + " --package-path " + (dir / "elsewhere"));
+  EXPECT_EQ(found.code, 0) << found.err;
+}
+
 TEST(BadInputCommands, BadRobotFilesNameTheirLine) {
   TempDir dir("bad_robot");
   const std::string urdf = dir / "arm.urdf";
