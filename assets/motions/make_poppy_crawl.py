@@ -7,7 +7,7 @@ by hand, because Poppy's URDF names and orients its joints its own way:
 
 - Poppy's zero posture is standing with the arms straight out sideways; its pelvis frame has
   x to the robot's left, z up and the front (chest, toes) toward -y.
-- It crawls on hands and FEET (a "bear crawl"), knees straight: in Poppy's URDF both knees
+- It crawls on forearms and feet, limbs splayed, knees straight: in Poppy's URDF both knees
   turn about the same axis but their limits are mirrored (l_knee_y -3.5..134 deg, r_knee_y
   -134..3.5 deg), so one knee can only fold forward and the other only backward, and a
   hands-and-knees posture (both shins back along the floor) cannot be reached.
@@ -17,6 +17,8 @@ by hand, because Poppy's URDF names and orients its joints its own way:
 - Prone: start_orientation roll 90, yaw 90 (front down, head toward +x).
 
 Usage: make_poppy_crawl.py [--param name=value ...] > poppy_crawl.json
+poppy_crawl.json: the --param list in docs/motions.md ("poppy_crawl.json"). Negative swing
+amplitudes reverse the stroke.
 """
 
 import json
