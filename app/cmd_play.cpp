@@ -22,6 +22,9 @@ const std::vector<OptionSpec> kOptions = {
     {"tempo", true, "K", "play q(K t): K > 1 faster, K < 1 slower than authored (default 1)"},
     {"json", true, "OUT", "write the result as JSON (written atomically)"},
     {"series", false, "", "include the v(t), COM, torso roll and heading series in the JSON"},
+    {"reflex", false, "",
+     "the sensory-feedback baseline: the key-frames plus torso attitude reflexes (gains "
+     "chosen on seeds 1-5; docs/future_work.md, section 5)"},
     sim_option::robot(),
 };
 
@@ -38,9 +41,12 @@ int cmd_play(const Arguments& argv) {
         "%s",
         format_help(
             "sensegraph play --motion M [--condition C] [--duration S] [--seed N] [--tempo K] "
-            "[--json OUT]",
+            "[--reflex] [--json OUT]",
             "Plays a key-frame motion open-loop on the simulated robot and reports its mean\n"
-            "velocity v (paper Sec. III, T = 4 s) and the variance of the torso roll.",
+            "velocity v (paper Sec. III, T = 4 s) and the variance of the torso roll. With\n"
+            "--reflex, torso roll and pitch reflexes (a torso IMU the graph does not use) correct\n"
+            "the key-frames' hip and shoulder targets: the baseline with sensory feedback but no\n"
+            "graph.",
             kOptions)
             .c_str());
     return 0;
@@ -54,6 +60,7 @@ int cmd_play(const Arguments& argv) {
   if (!(options.tempo > 0.0))
     throw InputError("sensegraph play", 0,
                      "option '--tempo' must be > 0, got '" + args.get("tempo") + "'");
+  if (args.has("reflex")) options.reflex = ReflexGains{};
   ProgressBar bar("play " + motion.name);
   options.progress = [&bar](double f) { bar.update(f); };
   const RunResult result = run_open_loop(in.robot, motion, in.condition, in.config, options);

@@ -68,6 +68,11 @@ SweepAxis parse_axis(const std::string& text) {
   if (!p)
     throw InputError(kCommand, 0,
                      "--param: no parameter '" + axis.name + "' (sensegraph sweep --list)");
+  if (p->affects == SweepAffects::Reflex)
+    throw InputError(kCommand, 0,
+                     "--param " + axis.name +
+                         ": a gain of the reflex baseline, which a sweep does not run "
+                         "(docs/future_work/tune_reflex.py tunes it)");
   for (const std::string& v : split(text.substr(eq + 1), ',')) {
     const double x = parse_number(v, "--param " + axis.name);
     if (x < p->min || x > p->max ||

@@ -16,6 +16,7 @@ namespace sg {
 // Bar and line colours (0xRRGGBB): tests find the bars by them.
 inline constexpr unsigned kOpenLoopColour = 0xe6862a;
 inline constexpr unsigned kGraphColour = 0x2c7bb6;
+inline constexpr unsigned kReflexColour = 0x4d9a3a;  // the sensory-feedback baseline (Sec. IV)
 
 struct PlotImage {
   std::string png;            // bytes of a PNG file

@@ -45,6 +45,7 @@ ConditionVelocities read_condition(const JsonField& field, const std::string& wh
   if (const auto sd = paper.find("sd_cm_s")) c.paper_sd_cm_s = sd->number();
   c.open_loop = read_runs(p.get("open_loop"));
   c.graph = read_runs(p.get("graph"));
+  if (const auto reflex = p.find("reflex")) c.reflex = read_runs(*reflex);
   return c;
 }
 

@@ -16,7 +16,7 @@
 namespace sg {
 
 struct VelocityRun {
-  std::string mode;  // "open-loop" or "graph"
+  std::string mode;  // "open-loop", "graph" or "reflex"
   std::uint64_t seed = 0;
   bool ok = true;
   double duration_s = 0;
@@ -35,6 +35,9 @@ struct ConditionVelocities {
   double paper_graph_cm_s = 0;
   std::optional<double> paper_sd_cm_s;  // the noise experiment reports one
   std::vector<VelocityRun> open_loop, graph;
+  // The sensory-feedback baseline (results.json's "reflex"; empty in older files and the
+  // noise row).
+  std::vector<VelocityRun> reflex;
 };
 
 struct VelocityResults {

@@ -11,6 +11,7 @@ target_sources(sensegraph_core PRIVATE
   metrics.cpp
   noisy_transition_source.cpp
   open_loop_run.cpp
+  torso_reflex_source.cpp
   paper_protocol.cpp
   paper_report.cpp
   parallel_runs.cpp

@@ -72,6 +72,13 @@ JobResult run_job(const JobSpec& spec) {
       out.run = run_open_loop(s.robot, motion, condition, s.config, o);
       break;
     }
+    case JobKind::Reflex: {
+      const Motion motion = load_motion(spec.motion, s.robot.joint_limits());
+      RunOptions o = run_options_for(spec, s);
+      o.reflex = s.reflex;
+      out.run = run_open_loop(s.robot, motion, condition, s.config, o);
+      break;
+    }
     case JobKind::Replay: {
       const MotionGraph loaded =
           load_graph_for_robot(spec.graph, s.robot.joint_names(), s.robot.fsr_names());

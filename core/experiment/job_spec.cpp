@@ -21,6 +21,8 @@ const char* to_string(JobKind kind) {
       return "open-loop";
     case JobKind::Replay:
       return "replay";
+    case JobKind::Reflex:
+      return "reflex";
   }
   return "?";
 }
@@ -69,9 +71,10 @@ namespace {
 
 JobKind kind_of(const JsonField& field) {
   const std::string s = field.string();
-  for (const JobKind k : {JobKind::Record, JobKind::OpenLoop, JobKind::Replay})
+  for (const JobKind k : {JobKind::Record, JobKind::OpenLoop, JobKind::Replay, JobKind::Reflex})
     if (s == to_string(k)) return k;
-  field.fail("\"kind\" must be \"record\", \"open-loop\" or \"replay\", not " + json_quoted(s));
+  field.fail("\"kind\" must be \"record\", \"open-loop\", \"replay\" or \"reflex\", not " +
+             json_quoted(s));
 }
 
 }  // namespace
@@ -99,15 +102,21 @@ JobSpec job_spec_from_document(const JsonDocument& doc) {
   if (spec.kind != JobKind::Replay) spec.motion = need("motion");
   if (const auto m = root.find("motion"); m && spec.kind == JobKind::Replay)
     spec.motion = m->string();
-  spec.graph = spec.kind == JobKind::OpenLoop ? root.string_or("graph", "") : need("graph");
+  const bool needs_graph = spec.kind == JobKind::Record || spec.kind == JobKind::Replay;
+  spec.graph = needs_graph ? need("graph") : root.string_or("graph", "");
   const JsonField condition = root.get("condition");
   spec.condition = condition.string();
+  bool servo_noise = false;
   try {
-    Condition::parse(spec.condition, "condition");
+    servo_noise = Condition::parse(spec.condition, "condition").servo_noise;
   } catch (const std::exception& e) {
     const auto* ie = dynamic_cast<const InputError*>(&e);
     condition.fail(ie ? ie->reason() : std::string(e.what()));
   }
+  if (servo_noise && spec.kind == JobKind::Reflex)
+    condition.fail(
+        "the reflex baseline has no servo-noise version: a reflex job's condition "
+        "cannot have 'noise'");
   spec.seed = root.get("seed").unsigned_integer();
   if (spec.kind != JobKind::Record)
     spec.duration = root.get("duration").number(NumberRange::positive());

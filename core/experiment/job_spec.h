@@ -9,7 +9,9 @@
 //    "velocity_series": true, "trace": "/abs/work/traces/flat.json"}
 //
 // kind: "record" writes the graph of `motion` to `graph`; "open-loop" plays `motion`;
-// "replay" replays `graph` (pruned unless player.pruned = 0). parameters: any of `sensegraph
+// "replay" replays `graph` (pruned unless player.pruned = 0); "reflex" plays `motion` with the
+// torso reflexes of the sensory-feedback baseline (torso_reflex_source.h; gains reflex.*, no
+// servo noise). parameters: any of `sensegraph
 // sweep --list`, applied to the defaults. Paths are as the machines that run the job see them:
 // on a cluster, on the filesystem the nodes share.
 #pragma once
@@ -27,18 +29,18 @@ namespace sg {
 inline constexpr std::string_view kJobFileFormat = "sensegraph-job";
 inline constexpr int kJobFileVersion = 1;
 
-enum class JobKind { Record, OpenLoop, Replay };
+enum class JobKind { Record, OpenLoop, Replay, Reflex };
 const char* to_string(JobKind kind);
 
 struct JobSpec {
   std::string id;  // unique within its experiment; letters, digits and . - _ = only (a file name)
   JobKind kind = JobKind::OpenLoop;
   std::string robot;   // URDF
-  std::string motion;  // record, open-loop
+  std::string motion;  // record, open-loop, reflex
   std::string graph;   // record: the graph it writes; replay: the graph it replays
   std::string condition = "flat";
   std::uint64_t seed = 1;                    // the simulation's seed; also the servo noise stream's
-  double duration = 240;                     // s of motion (open-loop, replay)
+  double duration = 240;                     // s of motion (open-loop, replay, reflex)
   std::map<std::string, double> parameters;  // sweep parameters, by name
   // Open-loop under servo noise: the linear transitions' time t_T (RunOptions::transition_time).
   std::optional<double> transition_time;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
 #include "core/experiment/keyframe_source.h"
 #include "core/experiment/noisy_transition_source.h"
@@ -24,8 +25,13 @@ int metric_sample_every(const RunOptions& options, const SimConfig& config) {
 
 RunResult run_open_loop(const RobotModel& robot, const Motion& motion, const Condition& condition,
                         const SimConfig& config, const RunOptions& options) {
+  if (options.reflex && condition.servo_noise)
+    throw std::invalid_argument("the reflex baseline has no servo-noise version (condition " +
+                                condition.to_string() + ")");
   RunResult result;
-  result.mode = condition.servo_noise ? "open-loop (linear transitions + noise)" : "open-loop";
+  result.mode = options.reflex          ? "reflex"
+                : condition.servo_noise ? "open-loop (linear transitions + noise)"
+                                        : "open-loop";
   result.motion = motion.name;
   result.condition = condition.to_string();
   result.seed = config.seed;
@@ -33,7 +39,10 @@ RunResult run_open_loop(const RobotModel& robot, const Motion& motion, const Con
   RunMeter meter(metric_sample_every(options, config), config.dt, result, options.keep_trajectory,
                  options.keep_velocity_series);
   std::unique_ptr<TargetSource> source;
-  if (condition.servo_noise)
+  if (options.reflex)
+    source = std::make_unique<TorsoReflexSource>(motion, robot, config.dt, *options.reflex,
+                                                 options.tempo);
+  else if (condition.servo_noise)
     source = std::make_unique<NoisyTransitionSource>(motion, config.dt, options.transition_time,
                                                      options.noise_seed, meter, options.tempo,
                                                      options.eta);

@@ -5,12 +5,14 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/experiment/run_loop.h"
 #include "core/experiment/run_result.h"
 #include "core/experiment/servo_noise.h"
+#include "core/experiment/torso_reflex_source.h"
 #include "core/robot/robot_model.h"
 #include "core/sim/condition.h"
 #include "core/sim/simulation.h"
@@ -34,6 +36,10 @@ struct RunOptions {
   // transitions). 1 is the motion as authored.
   double tempo = 1.0;
   std::uint64_t noise_seed = 0;
+  // The sensory-feedback baseline (torso_reflex_source.h): the key-frames plus torso attitude
+  // reflexes with these gains instead of plain open-loop; mode "reflex". It has no servo-noise
+  // version: with condition `noise` the run throws std::invalid_argument.
+  std::optional<ReflexGains> reflex;
   // eta(v) of the servo noise, open-loop and graph replay alike (Sec. III-C; tune-noise
   // searches it).
   EtaParams eta = EtaParams::paper();

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/experiment/torso_reflex_source.h"
 #include "core/graph/graph_file.h"
 #include "core/graph/graph_pruning.h"
 
@@ -89,6 +90,22 @@ JobStage runs_stage(const PaperInputs& in, const PaperProtocol& protocol) {
     g.graph = graph_path(in).string();
     stage.jobs.push_back(std::move(g));
   }
+  // The reflex baseline (after the rest, so that the other jobs keep their places), its gains
+  // written out: the setting chosen on seeds 1-5 (ReflexGains' defaults).
+  const ReflexGains gains;
+  for (const PaperReference& ref : paper_references())
+    for (int s = 0; s < protocol.seeds; ++s) {
+      const std::uint64_t seed = protocol.seed(s);
+      JobSpec j = base_job(in, protocol, JobKind::Reflex,
+                           "reflex__" + id_part(ref.condition) + "__" + seed_part(seed),
+                           ref.condition, seed);
+      j.parameters = {{"reflex.roll_kp", gains.roll_kp},
+                      {"reflex.roll_kd", gains.roll_kd},
+                      {"reflex.pitch_kp", gains.pitch_kp},
+                      {"reflex.pitch_kd", gains.pitch_kd},
+                      {"reflex.pitch_time_constant", gains.pitch_time_constant}};
+      stage.jobs.push_back(std::move(j));
+    }
   return stage;
 }
 
@@ -124,7 +141,9 @@ RunResult run_of(const std::optional<JobResult>& r, const JobSpec& spec) {
   RunResult failed;
   failed.ok = false;
   failed.error = "job " + spec.id + " left no result (see its log)";
-  failed.mode = spec.kind == JobKind::Replay ? "graph" : "open-loop";
+  failed.mode = spec.kind == JobKind::Replay   ? "graph"
+                : spec.kind == JobKind::Reflex ? "reflex"
+                                               : "open-loop";
   failed.condition = spec.condition;
   failed.seed = spec.seed;
   return failed;
@@ -194,7 +213,7 @@ PaperResults run_paper_protocol(const PaperInputs& in, const PaperProtocol& prot
 
   std::size_t k = 0;
   for (const PaperReference& ref : paper_references()) {
-    ConditionRuns cr{ref.condition, ref.label, {}, {}, {}};
+    ConditionRuns cr{ref.condition, ref.label, {}, {}, {}, {}};
     for (int s = 0; s < protocol.seeds; ++s) {
       cr.open_loop.push_back(run_of(first.results[1][k], runs.jobs[k]));
       ++k;
@@ -210,9 +229,12 @@ PaperResults run_paper_protocol(const PaperInputs& in, const PaperProtocol& prot
     out.conditions.push_back(std::move(cr));
   }
   out.noise = {
-      Condition::parse("rough,noise").to_string(), "rough terrain + servo noise", {}, {}, {}};
-  for (; k < runs.jobs.size(); ++k)
+      Condition::parse("rough,noise").to_string(), "rough terrain + servo noise", {}, {}, {}, {}};
+  for (int s = 0; s < protocol.noise_runs; ++s, ++k)
     out.noise.graph.push_back(run_of(first.results[1][k], runs.jobs[k]));
+  for (ConditionRuns& cr : out.conditions)
+    for (int s = 0; s < protocol.seeds; ++s, ++k)
+      cr.reflex.push_back(run_of(first.results[1][k], runs.jobs[k]));
 
   measure_flat_replays(out);
   const auto baselines_start = std::chrono::steady_clock::now();

@@ -5,10 +5,11 @@
 // (Markdown table, JSON) is written by paper_report.h.
 //
 // The work is three stages of jobs (job_spec.h) on an engine (job_engine.h): the recording;
-// every open-loop run and graph replay that needs only the graph; then the baselines that need
-// numbers from the flat replays (open-loop at the graph's tempo, and the noise row's open-loop
-// over the measured t_T). The results are merged from the jobs' result files in a fixed order,
-// so the numbers do not depend on the engine, the job count or the order the jobs ran in.
+// every open-loop run, reflex-baseline run and graph replay that needs only the graph; then the
+// baselines that need numbers from the flat replays (open-loop at the graph's tempo, and the noise
+// row's open-loop over the measured t_T). The results are merged from the jobs' result files in a
+// fixed order, so the numbers do not depend on the engine, the job count or the order the jobs ran
+// in.
 #pragma once
 
 #include <cstdint>
@@ -67,6 +68,10 @@ struct ConditionRuns {
   // (measured in identical conditions), which tells a gain of tempo from a gain of correction
   // (docs/robustness.md). Not for the noise row.
   std::vector<RunResult> open_loop_at_graph_tempo;
+  // The sensory-feedback baseline without a graph (Sec. IV; torso_reflex_source.h): the
+  // key-frames plus torso attitude reflexes, one setting of gains for every condition, chosen
+  // on seeds 1-5. Not for the noise row (it has no servo-noise version).
+  std::vector<RunResult> reflex;
 };
 
 struct PaperResults {

@@ -73,15 +73,21 @@ std::string seed_range(const PaperProtocol& p) {
   return "seeds " + std::to_string(p.first_seed) + "–" + std::to_string(p.first_seed + p.seeds - 1);
 }
 
-// The pairs (same seed, both runs completed) of one measure, open-loop then graph.
-SignTest sign_test_of(const ConditionRuns& c, double RunResult::*field) {
+// The pairs (same seed, both runs completed) of one measure between two modes, a then b.
+SignTest sign_test_between(const std::vector<RunResult>& a_runs,
+                           const std::vector<RunResult>& b_runs, double RunResult::*field) {
   std::vector<double> a, b;
-  for (std::size_t i = 0; i < c.open_loop.size() && i < c.graph.size(); ++i) {
-    if (!c.open_loop[i].ok || !c.graph[i].ok) continue;
-    a.push_back(c.open_loop[i].*field);
-    b.push_back(c.graph[i].*field);
+  for (std::size_t i = 0; i < a_runs.size() && i < b_runs.size(); ++i) {
+    if (!a_runs[i].ok || !b_runs[i].ok) continue;
+    a.push_back(a_runs[i].*field);
+    b.push_back(b_runs[i].*field);
   }
   return paired_sign_test(a, b);
+}
+
+// Open-loop then graph.
+SignTest sign_test_of(const ConditionRuns& c, double RunResult::*field) {
+  return sign_test_between(c.open_loop, c.graph, field);
 }
 
 std::string sign_test_text(const SignTest& t) {
@@ -100,6 +106,31 @@ void append_two_cell_rows(std::string& md, const PaperResults& r, Cells cells) {
   };
   for (const ConditionRuns& c : r.conditions) row(c);
   row(r.noise);
+}
+
+// The sensory-feedback baseline (Sec. IV): its forward progress and roll, and paired by seed
+// against open-loop and against the graph. Nothing when the results have no reflex runs.
+void append_reflex_section(std::string& md, const PaperResults& r) {
+  bool any = false;
+  for (const ConditionRuns& c : r.conditions) any = any || !c.reflex.empty();
+  if (!any) return;
+  md +=
+      "\nReflex baseline without a graph (torso attitude reflexes on the key-frames, Sec. IV; "
+      "one setting of gains, chosen on seeds 1–5), paired by seed (sign test, two-sided):\n\n"
+      "| condition | reflex forward, m | reflex roll variance, rad² | reflex faster than "
+      "open-loop (v) | graph faster than reflex (v) |\n|---|---|---|---|---|\n";
+  for (const ConditionRuns& c : r.conditions) {
+    if (c.reflex.empty()) continue;
+    // += one cell at a time: GCC 12 gives a false -Wrestrict on long a + b + c chains.
+    md += "| " + c.label;
+    md += " | " + fmt(stats_of(c.reflex, &RunResult::forward_progress_m));
+    md += " | " + fmt(stats_of(c.reflex, &RunResult::roll_variance_rad2), 4);
+    md += " | " +
+          sign_test_text(sign_test_between(c.open_loop, c.reflex, &RunResult::mean_velocity_cm_s));
+    md += " | " +
+          sign_test_text(sign_test_between(c.reflex, c.graph, &RunResult::mean_velocity_cm_s));
+    md += " |\n";
+  }
 }
 
 }  // namespace
@@ -141,24 +172,32 @@ std::string paper_results_markdown(const PaperResults& r) {
   std::snprintf(buf, sizeof buf, "Graph: **%zu nodes, %zu edges** (paper: %d nodes, %d edges).\n\n",
                 r.graph_nodes, r.graph_edges, kPaperNodes, kPaperEdges);
   md += buf;
-  md += "| condition | open-loop | graph | ratio | paper open-loop | paper graph | paper ratio |\n";
-  md += "|---|---|---|---|---|---|---|\n";
+  // The last two columns: the sensory-feedback baseline without a graph (Sec. IV), which the
+  // paper does not have, and its ratio to open-loop.
+  md +=
+      "| condition | open-loop | graph | ratio | paper open-loop | paper graph | paper ratio | "
+      "reflex | reflex / open-loop |\n";
+  md += "|---|---|---|---|---|---|---|---|---|\n";
   for (size_t i = 0; i < r.conditions.size(); ++i) {
     const ConditionRuns& c = r.conditions[i];
     const PaperReference& ref = paper_references()[i];
     const Stats o = stats_of(c.open_loop, &RunResult::mean_velocity_cm_s);
     const Stats g = stats_of(c.graph, &RunResult::mean_velocity_cm_s);
-    std::snprintf(buf, sizeof buf, "| %s (`%s`) | %s | %s | %s | %.2f | %.2f | %s |\n",
+    const Stats x = stats_of(c.reflex, &RunResult::mean_velocity_cm_s);
+    const bool has_reflex = !c.reflex.empty();
+    std::snprintf(buf, sizeof buf, "| %s (`%s`) | %s | %s | %s | %.2f | %.2f | %s | %s | %s |\n",
                   c.label.c_str(), c.condition.c_str(), fmt(o).c_str(), fmt(g).c_str(),
                   ratio(o.mean, g.mean).c_str(), ref.open_loop, ref.graph,
-                  ratio(ref.open_loop, ref.graph).c_str());
+                  ratio(ref.open_loop, ref.graph).c_str(), has_reflex ? fmt(x).c_str() : "–",
+                  has_reflex ? ratio(o.mean, x.mean).c_str() : "–");
     md += buf;
   }
   {
     const Stats o = stats_of(r.noise.open_loop, &RunResult::mean_velocity_cm_s);
     const Stats g = stats_of(r.noise.graph, &RunResult::mean_velocity_cm_s);
     std::snprintf(
-        buf, sizeof buf, "| %s (`%s`, %d runs) | %s | %s | %s | %.2f ± %.2f | %.2f ± %.2f | %s |\n",
+        buf, sizeof buf,
+        "| %s (`%s`, %d runs) | %s | %s | %s | %.2f ± %.2f | %.2f ± %.2f | %s | – | – |\n",
         r.noise.label.c_str(), r.noise.condition.c_str(), p.noise_runs, fmt(o).c_str(),
         fmt(g).c_str(), ratio(o.mean, g.mean).c_str(), kPaperNoiseOpenLoop, kPaperNoiseSd,
         kPaperNoiseGraph, kPaperNoiseSd, ratio(kPaperNoiseOpenLoop, kPaperNoiseGraph).c_str());
@@ -221,6 +260,8 @@ std::string paper_results_markdown(const PaperResults& r) {
                   fmt(stats_of(c.graph, &RunResult::forward_progress_m)).c_str());
     md += buf;
   }
+
+  append_reflex_section(md, r);
 
   // How the replay decided (Sec. II-B's branches) and which channel set the distance to the
   // nearest node, summed over the seeds.
@@ -303,7 +344,8 @@ nlohmann::json paper_results_json(const PaperResults& r) {
                           {"paper", {{"open_loop_cm_s", ref.open_loop}, {"graph_cm_s", ref.graph}}},
                           {"open_loop", runs_json(c.open_loop)},
                           {"graph", runs_json(c.graph)},
-                          {"open_loop_at_graph_tempo", runs_json(c.open_loop_at_graph_tempo)}});
+                          {"open_loop_at_graph_tempo", runs_json(c.open_loop_at_graph_tempo)},
+                          {"reflex", runs_json(c.reflex)}});
   }
   j["conditions"] = conditions;
   j["noise"] = {{"condition", r.noise.condition},

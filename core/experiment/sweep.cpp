@@ -40,7 +40,7 @@ bool part_of(SweepAffects a, RunKind run) {
     case RunKind::Recording:
       return a == SweepAffects::Robot || a == SweepAffects::Graph;
     case RunKind::Replay:
-      return a != SweepAffects::OpenLoop;
+      return a != SweepAffects::OpenLoop && a != SweepAffects::Reflex;
   }
   return true;
 }
@@ -131,6 +131,10 @@ void check(const SweepSpec& spec) {
   for (const SweepAxis& axis : spec.axes) {
     const SweepParameter* p = find_sweep_parameter(axis.name);
     if (!p) throw std::invalid_argument("sweep: no parameter '" + axis.name + "'");
+    if (p->affects == SweepAffects::Reflex)
+      throw std::invalid_argument("sweep: " + axis.name +
+                                  " is a gain of the reflex baseline, which a sweep does not run "
+                                  "(docs/future_work/tune_reflex.py tunes it)");
     if (axis.values.empty())
       throw std::invalid_argument("sweep: parameter '" + axis.name + "' has no values");
     for (const double v : axis.values) {

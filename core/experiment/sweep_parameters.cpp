@@ -145,6 +145,28 @@ std::vector<SweepParameter> make_parameters() {
   eta_gene("noise.v_beta", "cm/s", "velocity where the noise is beta", 100, &EtaParams::v_beta);
   eta_gene("noise.v_gamma", "cm/s", "velocity from which the noise is gamma", 100,
            &EtaParams::v_gamma);
+  // The reflex baseline's gains (torso_reflex_source.h), tuned by
+  // docs/future_work/tune_reflex.py.
+  const auto reflex = [&](const char* name, const char* unit, const char* help, double min,
+                          double max, double ReflexGains::*field) {
+    p.push_back({name, unit, help, SweepAffects::Reflex, min, max, false,
+                 [field](const StudySettings& s) { return s.reflex.*field; },
+                 [field](StudySettings& s, double v) { s.reflex.*field = v; }});
+  };
+  reflex("reflex.roll_kp", "rad/rad",
+         "reflex baseline: hip and shoulder roll command per rad of torso roll", -100, 100,
+         &ReflexGains::roll_kp);
+  reflex("reflex.roll_kd", "rad s/rad", "reflex baseline: roll command per rad/s of torso roll",
+         -100, 100, &ReflexGains::roll_kd);
+  reflex("reflex.pitch_kp", "rad/rad",
+         "reflex baseline: hip and shoulder pitch command per rad of torso pitch error", -100, 100,
+         &ReflexGains::pitch_kp);
+  reflex("reflex.pitch_kd", "rad s/rad",
+         "reflex baseline: pitch command per rad/s of torso elevation", -100, 100,
+         &ReflexGains::pitch_kd);
+  reflex("reflex.pitch_time_constant", "s",
+         "reflex baseline: the slow mean of the torso elevation the pitch error is taken from",
+         1e-3, 1e3, &ReflexGains::pitch_time_constant);
   p.push_back({"sim.friction", "", "reference Coulomb friction robot/ground (conditions scale it)",
                SweepAffects::Robot, 1e-3, 100, false,
                [](const StudySettings& s) { return s.config.friction; },

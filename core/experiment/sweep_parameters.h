@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/experiment/graph_runs.h"
+#include "core/experiment/torso_reflex_source.h"
 #include "core/robot/robot_model.h"
 #include "core/sim/simulation.h"
 
@@ -26,6 +27,8 @@ struct StudySettings {
   // Record each condition's graph under that condition (a diagnostic of the robustness study:
   // is a row lost for want of knowledge of it?) instead of on flat ground, as the paper does.
   bool record_under_condition = false;
+  // The gains of the sensory-feedback baseline (reflex jobs only; torso_reflex_source.h).
+  ReflexGains reflex;
 };
 
 // What a parameter changes: the robot or the solver (every run: open-loop, the recording and
@@ -33,7 +36,8 @@ struct StudySettings {
 // only the replay. A sweep records one graph per combination of the Robot and Graph kinds and
 // runs open-loop once per combination of the Robot and OpenLoop kinds.
 // Runs: every open-loop run and replay, not the recording (the servo noise's eta(v)).
-enum class SweepAffects { Robot, OpenLoop, Graph, Replay, Runs };
+// Reflex: only the sensory-feedback baseline (reflex jobs), which a sweep does not run.
+enum class SweepAffects { Robot, OpenLoop, Graph, Replay, Runs, Reflex };
 
 struct SweepParameter {
   std::string name;  // "servo.ki"

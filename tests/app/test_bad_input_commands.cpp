@@ -356,6 +356,9 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
   const std::string sweep = "sweep --out " + (dir / "sweep") + " ";
   expect_bad_input(run(dir, sweep + "--param servo.kq=1"), "sensegraph sweep: ",
                    "--param: no parameter 'servo.kq' (sensegraph sweep --list)");
+  expect_bad_input(run(dir, sweep + "--param reflex.roll_kp=1"), "sensegraph sweep: ",
+                   "--param reflex.roll_kp: a gain of the reflex baseline, which a sweep does not "
+                   "run");
   expect_bad_input(run(dir, sweep + "--param servo.ki=-1"),
                    "sensegraph sweep: ", "--param servo.ki: -1 is outside its range");
   expect_bad_input(run(dir, sweep + "--param player.pruned=0.5"), "sensegraph sweep: ",

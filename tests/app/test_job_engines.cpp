@@ -101,7 +101,8 @@ TEST(JobEngines, ADryRunPrintsTheSubmissionsAndRunsNothing) {
         run_paper_protocol(inputs(dir.path / name), tiny(), *engine, 1, {}, true);
     const std::string printed = testing::internal::GetCapturedStdout();
     EXPECT_TRUE(r.dry_run);
-    EXPECT_EQ(r.jobs_ran, 1 + 11);  // the recording and the runs; the baselines need numbers
+    EXPECT_EQ(r.jobs_ran, 1 + 16);  // the recording and the runs (5 of them reflex); the baselines
+                                    // need numbers
     EXPECT_TRUE(fs::is_empty(dir.path / name / "results"));
     EXPECT_NE(
         printed.find(name == std::string("slurm") ? "sbatch --parsable" : "parallel --will-cite"),

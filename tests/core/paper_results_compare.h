@@ -19,7 +19,7 @@ inline std::string comparable_paper_results(const PaperResults& r) {
     for (nlohmann::json& run : runs) run.erase("wall_time_s");
   };
   for (nlohmann::json& c : j["conditions"])
-    for (const char* k : {"open_loop", "graph", "open_loop_at_graph_tempo"}) strip(c[k]);
+    for (const char* k : {"open_loop", "graph", "open_loop_at_graph_tempo", "reflex"}) strip(c[k]);
   strip(j["noise"]["open_loop"]);
   strip(j["noise"]["graph"]);
   return j.dump();

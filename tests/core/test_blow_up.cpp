@@ -246,7 +246,7 @@ TEST(BlowUp, AFailedRunIsRecordedAndTheOthersGoOn) {
   // JSON keeps its error.
   PaperResults results;
   results.protocol = PaperProtocol::quick_version();
-  ConditionRuns flat{"flat", "identical conditions", runs, runs, runs};
+  ConditionRuns flat{"flat", "identical conditions", runs, runs, runs, {}};
   results.conditions.push_back(flat);
   const std::string md = paper_results_markdown(results);
   EXPECT_NE(md.find("(1 failed)"), std::string::npos) << md;

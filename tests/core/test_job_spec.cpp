@@ -77,7 +77,7 @@ TEST(JobSpec, BadSpecsAreRefusedAtTheirLine) {
   expect_rejected(replaced(good, "\"version\": 1", "\"version\": 2"), 3, "newer");
   expect_rejected(replaced(good, "graph__slope_20__seed101", "a/b"), 4, "must be a file name");
   expect_rejected(replaced(good, "\"replay\"", "\"replays\""), 5,
-                  "\"kind\" must be \"record\", \"open-loop\" or \"replay\"");
+                  "\"kind\" must be \"record\", \"open-loop\", \"replay\" or \"reflex\"");
   expect_rejected(replaced(good, "\"slope=20\"", "\"slope=200\""), 8, "slope");
   expect_rejected(replaced(good, "\"seed\": 101", "\"seed\": -1"), 9, "seed");
   expect_rejected(replaced(good, "\"duration\": 240.0", "\"duration\": 0"), 10, "> 0");
@@ -92,6 +92,50 @@ TEST(JobSpec, BadSpecsAreRefusedAtTheirLine) {
                   "\"graph\" is missing");
   expect_rejected(replaced(good, "\"condition\": \"slope=20\"", "\"condition\": 3"), 8,
                   "must be a string");
+}
+
+JobSpec reflex_spec() {
+  JobSpec j;
+  j.id = "reflex__slope_20__seed101";
+  j.kind = JobKind::Reflex;
+  j.robot = test::asset("assets/robot/humanoid22.urdf");
+  j.motion = test::asset("assets/motions/crawl.json");
+  j.condition = "slope=20";
+  j.seed = 101;
+  j.duration = 2;
+  j.parameters = {{"reflex.roll_kp", -0.5}, {"reflex.pitch_kp", 1}, {"reflex.roll_kd", 0.02}};
+  return j;
+}
+
+TEST(JobSpec, AReflexJobRoundTripsWithItsGainsAndHasNoServoNoise) {
+  const JobSpec spec = reflex_spec();
+  const std::string text = job_spec_text(spec);
+  EXPECT_EQ(job_spec_from_json(text, "job.json"), spec);
+  EXPECT_NE(text.find("\n \"kind\": \"reflex\",\n"), std::string::npos) << text;
+  EXPECT_EQ(text.find("\"graph\""), std::string::npos) << text;  // it needs none
+  // Lines: 1 {, 2 format, 3 version, 4 id, 5 kind, 6 robot, 7 motion, 8 condition, 9 seed,
+  // 10 duration, 11 parameters {, 12-14 reflex.pitch_kp, roll_kd, roll_kp (by name).
+  expect_rejected(replaced(text, "\"slope=20\"", "\"rough,noise\""), 8,
+                  "the reflex baseline has no servo-noise version");
+  expect_rejected(replaced(text, "\"reflex.roll_kp\": -0.5", "\"reflex.roll_kp\": 1000"), 14,
+                  "in [");
+  const std::size_t motion_line = text.find(" \"motion\"");
+  ASSERT_NE(motion_line, std::string::npos);
+  std::string no_motion = text;
+  no_motion.erase(motion_line, text.find('\n', motion_line) + 1 - motion_line);
+  expect_rejected(no_motion, 1, "\"motion\" is missing");
+}
+
+TEST(JobResult, AReflexJobRunsWithItsGainsAndSaysSo) {
+  const JobResult r = run_job(reflex_spec());
+  ASSERT_TRUE(r.run.ok) << r.run.error;
+  EXPECT_EQ(r.run.mode, "reflex");
+  EXPECT_EQ(r.run.condition, "slope=20");
+  JobSpec open = reflex_spec();
+  open.kind = JobKind::OpenLoop;
+  open.parameters.clear();
+  // The gains are in the loop: another setting, another run.
+  EXPECT_NE(run_job(open).run.com_end, r.run.com_end);
 }
 
 struct TempDir {

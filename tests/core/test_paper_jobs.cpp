@@ -55,7 +55,7 @@ TEST(PaperJobs, SameNumbersWhateverTheJobCount) {
   const PaperResults one = run_local(dir.path / "one", 1);
   ASSERT_TRUE(one.record_ok) << one.record_error;
   EXPECT_TRUE(one.failures.empty());
-  EXPECT_EQ(one.jobs_ran, 1 + 5 * 2 + 1 + 5 + 1);  // record, runs, baselines
+  EXPECT_EQ(one.jobs_ran, 1 + 5 * 2 + 1 + 5 + 5 + 1);  // record, runs (+ reflex), baselines
   // "All jobs" (the default of --jobs), never fewer than 3: other than 1 on a 2-core machine.
   const PaperResults all = run_local(dir.path / "all", std::max(3, available_threads()));
   EXPECT_EQ(comparable_paper_results(one), comparable_paper_results(all));
@@ -65,6 +65,15 @@ TEST(PaperJobs, SameNumbersWhateverTheJobCount) {
   for (const auto& t : one.traces) EXPECT_TRUE(t);
   EXPECT_NE(one.conditions[0].open_loop_at_graph_tempo[0].tempo, 1.0);  // measured, not assumed
   EXPECT_EQ(one.conditions[0].open_loop_at_graph_tempo[0].tempo, one.graph_tempo);
+  // The reflex baseline: one run per condition and seed, on the condition runs' seed.
+  for (const ConditionRuns& c : one.conditions) {
+    ASSERT_EQ(c.reflex.size(), 1u);
+    EXPECT_EQ(c.reflex[0].mode, "reflex");
+    EXPECT_EQ(c.reflex[0].seed, 101u);
+    EXPECT_EQ(c.reflex[0].condition, c.condition);
+    EXPECT_TRUE(c.reflex[0].ok) << c.reflex[0].error;
+  }
+  EXPECT_TRUE(one.noise.reflex.empty());
   const std::string md = paper_results_markdown(one);
   EXPECT_NE(md.find("| identical conditions (`flat`) |"), std::string::npos);
   EXPECT_NE(md.find("| 5.25 | 7.86 | 150 % |"), std::string::npos);  // the paper's numbers

@@ -32,9 +32,13 @@ PaperResults results(bool measured) {
   PaperResults r;
   r.protocol = PaperProtocol::quick_version();
   for (const PaperReference& ref : paper_references())
-    r.conditions.push_back(
-        {ref.condition, ref.label, {run(8.0)}, {replay(12.0, 0.047, 1.3)}, {run(10.0, 0, 1.3)}});
-  r.noise = {"rough,noise", "rough terrain + servo noise", {run(1.0)}, {run(1.5)}, {}};
+    r.conditions.push_back({ref.condition,
+                            ref.label,
+                            {run(8.0)},
+                            {replay(12.0, 0.047, 1.3)},
+                            {run(10.0, 0, 1.3)},
+                            {}});
+  r.noise = {"rough,noise", "rough terrain + servo noise", {run(1.0)}, {run(1.5)}, {}, {}};
   r.graph_tempo = 1.3;
   r.graph_tempo_measured = true;
   r.transition_time_measured = measured;
@@ -44,10 +48,45 @@ PaperResults results(bool measured) {
 
 TEST(PaperReport, TableHasARowPerConditionWithTheRatio) {
   const std::string md = paper_results_markdown(results(true));
-  EXPECT_NE(md.find("| identical conditions (`flat`) | 8.00 | 12.00 | 150 % | 5.25 | 7.86"),
+  // Without reflex runs (results of before the baseline) its two columns are dashes.
+  EXPECT_NE(md.find("| identical conditions (`flat`) | 8.00 | 12.00 | 150 % | 5.25 | 7.86 | 150 % "
+                    "| – | – |\n"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("rough terrain + servo noise (`rough,noise`"), std::string::npos);
+  EXPECT_EQ(md.find("Reflex baseline without a graph"), std::string::npos);
+}
+
+TEST(PaperReport, TheReflexBaselineHasAColumnWithItsRatioToOpenLoopAndItsSignTests) {
+  PaperResults r = results(true);
+  // Identical conditions, five seeds: open-loop 8, the graph 12, the reflex 10 (faster than
+  // open-loop in all five, slower than the graph in four, tied in one).
+  r.conditions[0].open_loop = {run(8), run(8), run(8), run(8), run(8)};
+  r.conditions[0].graph = {run(12), run(12), run(12), run(12), run(10)};
+  r.conditions[0].reflex = {run(10), run(10), run(10), run(10), run(10)};
+  for (RunResult& x : r.conditions[0].reflex) x.forward_progress_m = 2.5;
+  const std::string md = paper_results_markdown(r);
+  EXPECT_NE(md.find("| paper ratio | reflex | reflex / open-loop |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| identical conditions (`flat`) | 8.00 ± 0.00 | 11.60 ± 0.89 | 145 % | 5.25 | "
+                    "7.86 | 150 % | 10.00 ± 0.00 | 125 % |\n"),
+            std::string::npos)
+      << md;
+  // The other rows have no reflex runs; the noise row never has.
+  EXPECT_NE(md.find("| friction 10 % (`friction=0.1`) | 8.00 | 12.00 | 150 % | 4.84 | 8.12 | 168 % "
+                    "| – | – |\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| 0.94 | 158 % | – | – |\n"), std::string::npos) << md;
+  // Reflex faster than open-loop 5 of 5 (p = 2/32); the graph faster than the reflex in 4 of 5
+  // with one tie (p = 2/16).
+  EXPECT_NE(md.find("| identical conditions | 2.50 ± 0.00 | 0.0000 ± 0.0000 | 5 of 5, p = 0.0625 | "
+                    "4 of 5, p = 0.125 |"),
+            std::string::npos)
+      << md;
+  const nlohmann::json j = paper_results_json(r);
+  ASSERT_EQ(j["conditions"][0]["reflex"].size(), 5u);
+  EXPECT_DOUBLE_EQ(j["conditions"][0]["reflex"][0]["mean_velocity_cm_s"].get<double>(), 10.0);
+  EXPECT_TRUE(j["conditions"][1]["reflex"].empty());
 }
 
 TEST(PaperReport, ComparesTheGraphWithOpenLoopAtItsTempoAndSharesItsDecisions) {

@@ -28,9 +28,9 @@ VelocityRun run(const std::string& mode, double mean, std::uint64_t seed = 1) {
 VelocityResults two_conditions() {
   VelocityResults v;
   v.conditions.push_back(
-      {"flat", "identical", 1.0, 1.0, {}, {run("open-loop", 2)}, {run("graph", 4)}});
+      {"flat", "identical", 1.0, 1.0, {}, {run("open-loop", 2)}, {run("graph", 4)}, {}});
   v.conditions.push_back(
-      {"slope=20", "slope", 1.0, 1.0, {}, {run("open-loop", 6)}, {run("graph", 3)}});
+      {"slope=20", "slope", 1.0, 1.0, {}, {run("open-loop", 6)}, {run("graph", 3)}, {}});
   return v;
 }
 
@@ -80,6 +80,27 @@ TEST(Plots, BarHeightsAreInProportionToTheMeans) {
   // Each condition's pair of bars: open-loop left of graph, and left of the next pair.
   EXPECT_LT(open[0].right, graph[0].left);
   EXPECT_LT(graph[0].right, open[1].left);
+}
+
+TEST(Plots, TheReflexBaselineIsAThirdBarRightOfTheGraphs) {
+  VelocityResults v = two_conditions();
+  v.conditions[0].reflex = {run("reflex", 5)};
+  v.conditions[1].reflex = {run("reflex", 1)};
+  const Image im = decode_png(velocity_bar_chart(v).png, "bars.png");
+  const std::vector<Bar> open = bars_of_colour(im, kOpenLoopColour, 30);
+  const std::vector<Bar> graph = bars_of_colour(im, kGraphColour, 30);
+  const std::vector<Bar> reflex = bars_of_colour(im, kReflexColour, 30);
+  ASSERT_EQ(open.size(), 2u);
+  ASSERT_EQ(graph.size(), 2u);
+  ASSERT_EQ(reflex.size(), 2u);
+  const double unit = open[1].height / 6.0;
+  EXPECT_NEAR(reflex[0].height, 5 * unit, 1.5);
+  EXPECT_NEAR(reflex[1].height, 1 * unit, 1.5);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_LT(open[i].right, graph[i].left);
+    EXPECT_LT(graph[i].right, reflex[i].left);
+  }
+  EXPECT_LT(reflex[0].right, open[1].left);
 }
 
 TEST(Plots, BothPlotsAreValidSvg) {
@@ -149,6 +170,10 @@ TEST(VelocityResults, ReadsWhatSensegraphPaperWrites) {
   const MeanSd s = mean_velocity_of(v.conditions[0].graph);
   EXPECT_DOUBLE_EQ(s.mean, 3.5);
   EXPECT_DOUBLE_EQ(s.sd, 0.0);
+  EXPECT_TRUE(v.conditions[0].reflex.empty());  // a file of before the reflex baseline
+  nlohmann::json with = results;
+  with["conditions"][0]["reflex"] = {run_json};
+  EXPECT_EQ(velocity_results_from_json(with, "results.json").conditions[0].reflex.size(), 1u);
 }
 
 TEST(VelocityResults, BadFilesNameTheLine) {
