@@ -60,7 +60,7 @@ int cmd_play(const Arguments& argv) {
   if (!(options.tempo > 0.0))
     throw InputError("sensegraph play", 0,
                      "option '--tempo' must be > 0, got '" + args.get("tempo") + "'");
-  if (args.has("reflex")) options.reflex = ReflexGains{};
+  if (args.has("reflex")) options.reflex = chosen_reflex_gains();
   ProgressBar bar("play " + motion.name);
   options.progress = [&bar](double f) { bar.update(f); };
   const RunResult result = run_open_loop(in.robot, motion, in.condition, in.config, options);

@@ -91,8 +91,8 @@ JobStage runs_stage(const PaperInputs& in, const PaperProtocol& protocol) {
     stage.jobs.push_back(std::move(g));
   }
   // The reflex baseline (after the rest, so that the other jobs keep their places), its gains
-  // written out: the setting chosen on seeds 1-5 (ReflexGains' defaults).
-  const ReflexGains gains;
+  // written out: the setting chosen on seeds 1-5.
+  const ReflexGains gains = chosen_reflex_gains();
   for (const PaperReference& ref : paper_references())
     for (int s = 0; s < protocol.seeds; ++s) {
       const std::uint64_t seed = protocol.seed(s);

@@ -28,7 +28,7 @@ struct StudySettings {
   // is a row lost for want of knowledge of it?) instead of on flat ground, as the paper does.
   bool record_under_condition = false;
   // The gains of the sensory-feedback baseline (reflex jobs only; torso_reflex_source.h).
-  ReflexGains reflex;
+  ReflexGains reflex = chosen_reflex_gains();
 };
 
 // What a parameter changes: the robot or the solver (every run: open-loop, the recording and

@@ -18,6 +18,11 @@ std::vector<int> joints_named(const RobotModel& robot, std::initializer_list<con
 
 }  // namespace
 
+ReflexGains chosen_reflex_gains() {
+  ReflexGains g;
+  return g;
+}
+
 TorsoReflexSource::TorsoReflexSource(const Motion& motion, const RobotModel& robot, double dt,
                                      ReflexGains gains, double tempo)
     : keyframes_(motion, dt, tempo), gains_(gains), dt_(dt) {

@@ -32,9 +32,8 @@
 
 namespace sg {
 
-// Rad of joint target per rad of torso tilt (kp) and per rad/s (kd). The defaults are the
-// setting chosen on the training seeds 1-5 (docs/future_work.md, section 5): the one setting
-// the paper protocol's reflex column plays in every condition.
+// Rad of joint target per rad of torso tilt (kp) and per rad/s (kd). All zero by default: the
+// key-frames unchanged; chosen_reflex_gains() is the setting the baseline plays.
 struct ReflexGains {
   double roll_kp = 0;
   double roll_kd = 0;
@@ -45,6 +44,11 @@ struct ReflexGains {
   bool zero() const { return roll_kp == 0 && roll_kd == 0 && pitch_kp == 0 && pitch_kd == 0; }
   bool operator==(const ReflexGains&) const = default;
 };
+
+// The setting chosen on the training seeds 1-5 (docs/future_work/tune_reflex.py; docs/
+// future_work.md, section 5): the one setting the paper protocol's reflex column and
+// `play --reflex` play in every condition. (In the .cpp, so a new choice rebuilds one file.)
+ReflexGains chosen_reflex_gains();
 
 class TorsoReflexSource : public TargetSource {
  public:

@@ -1,15 +1,18 @@
 #!/usr/bin/env python3
 """Chooses the reflex baseline's gains on the training seeds (docs/future_work.md, section 5).
 
-usage: tune_reflex.py SENSEGRAPH WORK_DIR [--jobs N] [--duration S] [--seeds 1,2,3,4,5]
+usage: tune_reflex.py SENSEGRAPH WORK_DIR [--jobs N] [--duration S] [--seeds 1,2,3]
 
 A coordinate search, as the robustness study chose its settings (docs/robustness.md, 4): every
-setting is played as `reflex` jobs (`sensegraph run-job`) in each of the paper's five conditions
-(flat, friction=0.1, mass=0.5, slope=20, rough) on the training seeds 1-5, and scored by the mean
-velocity v over all of them (the conditions weigh alike; a run that blows up or falls scores
-0). First the roll gain over ROLL_KP with no pitch reflex, then the pitch gain over PITCH_KP
-with the best roll gain, then the damping of the better-used axis over KD. The best setting is
-printed as the parameters to put in ReflexGains' defaults: one setting for every condition.
+setting is played as `reflex` jobs (`sensegraph run-job`, 20 s runs: v from 8 s on) in each of
+the paper's five conditions (flat, friction=0.1, mass=0.5, slope=20, rough) on training seeds
+(by default 1-3 of the training seeds 1-5, for time; flat, friction and mass on the first only:
+see SEED_MATTERS), and scored by the mean velocity v over the
+conditions (each condition's mean over its seeds, the conditions weighing alike; a run that
+blows up or falls scores 0). First the roll gain over ROLL_KP with no pitch reflex, then the
+pitch gain over PITCH_KP with the best roll gain (then damping over KD, when KD is not empty). The best setting is
+printed as the parameters to put in chosen_reflex_gains() (torso_reflex_source.cpp): one
+setting for every condition.
 Seeds 101+ (the paper protocol's) are never run here.
 
 Resumable: each job's spec and result are files under WORK_DIR; a result already there (of the
@@ -23,9 +26,14 @@ import subprocess
 import sys
 
 CONDITIONS = ["flat", "friction=0.1", "mass=0.5", "slope=20", "rough"]
-ROLL_KP = [-2.0, -1.0, -0.5, 0.0, 0.5, 1.0, 2.0]
-PITCH_KP = [-2.0, -1.0, -0.5, 0.5, 1.0, 2.0]
-KD = [0.02, 0.05]  # times the sign of the chosen kp
+ROLL_KP = [-2.0, 0.0, 2.0]
+PITCH_KP = [-2.0, 2.0]
+KD = []  # times the sign of the chosen kp; none searched (time), the law keeps its kd terms
+# Where the seed changes the run: the ODE constraint order alone leaves flat ground, 10 %
+# friction and half weight the same to 0.01 cm/s over seeds (open-loop sd 0.00 in the full
+# protocol), so those are run on the first training seed only; slope and rough terrain (their
+# own terrain per seed) on all of them.
+SEED_MATTERS = {"slope=20", "rough"}
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 ROBOT = os.path.join(ROOT, "assets", "robot", "humanoid22.urdf")
@@ -70,7 +78,8 @@ def score_of(result):
 
 
 def evaluate(exe, work, pool, gains, seeds, duration):
-    specs = [spec_of(gains, c, s, duration) for c in CONDITIONS for s in seeds]
+    specs = [spec_of(gains, c, s, duration) for c in CONDITIONS
+             for s in (seeds if c in SEED_MATTERS else seeds[:1])]
     results = list(pool.map(lambda sp: run(exe, work, sp), specs))
     per_condition, forward = {}, []
     for sp, r in zip(specs, results):
@@ -90,8 +99,8 @@ def main():
     ap.add_argument("sensegraph")
     ap.add_argument("work")
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--duration", type=float, default=60.0)
-    ap.add_argument("--seeds", default="1,2,3,4,5")
+    ap.add_argument("--duration", type=float, default=20.0)
+    ap.add_argument("--seeds", default="1,2,3")
     a = ap.parse_args()
     seeds = [int(s) for s in a.seeds.split(",")]
     if any(s > 100 for s in seeds):

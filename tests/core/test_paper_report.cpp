@@ -76,7 +76,7 @@ TEST(PaperReport, TheReflexBaselineHasAColumnWithItsRatioToOpenLoopAndItsSignTes
                     "| – | – |\n"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| 0.94 | 158 % | – | – |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1.90 ± 0.94 | 158 % | – | – |\n"), std::string::npos) << md;
   // Reflex faster than open-loop 5 of 5 (p = 2/32); the graph faster than the reflex in 4 of 5
   // with one tie (p = 2/16).
   EXPECT_NE(md.find("| identical conditions | 2.50 ± 0.00 | 0.0000 ± 0.0000 | 5 of 5, p = 0.0625 | "
