@@ -19,7 +19,11 @@ std::vector<int> joints_named(const RobotModel& robot, std::initializer_list<con
 }  // namespace
 
 ReflexGains chosen_reflex_gains() {
+  // tune_reflex.py's coordinate search (docs/future_work.md, section 5): roll over -2, 0, 2
+  // (0 best: 2 stops the crawl on flat ground, -2 loses on the slope and rough terrain), then
+  // pitch over -2, 0.5, 1, 2 with it; 0.5 scored best (6.32 cm/s, against 6.17 for none).
   ReflexGains g;
+  g.pitch_kp = 0.5;
   return g;
 }
 

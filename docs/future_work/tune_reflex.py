@@ -27,7 +27,7 @@ import sys
 
 CONDITIONS = ["flat", "friction=0.1", "mass=0.5", "slope=20", "rough"]
 ROLL_KP = [-2.0, 0.0, 2.0]
-PITCH_KP = [-2.0, 2.0]
+PITCH_KP = [-2.0, 0.5, 1.0, 2.0]
 KD = []  # times the sign of the chosen kp; none searched (time), the law keeps its kd terms
 # Where the seed changes the run: the ODE constraint order alone leaves flat ground, 10 %
 # friction and half weight the same to 0.01 cm/s over seeds (open-loop sd 0.00 in the full
