@@ -6,6 +6,7 @@ add_executable(sensegraph
   cmd_figures.cpp
   cmd_gui.cpp
   cmd_inspect.cpp
+  cmd_noise_study.cpp
   cmd_paper.cpp
   cmd_play.cpp
   cmd_record.cpp

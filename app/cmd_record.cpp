@@ -17,7 +17,9 @@ const std::vector<OptionSpec> kOptions = {
     {"runs", true, "N",
      "executions to record (the paper: 100); a periodic motion's execution is one period"},
     {"out", true, "GRAPH", "graph file to write (JSON, written atomically)"},
-    sim_option::condition("environment while recording (default flat)"),
+    sim_option::condition(
+        "environment while recording (default flat), as for play, e.g. sensor_noise=1 "
+        "(real sensors)"),
     sim_option::seed(),
     {"delta", true, "D", "node threshold Delta in normalised units (default 2, the paper's)"},
     sim_option::robot(),

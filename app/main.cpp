@@ -31,6 +31,8 @@ const Command kCommands[] = {
      "parameters x conditions x seeds, open-loop and graph replay, resumable (robustness study)"},
     {"tune-noise", sg::cmd_tune_noise,
      "the paper's genetic algorithm for the servo noise eta(v) (Sec. III-C), on the engines"},
+    {"noise-study", sg::cmd_noise_study,
+     "graph size and replay gain under real sensor noise (issue 16, item 3), table and figures"},
     {"run-job", sg::cmd_run_job,
      "one job of paper or sweep, as --engine slurm or parallel runs it (docs/scaling.md)"},
     {"convert", sg::cmd_convert,

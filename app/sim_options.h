@@ -21,8 +21,8 @@ namespace sim_option {
 inline constexpr const char* kMotionHelp =
     "key-frame motion file (JSON), e.g. assets/motions/crawl.json";
 inline constexpr const char* kConditionHelp =
-    "environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], roughness=S, combined "
-    "with commas";
+    "environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], roughness=S, "
+    "sensor_noise=S, combined with commas";
 inline constexpr const char* kSeedHelp = "random seed (default 1)";
 
 OptionSpec robot();

@@ -74,6 +74,7 @@ add_library(sensegraph_render STATIC
   sweep_figure.cpp
   line_chart.cpp
   tune_noise_figures.cpp
+  sensor_noise_figures.cpp
   sweep_plot_data.cpp
   velocity_bars.cpp
   velocity_results.cpp

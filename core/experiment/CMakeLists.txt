@@ -31,4 +31,6 @@ target_sources(sensegraph_core PRIVATE
   servo_noise.cpp
   sign_test.cpp
   timestep_study.cpp
+  repeated_state_spread.cpp
+  sensor_noise_study.cpp
 )

@@ -34,6 +34,14 @@ std::string format_number(double v) {
   return s.str();
 }
 
+// The shortest text that parses back to exactly v (sensor_noise's to_string round-trips).
+std::string exact_number(double v) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  (void)ec;  // 32 characters hold any double
+  return std::string(buf, end);
+}
+
 }  // namespace
 
 Condition Condition::parse(std::string_view spec, const std::string& label) {
@@ -98,12 +106,20 @@ Condition Condition::parse(std::string_view spec, const std::string& label) {
     } else if (key == "noise") {
       no_value();
       c.servo_noise = true;
+    } else if (key == "sensor_noise") {
+      need_value();
+      const double s = parse_number(key, value, label);
+      if (s < 0 || s > 10)
+        throw InputError(
+            label, 0,
+            "sensor_noise must be in [0, 10] (times the robot's stated sigmas), got " + value);
+      c.sensor_noise = s + 0.0;  // -0 is 0
     } else {
       throw InputError(
           label, 0,
           "unknown condition '" + key +
               "' (known: flat, friction=F, mass=M, slope=DEG, rough[:SEED], roughness=S, "
-              "noise)");
+              "noise, sensor_noise=S)");
     }
   }
   return c;
@@ -118,6 +134,7 @@ std::string Condition::to_string() const {
     parts.push_back(rough_seed ? "rough:" + std::to_string(*rough_seed) : "rough");
   if (rough && rough_scale != 1.0) parts.push_back("roughness=" + format_number(rough_scale));
   if (servo_noise) parts.push_back("noise");
+  if (sensor_noise) parts.push_back("sensor_noise=" + exact_number(*sensor_noise));
   if (parts.empty()) return "flat";
   std::string out = parts[0];
   for (size_t i = 1; i < parts.size(); ++i) out += "," + parts[i];

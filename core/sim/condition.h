@@ -1,6 +1,7 @@
 // The environment a run happens in (paper Sec. III-B): a small, combinable spec such as
 // "flat", "friction=0.1", "mass=0.5", "slope=20", "rough", "rough:7", "roughness=0.5", "noise", or
-// "friction=0.3,slope=10". Parsed once; the terrain and the simulation read the fields.
+// "friction=0.3,slope=10", "sensor_noise=1". Parsed once; the terrain and the simulation read
+// the fields.
 #pragma once
 
 #include <cstdint>
@@ -21,6 +22,13 @@ struct Condition {
   // the paper's recipe. The severity curves of the robustness study (docs/robustness.md).
   double rough_scale = 1.0;
   bool servo_noise = false;  // Gaussian noise eta(v) on servo targets (Sec. III-C)
+
+  // Real sensors (issue 16, item 3; docs/simulation.md "Sensor noise"). "sensor_noise=S": the
+  // encoders read like a 4096-step servo's (kEncoderSteps, sensor_readout.h) and every reading
+  // gets Gaussian noise of S times the robot's stated sigma (SensorModel::encoder_sigma,
+  // fsr_sigma), in place of the robot file's noise switch. S = 0 is quantisation alone. Unset:
+  // the readings are as before (exact angles; noise only when the robot file enables it).
+  std::optional<double> sensor_noise;
 
   // Throws InputError(label, 0, reason) on an unknown key or a value out of range.
   static Condition parse(std::string_view spec, const std::string& label = "--condition");

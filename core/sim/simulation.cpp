@@ -11,6 +11,7 @@
 #include "core/sim/ode_robot.h"
 #include "core/sim/ode_runtime.h"
 #include "core/sim/ode_terrain.h"
+#include "core/sim/sensor_readout.h"
 
 namespace sg {
 
@@ -246,13 +247,33 @@ struct Simulation::Impl {
     }
     forces = filtered_forces;
     angles = true_angles;
-    if (robot.sensors.noise_enabled) {
+    if (condition.sensor_noise) {
+      read_real_sensors(*condition.sensor_noise);
+    } else if (robot.sensors.noise_enabled) {
       std::normal_distribution<double> unit(0.0, 1.0);
       for (Eigen::Index j = 0; j < angles.size(); ++j)
         angles[j] += robot.sensors.encoder_sigma * unit(sensor_rng);
       for (Eigen::Index f = 0; f < forces.size(); ++f)
         forces[f] = std::max(0.0, forces[f] + robot.sensors.fsr_sigma * unit(sensor_rng));
     }
+  }
+
+  // Condition sensor_noise=S (issue 16, item 3; docs/interpretation.md "Real sensor noise"):
+  // the encoder senses the true angle with Gaussian noise of S stated sigmas and reports the
+  // nearest of its 4096 steps; the FSR reads the filtered force with noise of S stated sigmas
+  // (never below 0). The servos' own loop runs on the true angle, as before. S = 0 draws
+  // nothing: quantisation alone.
+  void read_real_sensors(double scale) {
+    std::normal_distribution<double> unit(0.0, 1.0);
+    const double encoder_sigma = scale * robot.sensors.encoder_sigma;
+    const double fsr_sigma = scale * robot.sensors.fsr_sigma;
+    for (Eigen::Index j = 0; j < angles.size(); ++j) {
+      const double sensed = scale > 0 ? angles[j] + encoder_sigma * unit(sensor_rng) : angles[j];
+      angles[j] = quantise_encoder(sensed);
+    }
+    if (scale > 0)
+      for (Eigen::Index f = 0; f < forces.size(); ++f)
+        forces[f] = std::max(0.0, forces[f] + fsr_sigma * unit(sensor_rng));
   }
 
   // The blow-up detectors (docs/reliability.md, "Blow-ups"). The ground is an unbounded plane
@@ -472,6 +493,9 @@ const Eigen::VectorXd& Simulation::fsr_forces() const {
 }
 const Eigen::VectorXd& Simulation::true_joint_angles() const {
   return impl_->true_angles;
+}
+const Eigen::VectorXd& Simulation::true_fsr_forces() const {
+  return impl_->filtered_forces;
 }
 Eigen::Vector3d Simulation::center_of_mass() const {
   return impl_->com();

@@ -96,6 +96,8 @@ class Simulation {
   const Eigen::VectorXd& fsr_forces() const;    // N, one per collision shape
   // Ground truth for metrics and tests.
   const Eigen::VectorXd& true_joint_angles() const;
+  // The FSRs' filtered forces before sensor noise (what fsr_forces() reads without it).
+  const Eigen::VectorXd& true_fsr_forces() const;
   Eigen::Vector3d center_of_mass() const;
   // The COM where the robot was placed.
   const Eigen::Vector3d& start_center_of_mass() const;

@@ -49,12 +49,37 @@ TEST(Condition, RejectsBadSpecs) {
   expect_bad("friction=nan", "needs a number");
 }
 
+// sensor_noise=S (issue 16, item 3): S times the stated sigmas, quantised encoders; combinable
+// with the others; its canonical text parses back to the same number.
+TEST(Condition, ParsesSensorNoise) {
+  EXPECT_FALSE(Condition::parse("flat").sensor_noise.has_value());
+  const Condition c = Condition::parse("slope=20, sensor_noise=0.25");
+  ASSERT_TRUE(c.sensor_noise.has_value());
+  EXPECT_EQ(*c.sensor_noise, 0.25);
+  EXPECT_DOUBLE_EQ(c.slope_deg, 20);
+  EXPECT_EQ(c.to_string(), "slope=20,sensor_noise=0.25");
+  EXPECT_EQ(Condition::parse("sensor_noise=0").to_string(), "sensor_noise=0");
+  EXPECT_EQ(Condition::parse("sensor_noise=-0").to_string(), "sensor_noise=0");
+  EXPECT_EQ(Condition::parse("rough:3,noise,sensor_noise=4").to_string(),
+            "rough:3,noise,sensor_noise=4");
+  // A value the default stream precision would round (6 digits) still round-trips exactly.
+  const Condition odd = Condition::parse("sensor_noise=0.123456789");
+  EXPECT_EQ(Condition::parse(odd.to_string()), odd);
+  expect_bad("sensor_noise", "'sensor_noise' needs a value");
+  expect_bad("sensor_noise=", "'sensor_noise' needs a value");
+  expect_bad("sensor_noise=x", "'sensor_noise' needs a number, got 'x'");
+  expect_bad("sensor_noise=-0.5", "sensor_noise must be in [0, 10]");
+  expect_bad("sensor_noise=11", "sensor_noise must be in [0, 10]");
+  expect_bad("sensor_noise=inf", "needs a number");
+  expect_bad("sensor_noise=1,sensor_noise=2", "'sensor_noise' is given twice");
+}
+
 // Unknown keys, keys given twice, values of the wrong kind and numbers that are not finite or
 // overflow a double: each one line naming the item.
 TEST(Condition, RejectsUnknownRepeatedAndNonFiniteItems) {
   expect_bad("foo=1",
              "unknown condition 'foo' (known: flat, friction=F, mass=M, slope=DEG, "
-             "rough[:SEED], roughness=S, noise)");
+             "rough[:SEED], roughness=S, noise, sensor_noise=S)");
   expect_bad("friction=0.1,friction=0.5", "'friction' is given twice");
   expect_bad("rough,rough:3", "'rough' is given twice");
   expect_bad("noise=1", "takes no value");
