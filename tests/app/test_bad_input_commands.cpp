@@ -337,9 +337,19 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
                    "sensegraph play: ", "option '--tempo' needs a number, got 'fast'");
   expect_bad_input(run(dir, play + "--condition noise"),
                    "--condition: ", "'noise' applies to graph replay");
-  expect_bad_input(run(dir, "frobnicate --json " + out), "sensegraph: ",
-                   "unknown command 'frobnicate' (commands: play, record, replay, paper, figures, "
-                   "snapshot, gui, inspect, timestep-study, sweep, tune-noise, run-job, convert)");
+  expect_bad_input(run(dir, play + "--condition sensor_noise=11"), "--condition: ",
+                   "sensor_noise must be in [0, 10] (times the robot's stated sigmas), got 11");
+  const std::string noise_out = dir / "noise_study";
+  expect_bad_input(
+      run(dir, "noise-study --levels exact,0.5,x --out " + noise_out),
+      "sensegraph noise-study: ", "--levels: 'x' is neither 'exact' nor a number in [0, 10]");
+  expect_bad_input(run(dir, "noise-study --conditions \"flat;sensor_noise=1\" --out " + noise_out),
+                   "--conditions: ", "'sensor_noise=1' has its own sensor_noise: --levels sets it");
+  EXPECT_FALSE(fs::exists(noise_out));
+  expect_bad_input(
+      run(dir, "frobnicate --json " + out), "sensegraph: ",
+      "unknown command 'frobnicate' (commands: play, record, replay, paper, figures, "
+      "snapshot, gui, inspect, timestep-study, sweep, tune-noise, noise-study, run-job, convert)");
   EXPECT_FALSE(fs::exists(out));
   const std::string study = "timestep-study --out " + (dir / "study") + " ";
   expect_bad_input(run(dir, study + "--settings 1:20"),
