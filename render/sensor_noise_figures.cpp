@@ -1,5 +1,6 @@
 #include "render/sensor_noise_figures.h"
 
+#include <cmath>
 #include <limits>
 
 #include "render/line_chart.h"
@@ -39,6 +40,12 @@ void exact_reference(const SensorNoiseStudyResults& r, LineChart& c, std::string
     }
 }
 
+// Counts span 50 to 70,000: on a log scale. NaN (left out) when not measured.
+double log_count(std::size_t n, bool measured) {
+  return measured && n > 0 ? std::log10(static_cast<double>(n))
+                           : std::numeric_limits<double>::quiet_NaN();
+}
+
 }  // namespace
 
 PlotImage sensor_noise_size_plot(const SensorNoiseStudyResults& r) {
@@ -47,17 +54,21 @@ PlotImage sensor_noise_size_plot(const SensorNoiseStudyResults& r) {
             std::to_string(r.spec.record_executions) + " executions, Delta " +
             std::to_string(r.spec.Delta).substr(0, 3) + ")";
   c.x_title = kNoiseAxis;
-  c.y_title = "count";
+  c.y_title = "log10 of the count";
   const auto colour = [](std::size_t i) { return kSweepLineColours[i % kSweepLineColours.size()]; };
   c.lines = {
       over_levels(r, "nodes", colour(0), false,
-                  [](const NoiseLevelResult& l, std::size_t) { return double(l.nodes); }),
+                  [](const NoiseLevelResult& l, std::size_t) { return log_count(l.nodes, true); }),
       over_levels(r, "edges", colour(1), false,
-                  [](const NoiseLevelResult& l, std::size_t) { return double(l.edges); }),
+                  [](const NoiseLevelResult& l, std::size_t) { return log_count(l.edges, true); }),
       over_levels(r, "pruned nodes", colour(2), false,
-                  [](const NoiseLevelResult& l, std::size_t) { return double(l.pruned_nodes); }),
+                  [](const NoiseLevelResult& l, std::size_t) {
+                    return log_count(l.pruned_nodes, l.graph_error.empty());
+                  }),
       over_levels(r, "pruned edges", colour(3), false,
-                  [](const NoiseLevelResult& l, std::size_t) { return double(l.pruned_edges); }),
+                  [](const NoiseLevelResult& l, std::size_t) {
+                    return log_count(l.pruned_edges, l.graph_error.empty());
+                  }),
   };
   return line_chart(c);
 }

@@ -1,6 +1,6 @@
 // The figures of `sensegraph noise-study` (core/experiment/sensor_noise_study.h), against the
 // sensor noise S (times the stated sigmas; every level quantises the encoders):
-// sensor_noise_size_plot: the graph's nodes and edges, recorded and pruned;
+// sensor_noise_size_plot: the graph's nodes and edges, recorded and pruned (log10);
 // sensor_noise_gain_plot: graph velocity / open-loop velocity per condition, the exact
 //   sensors' gain as a dashed line;
 // sensor_noise_spread_plot: the spread of repeated readings of one state in stated sigmas

@@ -182,9 +182,15 @@ SensorNoiseStudyResults run_sensor_noise_study(const SensorNoiseInputs& in, cons
     if (rec) {
       level.nodes = rec->nodes;
       level.edges = rec->edges;
-      const MotionGraph pruned = prune(load_graph(graph_path(level.level)));
-      level.pruned_nodes = pruned.node_count();
-      level.pruned_edges = pruned.edge_count();
+      // A graph grown past what the graph reader accepts (64 MiB) was recorded but cannot be
+      // replayed: that is a result of the study, not an error of it.
+      try {
+        const MotionGraph pruned = prune(load_graph(graph_path(level.level)));
+        level.pruned_nodes = pruned.node_count();
+        level.pruned_edges = pruned.edge_count();
+      } catch (const std::exception& e) {
+        level.graph_error = e.what();
+      }
     }
     level.spread = measure_spread(robot, motion, spec, level.level);
     for (std::size_t c = 0; c < spec.conditions.size(); ++c) {
@@ -227,7 +233,7 @@ std::string sensor_noise_table(const SensorNoiseStudyResults& results) {
                   s.encoder_reading, s.encoder_true, s.fsr_reading, s.fsr_true,
                   100 * s.beyond_delta_reading, 100 * s.beyond_delta_true);
     t += buf;
-    if (!l.record_ok) t += " (recording failed: " + l.record_error + ")";
+
     for (const NoiseLevelRuns& r : l.runs) {
       std::snprintf(
           buf, sizeof buf, " %.2f | %.2f%s | %.2f |", finite_mean(r.open_loop),
@@ -237,6 +243,12 @@ std::string sensor_noise_table(const SensorNoiseStudyResults& results) {
       t += buf;
     }
     t += "\n";
+  }
+  // Notes after the table, so that its columns stay aligned.
+  for (const NoiseLevelResult& l : results.levels) {
+    if (!l.record_ok) t += "\n" + l.label + ": recording failed: " + l.record_error + "\n";
+    if (!l.graph_error.empty())
+      t += "\n" + l.label + ": no replay, the graph does not load: " + l.graph_error + "\n";
   }
   return t;
 }
@@ -270,6 +282,7 @@ nlohmann::json sensor_noise_json(const SensorNoiseStudyResults& results) {
                       {"label", l.label},
                       {"record_ok", l.record_ok},
                       {"record_error", l.record_error},
+                      {"graph_error", l.graph_error},
                       {"nodes", l.nodes},
                       {"edges", l.edges},
                       {"pruned_nodes", l.pruned_nodes},

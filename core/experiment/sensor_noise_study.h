@@ -55,6 +55,7 @@ struct NoiseLevelResult {
   std::string label;  // "exact", "S=0 (steps only)", "S=0.5"
   bool record_ok = false;
   std::string record_error;
+  std::string graph_error;  // the recorded graph would not load (too large), so no replay ran
   std::size_t nodes = 0, edges = 0, pruned_nodes = 0, pruned_edges = 0;
   RepeatedStateSpread spread;
   std::vector<NoiseLevelRuns> runs;  // one per spec condition
