@@ -21,3 +21,5 @@ sg_add_test(test_core_timestep_study test_timestep_study.cpp LIBS sensegraph_cor
 sg_add_test(test_core_sweep test_sweep.cpp LIBS sensegraph_core)
 sg_add_test(test_core_mesh_robot test_mesh_robot.cpp LIBS sensegraph_core)
 sg_add_test(test_core_torso_reflex test_torso_reflex.cpp LIBS sensegraph_core)
+sg_add_test(test_core_sensor_noise test_sensor_noise.cpp LIBS sensegraph_core)
+sg_add_test(test_core_sensor_noise_study test_sensor_noise_study.cpp LIBS sensegraph_core)
