@@ -27,8 +27,8 @@ VelocityResults results() {
   g.mode = "graph";
   g.mean_velocity_cm_s = 3;
   VelocityResults v;
-  v.conditions.push_back({"flat", "identical conditions", 5.25, 7.86, {}, {r}, {g}});
-  v.conditions.push_back({"rough,noise", "rough + noise", 1.2, 1.9, 0.94, {r}, {g}});
+  v.conditions.push_back({"flat", "identical conditions", 5.25, 7.86, {}, {r}, {g}, {}});
+  v.conditions.push_back({"rough,noise", "rough + noise", 1.2, 1.9, 0.94, {r}, {g}, {}});
   return v;
 }
 
