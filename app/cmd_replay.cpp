@@ -18,7 +18,8 @@ namespace {
 const std::vector<OptionSpec> kOptions = {
     sim_option::graph(),
     sim_option::condition(
-        "environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], roughness=S, noise"),
+        "environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], roughness=S, noise, "
+        "push=F@T[:DIR], obstacle=H@X"),
     sim_option::duration("seconds to replay (default 240)"),
     sim_option::seed(),
     sim_option::noise(),

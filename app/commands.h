@@ -23,5 +23,6 @@ int cmd_sweep(const Arguments& args);
 int cmd_run_job(const Arguments& args);
 int cmd_tune_noise(const Arguments& args);
 int cmd_convert(const Arguments& args);
+int cmd_disturbance_study(const Arguments& args);
 
 }  // namespace sg

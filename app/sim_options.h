@@ -21,7 +21,8 @@ namespace sim_option {
 inline constexpr const char* kMotionHelp =
     "key-frame motion file (JSON), e.g. assets/motions/crawl.json";
 inline constexpr const char* kConditionHelp =
-    "environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], roughness=S, combined "
+    "environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], roughness=S, "
+    "push=F@T[:back|left|right], obstacle=H@X, combined "
     "with commas";
 inline constexpr const char* kSeedHelp = "random seed (default 1)";
 

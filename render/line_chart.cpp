@@ -78,6 +78,11 @@ void draw(cairo_t* cr, double w, double h, const LineChart& c) {
     for (std::size_t i = 0; i < n; ++i)
       if (std::isfinite(l.x[i]) && std::isfinite(l.y[i])) dot(cr, a.x_px(l.x[i]), a.y_px(l.y[i]));
   }
+  for (const ChartNote& note : c.notes) {
+    if (!std::isfinite(note.x) || !std::isfinite(note.y)) continue;
+    set_colour(cr, note.colour);
+    draw_text(cr, a.x_px(note.x) + 7, a.y_px(note.y) - 7, note.text, 11);
+  }
   cairo_restore(cr);
   double y = a.top + 14;
   for (const ChartLine& l : c.lines) {

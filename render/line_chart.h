@@ -16,9 +16,18 @@ struct ChartLine {
   bool dashed = false;
 };
 
+// Text beside a point of the plot, in a line's colour: what the point stands for that its
+// height does not say (the disturbance study: how many runs tipped over).
+struct ChartNote {
+  double x = 0, y = 0;
+  std::string text;
+  unsigned colour = 0x000000;
+};
+
 struct LineChart {
   std::string title, x_title, y_title;
   std::vector<ChartLine> lines;
+  std::vector<ChartNote> notes;
   int width = 1000, height = 520;
 };
 

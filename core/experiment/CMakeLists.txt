@@ -3,6 +3,8 @@
 target_sources(sensegraph_core PRIVATE
   com_trail.cpp
   decision_log.cpp
+  disturbance_observer.cpp
+  disturbance_study.cpp
   graph_player_source.cpp
   graph_recorder_observer.cpp
   graph_runs.cpp

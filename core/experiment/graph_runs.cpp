@@ -143,6 +143,15 @@ GraphReplay::GraphReplay(const RobotModel& robot, const MotionGraph& graph,
 
 ReplayResult GraphReplay::run() {
   std::vector<RunObserver*> observers{meter_.get()};
+  if (has_disturbance(condition_)) {
+    ruler_ = std::make_unique<RecoveryRuler>(
+        run_options_.recovery_ruler ? *run_options_.recovery_ruler : graph_,
+        run_options_.recovery_all_nodes ? RecoveryRuler::Nodes::AllOffline
+                                        : RecoveryRuler::Nodes::MainCycle);
+    disturbance_ = std::make_unique<DisturbanceObserver>(
+        condition_, ruler_.get(), metric_sample_every(run_options_, config_), out_.run.disturbance);
+    observers.push_back(disturbance_.get());
+  }
   observers.insert(observers.end(), run_options_.observers.begin(), run_options_.observers.end());
   const RunSetup setup{robot_,
                        condition_,

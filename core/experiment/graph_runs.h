@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/experiment/disturbance_observer.h"
 #include "core/experiment/graph_player_source.h"
 #include "core/experiment/open_loop_run.h"
 #include "core/experiment/run_meter.h"
@@ -135,6 +136,8 @@ class GraphReplay {
   std::unique_ptr<RunMeter> meter_;
   std::unique_ptr<GraphPlayerSource> source_;
   GaussianNoise noise_;
+  std::unique_ptr<RecoveryRuler> ruler_;  // under a disturbance
+  std::unique_ptr<DisturbanceObserver> disturbance_;
 };
 
 ReplayResult replay_graph(const RobotModel& robot, const MotionGraph& graph,

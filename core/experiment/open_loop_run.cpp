@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 
+#include "core/experiment/disturbance_observer.h"
 #include "core/experiment/keyframe_source.h"
 #include "core/experiment/noisy_transition_source.h"
 #include "core/experiment/run_meter.h"
@@ -40,6 +42,17 @@ RunResult run_open_loop(const RobotModel& robot, const Motion& motion, const Con
   else
     source = std::make_unique<KeyFrameSource>(motion, config.dt, options.tempo);
   std::vector<RunObserver*> observers{&meter};
+  std::optional<RecoveryRuler> ruler;
+  std::optional<DisturbanceObserver> disturbance;
+  if (has_disturbance(condition)) {
+    if (options.recovery_ruler)
+      ruler.emplace(*options.recovery_ruler, options.recovery_all_nodes
+                                                 ? RecoveryRuler::Nodes::AllOffline
+                                                 : RecoveryRuler::Nodes::MainCycle);
+    disturbance.emplace(condition, ruler ? &*ruler : nullptr, metric_sample_every(options, config),
+                        result.disturbance);
+    observers.push_back(&*disturbance);
+  }
   observers.insert(observers.end(), options.observers.begin(), options.observers.end());
   const RunSetup setup{robot,
                        condition,

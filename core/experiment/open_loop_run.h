@@ -18,6 +18,8 @@
 
 namespace sg {
 
+class MotionGraph;
+
 struct RunOptions {
   double duration = 240;             // s of motion after settling (the paper measures 4 minutes)
   double settle_time = kSettleTime;  // s holding q(0) before the motion's clock starts
@@ -43,6 +45,13 @@ struct RunOptions {
   // returning false ends the run there (the app's stop button). They run on the simulating
   // thread: the app copies what it draws there, under its own lock.
   std::vector<RunObserver*> observers;
+  // Under a disturbance (condition push=F@T or obstacle=H@X) the run's result gets
+  // RunResult::disturbance (DisturbanceObserver); recovery is measured against this graph's
+  // main cycle. Open-loop: not measured when null; graph replay: the replayed graph when null.
+  const MotionGraph* recovery_ruler = nullptr;
+  // Which of its nodes are known states (RecoveryRuler::Nodes): the main cycle (false) or
+  // every offline node (true).
+  bool recovery_all_nodes = false;
 };
 
 // Never throws for a run that blows up: the result then has ok = false and the error.

@@ -15,6 +15,8 @@ RunStepper::RunStepper(Simulation& sim, TargetSource& source,
     : sim_(sim), source_(source), observers_(observers) {}
 
 void RunStepper::begin() {
+  // Motion time 0: what push=F@T counts T from.
+  sim_.start_motion_clock();
   source_.begin(sim_);
   for (RunObserver* o : observers_) o->begin(sim_);
 }

@@ -7,7 +7,7 @@
 // a small source or observer, never another copy of the loop (STYLE.md, 8).
 //
 //   build Simulation(robot, condition, config, q0, rpy); settle (targets q0)
-//   source.begin(sim); observer.begin(sim) for each observer, in order
+//   sim.start_motion_clock(); source.begin(sim); observer.begin(sim) for each, in order
 //   for step = 0 .. steps-1:
 //     sim.set_servo_targets(source.targets(sim, step)); sim.step()
 //     observer.after_step(sim, step + 1) for each, in order; any false: stop after this step

@@ -82,6 +82,20 @@ nlohmann::json RunResult::to_json(bool with_series) const {
                   {"mean_transition_time_s", graph.mean_transition_time_s},
                   {"decisions", decisions_json(graph)}};
   }
+  if (disturbance.present) {
+    const DisturbanceStats& d = disturbance;
+    j["disturbance"] = {{"event_time_s", d.event_time_s},
+                        {"recovery_measured", d.recovery_measured},
+                        {"recovered", d.recovered},
+                        {"recovery_time_s", d.recovery_time_s},
+                        {"max_distance", d.max_distance},
+                        {"tipped_over", d.tipped_over},
+                        {"tip_time_s", d.tip_time_s},
+                        {"peak_fsr_force_n", d.peak_fsr_force_n},
+                        {"peak_joint_torque_nm", d.peak_joint_torque_nm},
+                        {"peak_fsr_force_before_n", d.peak_fsr_force_before_n},
+                        {"peak_joint_torque_before_nm", d.peak_joint_torque_before_nm}};
+  }
   if (with_series) {
     j["sample_period_s"] = sample_period_s;
     j["velocity_cm_s"] = velocity_cm_s;
@@ -145,6 +159,21 @@ RunResult RunResult::from_json(const nlohmann::json& j) {
       s.channel_names.push_back(name);
       s.decisions_per_channel.push_back(count.get<std::int64_t>());
     }
+  }
+  if (const auto dj = j.find("disturbance"); dj != j.end()) {
+    DisturbanceStats& d = r.disturbance;
+    d.present = true;
+    d.event_time_s = dj->at("event_time_s").get<double>();
+    d.recovery_measured = dj->at("recovery_measured").get<bool>();
+    d.recovered = dj->at("recovered").get<bool>();
+    d.recovery_time_s = dj->at("recovery_time_s").get<double>();
+    d.max_distance = dj->at("max_distance").get<double>();
+    d.tipped_over = dj->at("tipped_over").get<bool>();
+    d.tip_time_s = dj->at("tip_time_s").get<double>();
+    d.peak_fsr_force_n = dj->at("peak_fsr_force_n").get<double>();
+    d.peak_joint_torque_nm = dj->at("peak_joint_torque_nm").get<double>();
+    d.peak_fsr_force_before_n = dj->at("peak_fsr_force_before_n").get<double>();
+    d.peak_joint_torque_before_nm = dj->at("peak_joint_torque_before_nm").get<double>();
   }
   if (const auto p = j.find("sample_period_s"); p != j.end()) r.sample_period_s = p->get<double>();
   if (const auto v = j.find("velocity_cm_s"); v != j.end())

@@ -39,6 +39,30 @@ struct GraphReplayStats {
   void set_decisions(const DecisionCounts& counts, const GraphMetadata& metadata);
 };
 
+// What a run under a disturbance (condition push=F@T or obstacle=H@X, issue 16 item 2)
+// measured: DisturbanceObserver (disturbance_observer.h) fills it.
+struct DisturbanceStats {
+  bool present = false;
+  // Motion time of the event the clocks start from: the end of the push, or the first step
+  // in which the robot touched the bar. -1: it never happened (the bar was never reached).
+  double event_time_s = -1;
+  // Recovery: from the event until the sensory state is back within Delta of a node of the
+  // graph's main cycle and stays there for one period (RecoveryClock). measured: a ruler
+  // graph was given; recovered: within the run (recovery_time_s -1 otherwise).
+  bool recovery_measured = false;
+  bool recovered = false;
+  double recovery_time_s = -1;
+  double max_distance = 0;  // the largest distance to the main cycle after the event (Delta units)
+  // After the event: the torso rolled past 60 deg, or lay on its back (torso_front_z > 0).
+  bool tipped_over = false;
+  double tip_time_s = -1;  // motion time it first did (-1: never)
+  // Largest contact normal force on any one FSR (N, the physical force, no sensor filter or
+  // noise) and largest servo torque magnitude (N m) in the 1 s after the event, and in the
+  // 1 s before it (the undisturbed crawl's own peaks, to compare with).
+  double peak_fsr_force_n = 0, peak_joint_torque_nm = 0;
+  double peak_fsr_force_before_n = 0, peak_joint_torque_before_nm = 0;
+};
+
 struct RunResult {
   bool ok = true;
   std::string error;  // why the run ended early (ok = false)
@@ -73,6 +97,7 @@ struct RunResult {
   std::vector<double> torso_roll_rad, torso_heading_rad;
   double wall_time_s = 0;
   GraphReplayStats graph;
+  DisturbanceStats disturbance;
 
   nlohmann::json to_json(bool with_series = false) const;
   // The inverse of to_json(with_series), also for a to_json(false) with "sample_period_s"

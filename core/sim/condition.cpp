@@ -4,11 +4,24 @@
 #include <charconv>
 #include <cmath>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "keyframes/io/input_error.h"
 
 namespace sg {
+
+const char* to_string(Condition::PushDirection d) {
+  switch (d) {
+    case Condition::PushDirection::Back:
+      return "back";
+    case Condition::PushDirection::Left:
+      return "left";
+    case Condition::PushDirection::Right:
+      return "right";
+  }
+  return "back";
+}
 
 namespace {
 
@@ -32,6 +45,59 @@ std::string format_number(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
+}
+
+// --- Disturbances (issue 16, item 2) ---
+
+// "A@B" -> {A, B}; a reason naming the expected form otherwise.
+std::pair<std::string, std::string> split_at(const std::string& key, const std::string& value,
+                                             const std::string& form, const std::string& label) {
+  const size_t at = value.find('@');
+  if (at == std::string::npos || value.find('@', at + 1) != std::string::npos || at == 0 ||
+      at + 1 == value.size())
+    throw InputError(label, 0,
+                     "'" + key + "' needs the form " + key + "=" + form + ", got '" + value + "'");
+  return {trim(value.substr(0, at)), trim(value.substr(at + 1))};
+}
+
+Condition::Push parse_push(const std::string& value, const std::string& label) {
+  const std::string form = "F@T[:back|left|right] (newtons at motion seconds), e.g. push=5@20";
+  std::string rest = value, direction = "back";
+  if (const size_t colon = value.find(':'); colon != std::string::npos) {
+    rest = trim(value.substr(0, colon));
+    direction = trim(value.substr(colon + 1));
+  }
+  const auto [force, start] = split_at("push", rest, form, label);
+  Condition::Push p;
+  p.force_n = parse_number("push", force, label);
+  if (p.force_n < 0 || p.force_n > 500)
+    throw InputError(label, 0, "push force must be in [0, 500] N, got " + force);
+  p.start_s = parse_number("push", start, label);
+  if (p.start_s < 0 || p.start_s > 1e6)
+    throw InputError(label, 0, "push time must be in [0, 1e6] s of motion, got " + start);
+  if (direction == "back")
+    p.direction = Condition::PushDirection::Back;
+  else if (direction == "left")
+    p.direction = Condition::PushDirection::Left;
+  else if (direction == "right")
+    p.direction = Condition::PushDirection::Right;
+  else
+    throw InputError(label, 0,
+                     "push direction must be back, left or right, got '" + direction + "'");
+  return p;
+}
+
+Condition::Obstacle parse_obstacle(const std::string& value, const std::string& label) {
+  const auto [height, distance] =
+      split_at("obstacle", value, "H@X (metres high, metres ahead), e.g. obstacle=0.02@0.3", label);
+  Condition::Obstacle o;
+  o.height_m = parse_number("obstacle", height, label);
+  if (o.height_m <= 0 || o.height_m > 0.5)
+    throw InputError(label, 0, "obstacle height must be in (0, 0.5] m, got " + height);
+  o.distance_m = parse_number("obstacle", distance, label);
+  if (o.distance_m < 0 || o.distance_m > 25)
+    throw InputError(label, 0, "obstacle distance must be in [0, 25] m, got " + distance);
+  return o;
 }
 
 }  // namespace
@@ -98,12 +164,18 @@ Condition Condition::parse(std::string_view spec, const std::string& label) {
     } else if (key == "noise") {
       no_value();
       c.servo_noise = true;
+    } else if (key == "push") {
+      need_value();
+      c.push = parse_push(value, label);
+    } else if (key == "obstacle") {
+      need_value();
+      c.obstacle = parse_obstacle(value, label);
     } else {
       throw InputError(
           label, 0,
           "unknown condition '" + key +
               "' (known: flat, friction=F, mass=M, slope=DEG, rough[:SEED], roughness=S, "
-              "noise)");
+              "noise, push=F@T[:back|left|right], obstacle=H@X)");
     }
   }
   return c;
@@ -118,6 +190,22 @@ std::string Condition::to_string() const {
     parts.push_back(rough_seed ? "rough:" + std::to_string(*rough_seed) : "rough");
   if (rough && rough_scale != 1.0) parts.push_back("roughness=" + format_number(rough_scale));
   if (servo_noise) parts.push_back("noise");
+  if (push) {
+    std::string p = "push=" + format_number(push->force_n);
+    p += "@";
+    p += format_number(push->start_s);
+    if (push->direction != PushDirection::Back) {
+      p += ":";
+      p += sg::to_string(push->direction);
+    }
+    parts.push_back(p);
+  }
+  if (obstacle) {
+    std::string o = "obstacle=" + format_number(obstacle->height_m);
+    o += "@";
+    o += format_number(obstacle->distance_m);
+    parts.push_back(o);
+  }
   if (parts.empty()) return "flat";
   std::string out = parts[0];
   for (size_t i = 1; i < parts.size(); ++i) out += "," + parts[i];

@@ -1,6 +1,7 @@
 // The environment a run happens in (paper Sec. III-B): a small, combinable spec such as
 // "flat", "friction=0.1", "mass=0.5", "slope=20", "rough", "rough:7", "roughness=0.5", "noise", or
-// "friction=0.3,slope=10". Parsed once; the terrain and the simulation read the fields.
+// "friction=0.3,slope=10", and the disturbances "push=5@20", "push=10@20:left", "obstacle=0.02@0.3"
+// (combinable: "rough,push=5@20"). Parsed once; the terrain and the simulation read the fields.
 #pragma once
 
 #include <cstdint>
@@ -22,11 +23,38 @@ struct Condition {
   double rough_scale = 1.0;
   bool servo_noise = false;  // Gaussian noise eta(v) on servo targets (Sec. III-C)
 
+  // Disturbances (issue 16, item 2: recovery time and damage; docs/simulation.md
+  // "Disturbances"). A push: "push=F@T[:DIR]", F newtons on the torso (root link) for
+  // kPushSeconds from motion time T, horizontal in the world: back = -x (against the crawl),
+  // left = +y, right = -y (the robot's left while it crawls along +x).
+  enum class PushDirection { Back, Left, Right };
+  struct Push {
+    double force_n = 0;
+    double start_s = 0;  // motion time (after settling)
+    PushDirection direction = PushDirection::Back;
+    bool operator==(const Push&) const = default;
+  };
+  static constexpr double kPushSeconds = 0.1;
+  std::optional<Push> push;
+  // A bar across the path: "obstacle=H@X", a static box H metres high, kObstacleDepth deep
+  // along x and kObstacleWidth wide along y, standing on the ground plane (tilted with a
+  // slope), its near face X metres ahead of the start centre of mass along the plane's +x.
+  struct Obstacle {
+    double height_m = 0;
+    double distance_m = 0;
+    bool operator==(const Obstacle&) const = default;
+  };
+  static constexpr double kObstacleDepth = 0.05;  // m
+  static constexpr double kObstacleWidth = 4.0;   // m
+  std::optional<Obstacle> obstacle;
+
   // Throws InputError(label, 0, reason) on an unknown key or a value out of range.
   static Condition parse(std::string_view spec, const std::string& label = "--condition");
   // Canonical spec: "flat" or the keys that differ from flat, in a fixed order.
   std::string to_string() const;
   bool operator==(const Condition&) const = default;
 };
+
+const char* to_string(Condition::PushDirection direction);  // "back", "left", "right"
 
 }  // namespace sg

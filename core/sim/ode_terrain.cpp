@@ -6,8 +6,37 @@
 namespace sg {
 
 OdeTerrain::~OdeTerrain() {
+  for (dGeomID g : obstacles_) dGeomDestroy(g);
   for (dGeomID g : tiles_) dGeomDestroy(g);
   if (plane_) dGeomDestroy(plane_);
+}
+
+namespace {
+
+dGeomID create_box_geom(const TerrainBox& t) {
+  dGeomID g = dCreateBox(nullptr, t.size.x(), t.size.y(), t.size.z());
+  dGeomSetPosition(g, t.center.x(), t.center.y(), t.center.z());
+  dMatrix3 r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r[i * 4 + j] = t.rotation(i, j);
+    r[i * 4 + 3] = 0;
+  }
+  dGeomSetRotation(g, r);
+  return g;
+}
+
+}  // namespace
+
+void OdeTerrain::add_obstacle(const TerrainBox& box) {
+  dGeomID g = create_box_geom(box);
+  dReal aabb[6];
+  dGeomGetAABB(g, aabb);
+  obstacles_.push_back(g);
+  obstacle_boxes_.push_back({aabb[0], aabb[1], aabb[2], aabb[3], aabb[4], aabb[5]});
+}
+
+bool OdeTerrain::is_obstacle(dGeomID geom) const {
+  return std::find(obstacles_.begin(), obstacles_.end(), geom) != obstacles_.end();
 }
 
 void OdeTerrain::build(const Terrain& terrain) {
@@ -16,14 +45,7 @@ void OdeTerrain::build(const Terrain& terrain) {
   double x_min = INFINITY, x_max = -INFINITY, y_min = INFINITY, y_max = -INFINITY;
   double extent = 0;
   for (const TerrainBox& t : terrain.tiles) {
-    dGeomID g = dCreateBox(nullptr, t.size.x(), t.size.y(), t.size.z());
-    dGeomSetPosition(g, t.center.x(), t.center.y(), t.center.z());
-    dMatrix3 r;
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) r[i * 4 + j] = t.rotation(i, j);
-      r[i * 4 + 3] = 0;
-    }
-    dGeomSetRotation(g, r);
+    dGeomID g = create_box_geom(t);
     dReal aabb[6];
     dGeomGetAABB(g, aabb);
     tiles_.push_back(g);

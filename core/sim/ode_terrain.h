@@ -33,10 +33,19 @@ class OdeTerrain {
   template <typename Visit>
   void for_each_near(const dReal aabb[6], Visit&& visit) {
     visit(plane_);
+    for (size_t i = 0; i < obstacles_.size(); ++i)
+      if (overlaps(obstacle_boxes_[i], aabb)) visit(obstacles_[i]);
     if (tiles_.empty()) return;
     gather(aabb);
     for (std::uint32_t t : candidates_) visit(tiles_[t]);
   }
+
+  // A bar of obstacle=H@X (added after the robot is placed: it stands relative to the start
+  // COM). Few, so visited by a box test rather than the cell grid.
+  void add_obstacle(const TerrainBox& box);
+  bool is_obstacle(dGeomID geom) const;
+  size_t obstacle_count() const { return obstacles_.size(); }
+  dGeomID obstacle(size_t i) const { return obstacles_[i]; }
 
   size_t tile_count() const { return tiles_.size(); }
   dGeomID plane() const { return plane_; }
@@ -44,6 +53,10 @@ class OdeTerrain {
 
  private:
   using Box = std::array<double, 6>;  // ODE AABB layout
+  static bool overlaps(const Box& b, const dReal aabb[6]) {
+    return !(b[0] > aabb[1] || b[1] < aabb[0] || b[2] > aabb[3] || b[3] < aabb[2] ||
+             b[4] > aabb[5] || b[5] < aabb[4]);
+  }
   // Fills candidates_ with the tiles overlapping aabb, ascending.
   void gather(const dReal aabb[6]);
   int cell_x(double x) const;
@@ -62,6 +75,8 @@ class OdeTerrain {
   std::vector<std::uint32_t> tile_stamp_;
   std::uint32_t stamp_ = 0;
   std::vector<std::uint32_t> candidates_;
+  std::vector<dGeomID> obstacles_;
+  std::vector<Box> obstacle_boxes_;
 };
 
 }  // namespace sg

@@ -72,6 +72,13 @@ struct Simulation::Impl {
   size_t max_contacts = kMinContacts;
   std::vector<ContactPoint> contact_points;
   Eigen::Vector3d start_com = Eigen::Vector3d::Zero();
+  // Disturbances: the motion clock's first step (-1: not started), the push's steps, whether
+  // the bar was touched in the last step, the hinge motors' target rates v_d.
+  long motion_start_step = -1;
+  long push_first_step = 0, push_steps = 0;
+  Eigen::Vector3d push = Eigen::Vector3d::Zero();
+  bool obstacle_touched = false;
+  Eigen::VectorXd motor_rates;
 
   Impl(const RobotModel& r, const Condition& c, const SimConfig& cfg)
       : robot(r),
@@ -187,6 +194,7 @@ struct Simulation::Impl {
       dJointID j = dJointCreateContact(world, contact_group, &c);
       dJointAttach(j, dGeomGetBody(a), dGeomGetBody(b));
       dJointSetFeedback(j, &feedback[active.size()]);
+      if (ground.is_obstacle(b)) obstacle_touched = true;
       const int fsr = static_cast<int>(tag - 1);
       active.push_back({fsr, body.geom_link[fsr], to_eigen(cg[i].pos), to_eigen(cg[i].normal)});
     }
@@ -219,7 +227,8 @@ struct Simulation::Impl {
       }
       const double u = std::clamp(drive / s.max_torque, -1.0, 1.0);
       const dJointID h = body.hinges[j];
-      dJointSetHingeParam(h, dParamVel, s.max_torque * u / b);
+      motor_rates[i] = s.max_torque * u / b;
+      dJointSetHingeParam(h, dParamVel, motor_rates[i]);
       dJointSetHingeParam(h, dParamFMax, s.max_torque);
     }
   }
@@ -351,7 +360,9 @@ struct Simulation::Impl {
     if (ode_failed)
       throw SimulationError(time, "ODE failed in an earlier step: this world cannot go on");
     apply_servos();
+    apply_push();
     active.clear();
+    obstacle_touched = false;
     try {
       // The whole step (collision included) draws from this world's own ODE random state.
       const OwnRandomState random(ode_random);
@@ -365,6 +376,43 @@ struct Simulation::Impl {
                             std::string("ODE failed inside the step (a non-finite "
                                         "or singular state): ") +
                                 e.what());
+    }
+  }
+
+  // push=F@T: the force on the torso during the steps [T, T + kPushSeconds) of motion time
+  // (whole steps, so a push lasts exactly kPushSeconds / dt steps).
+  void apply_push() {
+    push.setZero();
+    if (!condition.push || motion_start_step < 0) return;
+    const long k = steps - motion_start_step;
+    if (k < push_first_step || k >= push_first_step + push_steps) return;
+    const double f = condition.push->force_n;
+    switch (condition.push->direction) {
+      case Condition::PushDirection::Back:
+        push = Eigen::Vector3d(-f, 0, 0);
+        break;
+      case Condition::PushDirection::Left:
+        push = Eigen::Vector3d(0, f, 0);
+        break;
+      case Condition::PushDirection::Right:
+        push = Eigen::Vector3d(0, -f, 0);
+        break;
+    }
+    dBodyAddForce(body.bodies[0], push.x(), push.y(), push.z());
+  }
+
+  // obstacle=H@X: the bar, once the robot stands where it starts (X counts from its COM).
+  void add_obstacle() {
+    if (!condition.obstacle) return;
+    const TerrainBox bar = obstacle_bar(*condition.obstacle, terrain, start_com);
+    terrain.obstacles.push_back(bar);
+    ground.add_obstacle(bar);
+    for (dGeomID g : body.geoms) {
+      dContactGeom c;
+      if (dCollide(g, ground.obstacle(ground.obstacle_count() - 1), 1, &c, sizeof c) > 0)
+        throw std::invalid_argument("condition " + condition.to_string() +
+                                    ": the obstacle bar overlaps the robot where it starts; put "
+                                    "it further ahead");
     }
   }
 
@@ -415,8 +463,12 @@ Simulation::Simulation(const RobotModel& robot, const Condition& condition, cons
   s.servo_integral = Eigen::VectorXd::Zero(n);
   s.angles = s.true_angles = Eigen::VectorXd::Zero(n);
   s.forces = s.raw_forces = s.filtered_forces = Eigen::VectorXd::Zero(robot.fsr_count());
+  s.motor_rates = Eigen::VectorXd::Zero(n);
+  s.push_steps = std::lround(Condition::kPushSeconds / config.dt);
+  if (condition.push) s.push_first_step = std::lround(condition.push->start_s / config.dt);
   s.place(q0, start_rpy);
   s.start_com = s.com();
+  s.add_obstacle();
   set_servo_targets(q0);
   s.read_sensors();
 }
@@ -533,6 +585,36 @@ const Condition& Simulation::condition() const {
 
 void Simulation::apply_root_force(const Eigen::Vector3d& f) {
   dBodyAddForce(impl_->body.bodies[0], f.x(), f.y(), f.z());
+}
+
+void Simulation::start_motion_clock() {
+  impl_->motion_start_step = impl_->steps;
+}
+
+double Simulation::motion_time() const {
+  if (impl_->motion_start_step < 0) return -1;
+  return static_cast<double>(impl_->steps - impl_->motion_start_step) * impl_->config.dt;
+}
+
+Eigen::Vector3d Simulation::push_force() const {
+  return impl_->push;
+}
+
+bool Simulation::touching_obstacle() const {
+  return impl_->obstacle_touched;
+}
+
+Eigen::VectorXd Simulation::servo_torques() const {
+  const Impl& s = *impl_;
+  Eigen::VectorXd tau(static_cast<Eigen::Index>(s.robot.joints.size()));
+  for (size_t j = 0; j < s.robot.joints.size(); ++j) {
+    const ServoParams& p = s.robot.joints[j].servo;
+    const int i = static_cast<int>(j);
+    // ODE's hinge motor with CFM 1 / b solves force = b * (v_d - rate), within +-FMax.
+    tau[i] = std::clamp(servo_damping(p) * (s.motor_rates[i] - s.body.hinge_rate(i)), -p.max_torque,
+                        p.max_torque);
+  }
+  return tau;
 }
 
 std::uint64_t Simulation::state_hash() const {

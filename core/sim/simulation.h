@@ -119,8 +119,24 @@ class Simulation {
   const RobotModel& robot() const;
   const SimConfig& config() const;
   const Condition& condition() const;
-  // Pushes the root link (tests: sliding under low friction).
+  // Pushes the root link during the next step only (tests: sliding under low friction).
   void apply_root_force(const Eigen::Vector3d& force);
+
+  // Disturbances (condition push=F@T, obstacle=H@X; issue 16, item 2).
+  // The motion's clock starts now (the run loop calls it after settling): push=F@T pushes
+  // during the steps from motion time T to T + Condition::kPushSeconds. Before it is called
+  // no push happens.
+  void start_motion_clock();
+  // Seconds since start_motion_clock (negative before it was called).
+  double motion_time() const;
+  // The world force of the push on the torso during the last step (zero outside it).
+  Eigen::Vector3d push_force() const;
+  // Whether any robot geom touched the obstacle bar during the last step.
+  bool touching_obstacle() const;
+  // Each servo's motor torque during the last step, N m: b * (v_d - rate), the hinge motor ODE
+  // solved (apply_servos), limited to the stall torque. Not the gravity or contact loads the
+  // joint's other constraint rows carry.
+  Eigen::VectorXd servo_torques() const;
   // Hash of every body's position, orientation and velocity bits (determinism checks).
   std::uint64_t state_hash() const;
 

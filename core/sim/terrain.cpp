@@ -50,4 +50,18 @@ Terrain make_terrain(const Condition& condition, std::uint64_t run_seed,
   return t;
 }
 
+TerrainBox obstacle_bar(const Condition::Obstacle& obstacle, const Terrain& terrain,
+                        const Eigen::Vector3d& start_com) {
+  const Eigen::Matrix3d slope_rotation = rotation_from_rpy(0, -terrain.slope_rad, 0);
+  // The start COM in the plane's frame (x along the slope, z along its normal).
+  const Eigen::Vector3d com = slope_rotation.transpose() * start_com;
+  TerrainBox b;
+  b.size = Eigen::Vector3d(Condition::kObstacleDepth, Condition::kObstacleWidth, obstacle.height_m);
+  b.center = slope_rotation *
+             Eigen::Vector3d(com.x() + obstacle.distance_m + 0.5 * Condition::kObstacleDepth,
+                             com.y(), 0.5 * obstacle.height_m);
+  b.rotation = slope_rotation;
+  return b;
+}
+
 }  // namespace sg

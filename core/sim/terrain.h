@@ -32,10 +32,18 @@ struct Terrain {
   double slope_rad = 0;
   std::vector<TerrainBox> tiles;
   std::uint64_t seed = 0;  // the seed the tiles were drawn with (rough only)
+  // The bar of "obstacle=H@X" (condition.h). The Simulation adds it once it has placed the
+  // robot: X counts from the start centre of mass.
+  std::vector<TerrainBox> obstacles;
 };
 
 // run_seed is used for the tiles when the condition does not fix a terrain seed.
 Terrain make_terrain(const Condition& condition, std::uint64_t run_seed,
                      const RoughTerrainRecipe& recipe = {});
+
+// The bar of obstacle=H@X: on the terrain's plane (tilted with a slope), its near face X
+// metres ahead of start_com along the plane's +x, centred on the start COM's y.
+TerrainBox obstacle_bar(const Condition::Obstacle& obstacle, const Terrain& terrain,
+                        const Eigen::Vector3d& start_com);
 
 }  // namespace sg

@@ -299,7 +299,7 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
   const std::string play = "play --motion " + motion + " --json " + out + " ";
   expect_bad_input(run(dir, play + "--condition foo=1"), "--condition: ",
                    "unknown condition 'foo' (known: flat, friction=F, mass=M, slope=DEG, "
-                   "rough[:SEED], roughness=S, noise)");
+                   "rough[:SEED], roughness=S, noise");
   // The engine options of paper (and sweep): checked before anything is written.
   const std::string paper_out = dir / "paper";
   expect_bad_input(run(dir, "paper --quick --engine pbs --out " + paper_out),

@@ -54,7 +54,8 @@ TEST(Condition, RejectsBadSpecs) {
 TEST(Condition, RejectsUnknownRepeatedAndNonFiniteItems) {
   expect_bad("foo=1",
              "unknown condition 'foo' (known: flat, friction=F, mass=M, slope=DEG, "
-             "rough[:SEED], roughness=S, noise)");
+             "rough[:SEED], roughness=S, noise");
+  expect_bad("foo=1", "push=F@T[:back|left|right], obstacle=H@X");
   expect_bad("friction=0.1,friction=0.5", "'friction' is given twice");
   expect_bad("rough,rough:3", "'rough' is given twice");
   expect_bad("noise=1", "takes no value");
@@ -65,6 +66,79 @@ TEST(Condition, RejectsUnknownRepeatedAndNonFiniteItems) {
   expect_bad("slope=1e400", "needs a number");
   expect_bad("rough:-1", "seed must be a non-negative integer");
   expect_bad("rough:99999999999999999999", "seed must be a non-negative integer");
+}
+
+// Disturbances (issue 16, item 2): a push on the torso and a bar across the path, combinable
+// with the rest, round-tripping through to_string.
+TEST(Condition, ParsesPushesAndObstacles) {
+  const Condition p = Condition::parse("rough,push=5@20");
+  ASSERT_TRUE(p.push.has_value());
+  EXPECT_TRUE(p.rough);
+  EXPECT_DOUBLE_EQ(p.push->force_n, 5);
+  EXPECT_DOUBLE_EQ(p.push->start_s, 20);
+  EXPECT_EQ(p.push->direction, Condition::PushDirection::Back);
+  EXPECT_EQ(p.to_string(), "rough,push=5@20");
+  EXPECT_EQ(Condition::parse("push=10@2.5:left").push->direction, Condition::PushDirection::Left);
+  EXPECT_EQ(Condition::parse("push=10@2.5:right").push->direction, Condition::PushDirection::Right);
+  EXPECT_EQ(Condition::parse("push=10@2.5:back").to_string(), "push=10@2.5");
+  EXPECT_DOUBLE_EQ(Condition::parse("push=0@0").push->force_n, 0);  // the study's baseline
+  const Condition o = Condition::parse("slope=10,obstacle=0.02@0.3");
+  ASSERT_TRUE(o.obstacle.has_value());
+  EXPECT_DOUBLE_EQ(o.obstacle->height_m, 0.02);
+  EXPECT_DOUBLE_EQ(o.obstacle->distance_m, 0.3);
+  EXPECT_FALSE(o.push.has_value());
+  for (const char* spec :
+       {"push=5@20", "push=40@20:left", "push=7.5@0.25:right,noise", "obstacle=0.005@0.3",
+        "friction=0.5,slope=-5,obstacle=0.04@1", "rough:3,push=20@20,obstacle=0.01@0.3"}) {
+    const Condition c = Condition::parse(spec);
+    EXPECT_EQ(Condition::parse(c.to_string()), c) << spec;
+    EXPECT_EQ(c.to_string(), spec);
+  }
+  EXPECT_FALSE(Condition::parse("flat").push.has_value());
+}
+
+TEST(Condition, RejectsBadPushesAndObstacles) {
+  expect_bad("push", "'push' needs a value");
+  expect_bad("push=5", "'push' needs the form push=F@T");
+  expect_bad("push=5@", "'push' needs the form push=F@T");
+  expect_bad("push=@20", "'push' needs the form push=F@T");
+  expect_bad("push=5@20@3", "'push' needs the form push=F@T");
+  expect_bad("push=five@20", "'push' needs a number, got 'five'");
+  expect_bad("push=5@later", "'push' needs a number, got 'later'");
+  expect_bad("push=-5@20", "push force must be in [0, 500] N, got -5");
+  expect_bad("push=1000@20", "push force must be in [0, 500] N");
+  expect_bad("push=5@-1", "push time must be in [0, 1e6] s");
+  expect_bad("push=5@20:up", "push direction must be back, left or right, got 'up'");
+  expect_bad("push=5@20:", "push direction must be back, left or right, got ''");
+  expect_bad("push=nan@20", "needs a number");
+  expect_bad("push=5@20,push=6@30", "'push' is given twice");
+  expect_bad("obstacle", "'obstacle' needs a value");
+  expect_bad("obstacle=0.02", "'obstacle' needs the form obstacle=H@X");
+  expect_bad("obstacle=0@0.3", "obstacle height must be in (0, 0.5] m, got 0");
+  expect_bad("obstacle=1@0.3", "obstacle height must be in (0, 0.5] m");
+  expect_bad("obstacle=0.02@-0.3", "obstacle distance must be in [0, 25] m");
+  expect_bad("obstacle=0.02@inf", "needs a number");
+}
+
+// The bar stands on the plane, its near face X ahead of the start COM, tilted with a slope.
+TEST(Obstacle, StandsOnThePlaneAheadOfTheStartCom) {
+  const Condition flat = Condition::parse("obstacle=0.03@0.3");
+  const Terrain t = make_terrain(flat, 1);
+  EXPECT_TRUE(t.obstacles.empty());  // placed by the Simulation, which knows the COM
+  const TerrainBox b = obstacle_bar(*flat.obstacle, t, Eigen::Vector3d(0.1, 0.2, 0.15));
+  EXPECT_NEAR(b.center.x() - 0.5 * b.size.x(), 0.4, 1e-12);
+  EXPECT_NEAR(b.center.y(), 0.2, 1e-12);
+  EXPECT_NEAR(b.center.z(), 0.015, 1e-12);
+  EXPECT_NEAR(b.size.z(), 0.03, 1e-12);
+  EXPECT_GE(b.size.y(), 2.0);
+  const Condition sloped = Condition::parse("slope=20,obstacle=0.03@0.3");
+  const Terrain ts = make_terrain(sloped, 1);
+  const TerrainBox s = obstacle_bar(*sloped.obstacle, ts, Eigen::Vector3d::Zero());
+  // Its centre is half its height above the plane, 0.3 m + half its depth along it.
+  EXPECT_NEAR(ts.plane_normal.dot(s.center), 0.015, 1e-12);
+  const Eigen::Vector3d along(std::cos(ts.slope_rad), 0, std::sin(ts.slope_rad));
+  EXPECT_NEAR(along.dot(s.center), 0.3 + 0.5 * s.size.x(), 1e-12);
+  EXPECT_NEAR((s.rotation * Eigen::Vector3d::UnitZ() - ts.plane_normal).norm(), 0, 1e-12);
 }
 
 TEST(RoughTerrain, FollowsThePapersRecipe) {
