@@ -88,7 +88,7 @@ TEST(Condition, ParsesPushesAndObstacles) {
   EXPECT_DOUBLE_EQ(o.obstacle->distance_m, 0.3);
   EXPECT_FALSE(o.push.has_value());
   for (const char* spec :
-       {"push=5@20", "push=40@20:left", "push=7.5@0.25:right,noise", "obstacle=0.005@0.3",
+       {"push=5@20", "push=40@20:left", "noise,push=7.5@0.25:right", "obstacle=0.005@0.3",
         "friction=0.5,slope=-5,obstacle=0.04@1", "rough:3,push=20@20,obstacle=0.01@0.3"}) {
     const Condition c = Condition::parse(spec);
     EXPECT_EQ(Condition::parse(c.to_string()), c) << spec;
