@@ -46,19 +46,42 @@ double RecoveryRuler::distance(const SensoryState& state) const {
   return best;
 }
 
-RecoveryClock::RecoveryClock(double event_time, double Delta, double hold)
-    : event_(event_time), Delta_(Delta), hold_(hold) {}
+RecoveryClock::RecoveryClock(double event_time, double Delta, double hold, double min_fraction)
+    : event_(event_time), Delta_(Delta), hold_(hold), min_fraction_(min_fraction) {}
+
+double RecoveryClock::known_fraction_before() const {
+  if (before_.empty()) return NAN;
+  double in = 0;
+  for (const auto& [t, ok] : before_) in += ok ? 1 : 0;
+  return in / static_cast<double>(before_.size());
+}
 
 void RecoveryClock::add(double time, double distance) {
-  if (time < event_ || recovered_) return;
-  max_distance_ = std::max(max_distance_, distance);
-  if (distance > Delta_) {
-    streak_start_ = -1;
+  const bool within = distance <= Delta_;
+  // A hair of slack: sample times add up in floating point.
+  constexpr double kSlack = 1e-9;
+  if (time < event_) {
+    before_.emplace_back(time, within);
+    while (!before_.empty() && before_.front().first < time - hold_ - kSlack) before_.pop_front();
     return;
   }
-  if (streak_start_ < 0) streak_start_ = time;
-  // A hair of slack: samples every k steps add their times up in floating point.
-  if (time - streak_start_ >= hold_ - 1e-9) recovered_ = true;
+  if (recovered_) return;
+  max_distance_ = std::max(max_distance_, distance);
+  window_.emplace_back(time, within);
+  // The window starts at a sample within Delta.
+  while (!window_.empty() && !window_.front().second) window_.pop_front();
+  while (!window_.empty() && window_.back().first - window_.front().first >= hold_ - kSlack) {
+    // [front, back] spans a hold: is it mostly within?
+    double in = 0;
+    for (const auto& [t, ok] : window_) in += ok ? 1 : 0;
+    if (in >= min_fraction_ * static_cast<double>(window_.size()) - kSlack) {
+      recovered_ = true;
+      recovered_at_ = window_.front().first;
+      return;
+    }
+    window_.pop_front();
+    while (!window_.empty() && !window_.front().second) window_.pop_front();
+  }
 }
 
 DisturbanceObserver::DisturbanceObserver(const Condition& condition, const RecoveryRuler* ruler,
@@ -94,8 +117,19 @@ bool DisturbanceObserver::after_step(const Simulation& sim, long steps_done) {
       out_.peak_fsr_force_before_n = *std::max_element(force_ring_.begin(), force_ring_.end());
       out_.peak_joint_torque_before_nm =
           *std::max_element(torque_ring_.begin(), torque_ring_.end());
-      if (ruler_) clock_.emplace(t, ruler_->Delta(), ruler_->period() > 0 ? ruler_->period() : 1.0);
+      if (ruler_) {
+        clock_.emplace(t, ruler_->Delta(), ruler_->period() > 0 ? ruler_->period() : 1.0,
+                       kKnownFraction);
+        for (const auto& [time, distance] : recent_) clock_->add(time, distance);
+      }
     } else {
+      // The undisturbed crawl's distances over the last period, for known_fraction_before.
+      if (ruler_ && steps_done % sample_every_ == 0) {
+        recent_.emplace_back(
+            t, ruler_->distance(SensoryState{sim.joint_angles(), sim.fsr_forces(), t}));
+        const double hold = ruler_->period() > 0 ? ruler_->period() : 1.0;
+        while (recent_.front().first < t - hold - 1e-9) recent_.pop_front();
+      }
       if (!force_ring_.empty()) {
         force_ring_[ring_next_] = force;
         torque_ring_[ring_next_] = torque;
@@ -123,6 +157,7 @@ void DisturbanceObserver::finish(const Simulation& sim) {
     out_.recovered = clock_->recovered();
     out_.recovery_time_s = clock_->recovery_time();
     out_.max_distance = clock_->max_distance();
+    out_.known_fraction_before = clock_->known_fraction_before();
   }
 }
 

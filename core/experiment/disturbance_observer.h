@@ -11,7 +11,9 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <deque>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/experiment/run_loop.h"
@@ -52,21 +54,26 @@ class RecoveryRuler {
   double Delta_ = 2.0, period_ = 0.0;
 };
 
-// Recovery from a stream of (motion time, distance) samples: the first time t_r at or after
-// the event from which every sample up to t_r + hold is within Delta (the streak may end with
-// the run only if it lasted hold). recovery_time = t_r - event.
+// Recovery from a stream of (motion time, distance) samples taken at a fixed spacing: the first
+// time t_r at or after the event such that, of the samples in [t_r, t_r + hold], at least
+// min_fraction are within Delta, the first of them included (min_fraction 1: every one).
+// recovery_time = t_r - event. Before the event the clock only keeps the share of samples
+// within Delta over the last hold: the undisturbed motion's own (known_fraction_before).
 class RecoveryClock {
  public:
-  RecoveryClock(double event_time, double Delta, double hold);
+  RecoveryClock(double event_time, double Delta, double hold, double min_fraction = 1.0);
   void add(double time, double distance);
   bool recovered() const { return recovered_; }
-  double recovery_time() const { return recovered_ ? streak_start_ - event_ : -1.0; }
+  double recovery_time() const { return recovered_ ? recovered_at_ - event_ : -1.0; }
   double max_distance() const { return max_distance_; }
+  double known_fraction_before() const;
 
  private:
-  double event_, Delta_, hold_;
-  double streak_start_ = -1;
+  double event_, Delta_, hold_, min_fraction_;
+  std::deque<std::pair<double, bool>> window_;  // (time, within Delta), after the event
+  std::deque<std::pair<double, bool>> before_;  // the same over the last hold before it
   bool recovered_ = false;
+  double recovered_at_ = -1;
   double max_distance_ = 0;
 };
 
@@ -74,6 +81,9 @@ class DisturbanceObserver : public RunObserver {
  public:
   static constexpr double kPeakWindow = 1.0;             // s after (and before) the event
   static constexpr double kTipRoll = 60.0 * M_PI / 180;  // as RunResult::fall_time_s
+  // The share of a period's samples within Delta that counts as back on the cycle
+  // (docs/interpretation.md, "Recovery time": a majority, fixed before the reported seeds).
+  static constexpr double kKnownFraction = 0.5;
   // ruler may be null (then recovery is not measured); out must outlive the run.
   // sample_every: steps between the ruler's distance samples.
   DisturbanceObserver(const Condition& condition, const RecoveryRuler* ruler, int sample_every,
@@ -88,6 +98,7 @@ class DisturbanceObserver : public RunObserver {
   int sample_every_;
   DisturbanceStats& out_;
   std::optional<RecoveryClock> clock_;
+  std::deque<std::pair<double, double>> recent_;  // (time, distance) over the last period
   // Per step of the last kPeakWindow before the event: the peaks, in a ring.
   std::vector<double> force_ring_, torque_ring_;
   std::size_t ring_next_ = 0;

@@ -167,20 +167,21 @@ std::vector<DisturbanceSummary> summarise(const std::vector<DisturbanceRun>& run
 std::string disturbance_runs_csv(const std::vector<DisturbanceRun>& runs) {
   std::string out =
       "family,x,condition,mode,seed,ok,event_time_s,recovered,recovery_time_s,max_distance,"
+      "known_fraction_before,"
       "tipped_over,tip_time_s,fall_time_s,peak_fsr_force_n,peak_joint_torque_nm,"
       "peak_fsr_force_before_n,peak_joint_torque_before_nm,forward_progress_m\n";
   char line[512];
   for (const DisturbanceRun& r : runs) {
     const DisturbanceStats& d = r.run.disturbance;
     std::snprintf(line, sizeof line,
-                  "%s,%g,\"%s\",%s,%llu,%d,%.3f,%d,%.3f,%.3f,%d,%.3f,%.3f,%.2f,%.3f,%.2f,%.3f,"
+                  "%s,%g,\"%s\",%s,%llu,%d,%.3f,%d,%.3f,%.3f,%.3f,%d,%.3f,%.3f,%.2f,%.3f,%.2f,%.3f,"
                   "%.4f\n",
                   r.disturbance.family.c_str(), r.disturbance.x, r.disturbance.condition.c_str(),
                   r.mode.c_str(), static_cast<unsigned long long>(r.run.seed), r.run.ok ? 1 : 0,
                   d.event_time_s, d.recovered ? 1 : 0, d.recovery_time_s, d.max_distance,
-                  d.tipped_over ? 1 : 0, d.tip_time_s, r.run.fall_time_s, d.peak_fsr_force_n,
-                  d.peak_joint_torque_nm, d.peak_fsr_force_before_n, d.peak_joint_torque_before_nm,
-                  r.run.forward_progress_m);
+                  d.known_fraction_before, d.tipped_over ? 1 : 0, d.tip_time_s, r.run.fall_time_s,
+                  d.peak_fsr_force_n, d.peak_joint_torque_nm, d.peak_fsr_force_before_n,
+                  d.peak_joint_torque_before_nm, r.run.forward_progress_m);
     out += line;
   }
   return out;

@@ -89,6 +89,7 @@ nlohmann::json RunResult::to_json(bool with_series) const {
                         {"recovered", d.recovered},
                         {"recovery_time_s", d.recovery_time_s},
                         {"max_distance", d.max_distance},
+                        {"known_fraction_before", d.known_fraction_before},
                         {"tipped_over", d.tipped_over},
                         {"tip_time_s", d.tip_time_s},
                         {"peak_fsr_force_n", d.peak_fsr_force_n},
@@ -168,6 +169,9 @@ RunResult RunResult::from_json(const nlohmann::json& j) {
     d.recovered = dj->at("recovered").get<bool>();
     d.recovery_time_s = dj->at("recovery_time_s").get<double>();
     d.max_distance = dj->at("max_distance").get<double>();
+    // NaN is written as null.
+    const nlohmann::json& kf = dj->at("known_fraction_before");
+    d.known_fraction_before = kf.is_null() ? NAN : kf.get<double>();
     d.tipped_over = dj->at("tipped_over").get<bool>();
     d.tip_time_s = dj->at("tip_time_s").get<double>();
     d.peak_fsr_force_n = dj->at("peak_fsr_force_n").get<double>();

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <cstdint>
 // The declarations only: the full header costs seconds of compile time in every includer.
 #include <nlohmann/json_fwd.hpp>
@@ -53,6 +54,9 @@ struct DisturbanceStats {
   bool recovered = false;
   double recovery_time_s = -1;
   double max_distance = 0;  // the largest distance to the main cycle after the event (Delta units)
+  // The share of samples within Delta over the period before the event (the undisturbed
+  // motion's own; NaN when not measured).
+  double known_fraction_before = NAN;
   // After the event: the torso rolled past 60 deg, or lay on its back (torso_front_z > 0).
   bool tipped_over = false;
   double tip_time_s = -1;  // motion time it first did (-1: never)

@@ -134,6 +134,16 @@ TEST(RecoveryClock, NeedsOneHoldPeriodWithinDelta) {
   EXPECT_TRUE(clock.recovered());
   EXPECT_NEAR(clock.recovery_time(), 1.7, 1e-9);
   EXPECT_DOUBLE_EQ(clock.max_distance(), 4);
+  EXPECT_DOUBLE_EQ(clock.known_fraction_before(), 0);  // the samples before 10 s were at 5
+
+  // A majority within Delta is enough: the one sample out at 11.6 s no longer resets it.
+  RecoveryClock majority(10.0, 2.0, 1.5, 0.5);
+  for (int i = 0; i <= 200; ++i) {
+    const double t = 0.1 * i;
+    majority.add(t, t < 11.0 - 1e-9 ? 4.0 : (t > 11.55 && t < 11.65 ? 3.0 : 1.0));
+  }
+  EXPECT_NEAR(majority.recovery_time(), 1.0, 1e-9);
+  EXPECT_NEAR(majority.known_fraction_before(), 0, 1e-12);
 
   RecoveryClock short_run(10.0, 2.0, 1.5);
   for (int i = 100; i <= 120; ++i) short_run.add(0.1 * i, i < 110 ? 3.0 : 1.0);  // in 1.0 s only
@@ -213,6 +223,8 @@ TEST(DisturbanceObserver, MeasuresAPushedCrawlAndRoundTrips) {
   EXPECT_EQ(b.recovered, d.recovered);
   EXPECT_EQ(b.recovery_time_s, d.recovery_time_s);
   EXPECT_EQ(b.max_distance, d.max_distance);
+  EXPECT_TRUE(d.known_fraction_before >= 0 && d.known_fraction_before <= 1);
+  EXPECT_EQ(b.known_fraction_before, d.known_fraction_before);
   EXPECT_EQ(b.tipped_over, d.tipped_over);
   EXPECT_EQ(b.peak_fsr_force_n, d.peak_fsr_force_n);
   EXPECT_EQ(b.peak_joint_torque_nm, d.peak_joint_torque_nm);
