@@ -20,6 +20,7 @@
 #include "core/graph/graph_pruning.h"
 #include "keyframes/io/atomic_file.h"
 #include "keyframes/io/input_error.h"
+#include "keyframes/io/input_file.h"
 #include "render/line_chart.h"
 #include "render/plots.h"
 
@@ -41,9 +42,11 @@ const std::vector<OptionSpec> kOptions = {
     {"directions", true, "D,...", "push directions: back, left, right (default back,left)"},
     {"heights", true, "H,...", "obstacle heights in metres (default 0.005,0.01,0.02,0.03,0.04)"},
     {"obstacle-at", true, "X", "metres from the start COM to the bar (default 0.3)"},
+    {"from", true, "RUNS.json",
+     "no runs: the tables and figures again from an earlier study's disturbance_runs.json"},
     {"base", true, "C", "condition every disturbance is combined with (default flat)"},
     {"known", true, "cycle|all",
-     "known crawling states: the graph's main cycle (default) or all its offline nodes"},
+     "known crawling states: all the graph's offline nodes (default) or its main cycle"},
     study_option::jobs(),
     study_option::motion(),
     study_option::robot(),
@@ -81,7 +84,7 @@ PlotImage recovery_figure(const std::vector<DisturbanceSummary>& summary, bool p
   LineChart chart;
   chart.title = title;
   chart.x_title = x_title;
-  chart.y_title = "median recovery time (s), recovered runs";
+  chart.y_title = "median recovery time (s), recovered runs; no dot: none recovered";
   std::vector<std::string> families;
   for (const DisturbanceSummary& s : summary)
     if ((s.disturbance.family != "obstacle") == pushes &&
@@ -129,8 +132,8 @@ int cmd_disturbance_study(const Arguments& argv) {
             "Recovery time and damage after a push on the torso (condition push=F@T:DIR) and\n"
             "after a bar across the path (obstacle=H@X), open-loop against graph replay, per\n"
             "seed. Recovery: from the end of the push, or the first touch of the bar, until the\n"
-            "encoders and FSRs are within Delta of a node of the graph's main cycle and stay\n"
-            "there for one period (the graph as a ruler for both modes). Writes\n"
+            "encoders and FSRs are within Delta of an offline node of the graph for a majority\n"
+            "of one period (the graph as a ruler for both modes). Writes\n"
             "DIR/disturbance_runs.csv, disturbance_summary.csv, disturbance_summary.md,\n"
             "disturbance_runs.json and the figures recovery_push.png/.svg and\n"
             "recovery_obstacle.png/.svg.",
@@ -147,7 +150,7 @@ int cmd_disturbance_study(const Arguments& argv) {
   spec.obstacle_distance = args.get_double("obstacle-at", 0.3);
   spec.base_condition = args.get("base", "flat");
   spec.duration = args.get_double("duration", 50);
-  const std::string known = args.get("known", "cycle");
+  const std::string known = args.get("known", "all");
   if (known != "cycle" && known != "all")
     throw InputError(kCommand, 0, "--known must be cycle or all, got '" + known + "'");
   spec.all_nodes_known = known == "all";
@@ -163,12 +166,27 @@ int cmd_disturbance_study(const Arguments& argv) {
   } catch (const InputError& e) {
     throw InputError(kCommand, 0, std::string("a disturbance does not parse: ") + e.what());
   }
+  std::vector<DisturbanceRun> runs;
+  if (args.has("from")) {
+    const std::string path = args.get("from");
+    try {
+      for (const nlohmann::json& r : nlohmann::json::parse(read_input_file(path))) {
+        const RunResult run = RunResult::from_json(r.at("run"));
+        runs.push_back({{r.at("family").get<std::string>(), r.at("x").get<double>(), run.condition},
+                        r.at("mode").get<std::string>(),
+                        run});
+      }
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(path, 0, std::string("not a disturbance_runs.json: ") + e.what());
+    }
+    create_output_folder(in.out);
+  }
   std::optional<MotionGraph> loaded;
-  if (args.has("graph"))
+  if (args.has("graph") && !args.has("from"))
     loaded.emplace(
         load_graph_for_robot(args.get("graph"), in.robot.joint_names(), in.robot.fsr_names()));
-  create_output_folder(in.out);
-  if (!loaded) {
+  if (!args.has("from")) create_output_folder(in.out);
+  if (!loaded && !args.has("from")) {
     std::printf("recording the graph (100 executions, flat, seed 1)...\n");
     RecordOptions record;
     RecordResult r = record_graph(in.robot, in.motion, Condition{}, SimConfig{}, record);
@@ -179,13 +197,13 @@ int cmd_disturbance_study(const Arguments& argv) {
     save_graph(*r.graph, (in.out / "graph.json").string());
     loaded.emplace(std::move(*r.graph));
   }
-  const MotionGraph graph = prune_unless_pruned(*loaded);
-
-  ProgressBar bar("disturbance-study");
-  const std::vector<DisturbanceRun> runs =
-      run_disturbance_study(in.robot, in.motion, graph, spec, in.jobs,
-                            [&](int done, int total) { bar.update(double(done) / total); });
-  bar.finish();
+  if (!args.has("from")) {
+    const MotionGraph graph = prune_unless_pruned(*loaded);
+    ProgressBar bar("disturbance-study");
+    runs = run_disturbance_study(in.robot, in.motion, graph, spec, in.jobs,
+                                 [&](int done, int total) { bar.update(double(done) / total); });
+    bar.finish();
+  }
   const std::vector<DisturbanceSummary> summary = summarise(runs);
   write_file_atomically((in.out / "disturbance_runs.csv").string(), disturbance_runs_csv(runs));
   write_file_atomically((in.out / "disturbance_summary.csv").string(),

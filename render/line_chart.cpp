@@ -81,7 +81,12 @@ void draw(cairo_t* cr, double w, double h, const LineChart& c) {
   for (const ChartNote& note : c.notes) {
     if (!std::isfinite(note.x) || !std::isfinite(note.y)) continue;
     set_colour(cr, note.colour);
-    draw_text(cr, a.x_px(note.x) + 7, a.y_px(note.y) - 7, note.text, 11);
+    // Left of the point when it would run past the plot's right edge (into the legend).
+    const double px = a.x_px(note.x), py = a.y_px(note.y) + (note.below ? 17 : -7);
+    if (px + 7 + text_width(cr, note.text, 11) > a.right)
+      draw_text(cr, px - 7, py, note.text, 11, Align::Right);
+    else
+      draw_text(cr, px + 7, py, note.text, 11);
   }
   cairo_restore(cr);
   double y = a.top + 14;

@@ -22,6 +22,7 @@ struct ChartNote {
   double x = 0, y = 0;
   std::string text;
   unsigned colour = 0x000000;
+  bool below = false;  // under the point rather than above it
 };
 
 struct LineChart {

@@ -25,7 +25,7 @@ struct DisturbanceStudySpec {
   std::string base_condition = "flat";  // combined with every disturbance ("slope=10")
   std::vector<std::uint64_t> seeds{101, 102, 103, 104, 105};
   double duration = 50;          // s per run
-  bool all_nodes_known = false;  // RunOptions::recovery_all_nodes
+  bool all_nodes_known = true;  // RunOptions::recovery_all_nodes
 };
 
 // One condition of the study: its spec and the x of its figure (newtons, or centimetres).

@@ -49,9 +49,9 @@ struct RunOptions {
   // RunResult::disturbance (DisturbanceObserver); recovery is measured against this graph's
   // main cycle. Open-loop: not measured when null; graph replay: the replayed graph when null.
   const MotionGraph* recovery_ruler = nullptr;
-  // Which of its nodes are known states (RecoveryRuler::Nodes): the main cycle (false) or
-  // every offline node (true).
-  bool recovery_all_nodes = false;
+  // Which of its nodes are known states (RecoveryRuler::Nodes): every offline node (true,
+  // chosen on training seeds: docs/interpretation.md "Recovery time") or the main cycle.
+  bool recovery_all_nodes = true;
 };
 
 // Never throws for a run that blows up: the result then has ok = false and the error.
