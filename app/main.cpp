@@ -31,12 +31,12 @@ const Command kCommands[] = {
      "parameters x conditions x seeds, open-loop and graph replay, resumable (robustness study)"},
     {"tune-noise", sg::cmd_tune_noise,
      "the paper's genetic algorithm for the servo noise eta(v) (Sec. III-C), on the engines"},
-    {"disturbance-study", sg::cmd_disturbance_study,
-     "recovery time and damage after pushes and obstacles, open-loop vs graph (issue 16)"},
     {"run-job", sg::cmd_run_job,
      "one job of paper or sweep, as --engine slurm or parallel runs it (docs/scaling.md)"},
     {"convert", sg::cmd_convert,
      "convert a motion between JSON, Webots .motion and CSV of q(t), by file extension"},
+    {"disturbance-study", sg::cmd_disturbance_study,
+     "recovery time and damage after pushes and obstacles, open-loop vs graph (issue 16)"},
 };
 
 void print_usage(std::FILE* out) {

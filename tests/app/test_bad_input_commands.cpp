@@ -339,7 +339,7 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
                    "--condition: ", "'noise' applies to graph replay");
   expect_bad_input(run(dir, "frobnicate --json " + out), "sensegraph: ",
                    "unknown command 'frobnicate' (commands: play, record, replay, paper, figures, "
-                   "snapshot, gui, inspect, timestep-study, sweep, tune-noise, run-job, convert)");
+                   "snapshot, gui, inspect, timestep-study, sweep, tune-noise, run-job, convert, disturbance-study)");
   EXPECT_FALSE(fs::exists(out));
   const std::string study = "timestep-study --out " + (dir / "study") + " ";
   expect_bad_input(run(dir, study + "--settings 1:20"),
