@@ -6,11 +6,13 @@
 #include <nlohmann/json.hpp>
 
 #include "core/experiment/disturbance_observer.h"
+#include "core/experiment/disturbance_study.h"
 #include "core/experiment/graph_runs.h"
 #include "core/experiment/keyframe_source.h"
 #include "core/experiment/open_loop_run.h"
 #include "core/experiment/run_loop.h"
 #include "core/sim/simulation.h"
+#include "keyframes/io/input_error.h"
 #include "tests/core/robot_fixture.h"
 
 namespace sg {
@@ -235,6 +237,47 @@ TEST(DisturbanceObserver, MeasuresAPushedCrawlAndRoundTrips) {
   const RunResult plain = run_open_loop(test::humanoid(), crawl, Condition{}, config, options);
   EXPECT_FALSE(plain.disturbance.present);
   EXPECT_FALSE(plain.to_json().contains("disturbance"));
+}
+
+// The study's cases are canonical condition specs, and its summary counts what it should on
+// hand-made results.
+TEST(DisturbanceStudy, CasesAndSummary) {
+  DisturbanceStudySpec spec;
+  spec.push_forces = {0, 10};
+  spec.push_directions = {"back", "left"};
+  spec.obstacle_heights = {0.02};
+  spec.base_condition = "slope=10";
+  const std::vector<DisturbanceCase> cases = disturbance_cases(spec);
+  ASSERT_EQ(cases.size(), 5u);
+  EXPECT_EQ(cases[0].condition, "slope=10,push=0@20");
+  EXPECT_EQ(cases[3].condition, "slope=10,push=10@20:left");
+  EXPECT_EQ(cases[3].family, "push left");
+  EXPECT_EQ(cases[4].condition, "slope=10,obstacle=0.02@0.3");
+  EXPECT_DOUBLE_EQ(cases[4].x, 2);  // centimetres on the figure
+  spec.push_directions = {"up"};
+  EXPECT_THROW(disturbance_cases(spec), InputError);
+
+  std::vector<DisturbanceRun> runs;
+  for (int seed = 0; seed < 4; ++seed) {
+    DisturbanceRun r{cases[1], "graph", {}};
+    DisturbanceStats& d = r.run.disturbance;
+    d.present = true;
+    d.event_time_s = seed == 3 ? -1 : 20.1;  // the last one never had its event
+    d.recovered = seed < 2;
+    d.recovery_time_s = seed == 0 ? 0.5 : (seed == 1 ? 1.5 : -1);
+    d.tipped_over = seed == 2;
+    d.peak_fsr_force_n = 10.0 * (seed + 1);
+    runs.push_back(r);
+  }
+  const std::vector<DisturbanceSummary> summary = summarise(runs);
+  ASSERT_EQ(summary.size(), 1u);
+  const DisturbanceSummary& s = summary[0];
+  EXPECT_EQ(s.runs, 4);
+  EXPECT_EQ(s.events, 3);
+  EXPECT_EQ(s.recovered, 2);
+  EXPECT_EQ(s.tipped, 1);
+  EXPECT_DOUBLE_EQ(s.median_recovery_s, 1.0);
+  EXPECT_DOUBLE_EQ(s.mean_peak_force_n, 20.0);  // over the three runs with an event
 }
 
 }  // namespace
