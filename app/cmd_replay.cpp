@@ -19,7 +19,7 @@ const std::vector<OptionSpec> kOptions = {
     sim_option::graph(),
     sim_option::condition(
         "environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], roughness=S, noise, "
-        "sensor_noise=S"),
+        "sensor_noise=S, push=F@T[:DIR], obstacle=H@X"),
     sim_option::duration("seconds to replay (default 240)"),
     sim_option::seed(),
     sim_option::noise(),

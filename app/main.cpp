@@ -37,6 +37,8 @@ const Command kCommands[] = {
      "one job of paper or sweep, as --engine slurm or parallel runs it (docs/scaling.md)"},
     {"convert", sg::cmd_convert,
      "convert a motion between JSON, Webots .motion and CSV of q(t), by file extension"},
+    {"disturbance-study", sg::cmd_disturbance_study,
+     "recovery time and damage after pushes and obstacles, open-loop vs graph (issue 16)"},
 };
 
 void print_usage(std::FILE* out) {

@@ -22,7 +22,7 @@ inline constexpr const char* kMotionHelp =
     "key-frame motion file (JSON), e.g. assets/motions/crawl.json";
 inline constexpr const char* kConditionHelp =
     "environment: flat, friction=F, mass=M, slope=DEG, rough[:SEED], roughness=S, "
-    "sensor_noise=S, combined with commas";
+    "sensor_noise=S, push=F@T[:back|left|right], obstacle=H@X, combined with commas";
 inline constexpr const char* kSeedHelp = "random seed (default 1)";
 
 OptionSpec robot();

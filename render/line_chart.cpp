@@ -78,6 +78,16 @@ void draw(cairo_t* cr, double w, double h, const LineChart& c) {
     for (std::size_t i = 0; i < n; ++i)
       if (std::isfinite(l.x[i]) && std::isfinite(l.y[i])) dot(cr, a.x_px(l.x[i]), a.y_px(l.y[i]));
   }
+  for (const ChartNote& note : c.notes) {
+    if (!std::isfinite(note.x) || !std::isfinite(note.y)) continue;
+    set_colour(cr, note.colour);
+    // Left of the point when it would run past the plot's right edge (into the legend).
+    const double px = a.x_px(note.x), py = a.y_px(note.y) + (note.below ? 17 : -7);
+    if (px + 7 + text_width(cr, note.text, 11) > a.right)
+      draw_text(cr, px - 7, py, note.text, 11, Align::Right);
+    else
+      draw_text(cr, px + 7, py, note.text, 11);
+  }
   cairo_restore(cr);
   double y = a.top + 14;
   for (const ChartLine& l : c.lines) {

@@ -317,7 +317,8 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
   const std::string play = "play --motion " + motion + " --json " + out + " ";
   expect_bad_input(run(dir, play + "--condition foo=1"), "--condition: ",
                    "unknown condition 'foo' (known: flat, friction=F, mass=M, slope=DEG, "
-                   "rough[:SEED], roughness=S, noise, sensor_noise=S)");
+                   "rough[:SEED], roughness=S, noise, sensor_noise=S, "
+                   "push=F@T[:back|left|right], obstacle=H@X)");
   // The engine options of paper (and sweep): checked before anything is written.
   const std::string paper_out = dir / "paper";
   expect_bad_input(run(dir, "paper --quick --engine pbs --out " + paper_out),
@@ -367,7 +368,8 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
   expect_bad_input(
       run(dir, "frobnicate --json " + out), "sensegraph: ",
       "unknown command 'frobnicate' (commands: play, record, replay, paper, figures, "
-      "snapshot, gui, inspect, timestep-study, sweep, tune-noise, noise-study, run-job, convert)");
+      "snapshot, gui, inspect, timestep-study, sweep, tune-noise, noise-study, run-job, convert, "
+      "disturbance-study)");
   EXPECT_FALSE(fs::exists(out));
   const std::string study = "timestep-study --out " + (dir / "study") + " ";
   expect_bad_input(run(dir, study + "--settings 1:20"),
