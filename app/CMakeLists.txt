@@ -16,6 +16,7 @@ add_executable(sensegraph
   cmd_tune_noise.cpp
   engine_options.cpp
   cmd_timestep_study.cpp
+  cmd_learn_study.cpp
   main.cpp
   progress_bar.cpp
   sim_options.cpp

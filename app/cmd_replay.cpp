@@ -1,4 +1,5 @@
 // sensegraph replay: the motion reproduced through its graph (Sec. II-B).
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -8,9 +9,12 @@
 #include "app/sim_options.h"
 #include "core/experiment/decision_log.h"
 #include "core/experiment/graph_runs.h"
+#include "core/experiment/online_learning_study.h"
 #include "core/graph/graph_file.h"
 #include "core/graph/graph_pruning.h"
+#include "core/graph/online_learning.h"
 #include "keyframes/io/atomic_file.h"
+#include "keyframes/io/input_error.h"
 
 namespace sg {
 
@@ -28,8 +32,72 @@ const std::vector<OptionSpec> kOptions = {
      "write every decision (branch, distance, the channel that set it, t*) as CSV (atomically)"},
     {"trace", true, "GRAPH",
      "write the replay's trace graph (offline nodes + online-only states, Fig. 4)"},
+    {"learn", false, "",
+     "online learning (Sec. IV): replay the full graph (no pruning) and add the states, edges "
+     "and weights met online; needs --out"},
+    {"out", true, "GRAPH2", "with --learn: the learnt graph (written atomically)"},
+    {"episodes", true, "N",
+     "with --learn: replays in a row, each playing the graph learnt so far (default 1)"},
+    {"online-cap", true, "CAP",
+     "the protection rule's online share cap, >= 0 (default 0.5; docs/interpretation.md)"},
     sim_option::robot(),
 };
+
+// --learn, --out, --episodes, --online-cap, checked before anything runs.
+struct LearnInputs {
+  bool learn = false;
+  std::string out;
+  int episodes = 1;
+  double cap = kDefaultOnlineShareCap;
+};
+
+LearnInputs parse_learn_options(const CliArgs& args) {
+  const char* command = "sensegraph replay";
+  LearnInputs in;
+  in.learn = args.has("learn");
+  if (!in.learn) {
+    for (const char* o : {"out", "episodes"})
+      if (args.has(o)) throw InputError(command, 0, std::string("--") + o + " needs --learn");
+  } else {
+    if (!args.has("out")) throw InputError(command, 0, "--learn needs --out GRAPH2");
+    in.out = args.get("out");
+    if (in.out.empty()) throw InputError(command, 0, "--out: the file name is empty");
+    for (const char* o : {"trace", "decisions", "json", "series"})
+      if (args.has(o))
+        throw InputError(command, 0, std::string("--") + o + " is not kept by --learn");
+  }
+  const std::uint64_t episodes = args.get_uint("episodes", 1);
+  if (episodes < 1 || episodes > 1000) throw InputError(command, 0, "--episodes must be 1 to 1000");
+  in.episodes = static_cast<int>(episodes);
+  in.cap = args.get_double("online-cap", kDefaultOnlineShareCap);
+  if (!(in.cap >= 0.0) || !std::isfinite(in.cap))
+    throw InputError(command, 0, "--online-cap must be a finite number >= 0");
+  return in;
+}
+
+// The learning replay: the full graph, episode after episode; the graph is written once,
+// after the last.
+int replay_and_learn(const SimInputs& in, const LearnInputs& learn, RunOptions options,
+                     ReplayOptions replay) {
+  replay.player.online_share_cap = learn.cap;
+  MotionGraph graph = *in.graph;
+  bool ok = true;
+  for (int k = 0; k < learn.episodes; ++k) {
+    ProgressBar bar("learn " + graph.metadata().motion_name + " episode " + std::to_string(k + 1));
+    options.progress = [&bar](double f) { bar.update(f); };
+    LearningReplay l = learning_replay(in.robot, graph, in.condition, in.config, options, replay);
+    bar.finish();
+    std::printf("episode %d: %s; %zu nodes, %zu edges played, +%ld nodes, +%ld edges\n", k + 1,
+                l.replay.run.summary().c_str(), graph.node_count(), graph.edge_count(),
+                l.nodes_added, l.edges_added);
+    ok = ok && l.replay.run.ok;
+    graph = std::move(l.learned);
+  }
+  save_graph(graph, learn.out);
+  std::printf("learnt graph: %zu nodes, %zu edges, %d online episodes -> %s\n", graph.node_count(),
+              graph.edge_count(), graph.metadata().online_episodes, learn.out.c_str());
+  return ok ? 0 : 1;
+}
 
 // Servo noise is allowed: --noise or 'noise' in --condition.
 const SimOptionRules kRules = {"replay", /*graph=*/true, /*duration=*/true, ""};
@@ -39,17 +107,21 @@ int cmd_replay(const Arguments& argv) {
   CliArgs args("replay", argv, kOptions);
   if (args.help_requested()) {
     std::printf(
-        "%s", format_help(
-                  "sensegraph replay --graph GRAPH [--condition C] [--duration S] [--seed N] "
-                  "[--noise] [--json OUT] [--decisions OUT.csv]",
-                  "Replays a motion through its sensory state-transition graph (paper Sec. II-B):\n"
-                  "inside Delta of a known node the heaviest edge is taken, otherwise the nearest\n"
-                  "node later than the virtual time is reached over T_C = 50 ms.",
-                  kOptions)
-                  .c_str());
+        "%s",
+        format_help(
+            "sensegraph replay --graph GRAPH [--condition C] [--duration S] [--seed N] "
+            "[--noise] [--json OUT] [--decisions OUT.csv] [--learn --out GRAPH2 [--episodes N]]",
+            "Replays a motion through its sensory state-transition graph (paper Sec. II-B):\n"
+            "inside Delta of a known node the heaviest edge is taken, otherwise the nearest\n"
+            "node later than the virtual time is reached over T_C = 50 ms. The graph is\n"
+            "pruned first; with --learn it is not, and what the replay meets is added to\n"
+            "it (online learning, Sec. IV; docs/future_work.md).",
+            kOptions)
+            .c_str());
     return 0;
   }
   const SimInputs in = parse_sim_options(args, kRules);
+  const LearnInputs learn = parse_learn_options(args);
   const MotionGraph& loaded = *in.graph;
   RunOptions options;
   options.duration = in.duration;
@@ -57,6 +129,8 @@ int cmd_replay(const Arguments& argv) {
   ReplayOptions replay;
   replay.noise_seed = in.config.seed;
   replay.record_decisions = args.has("decisions");
+  replay.player.online_share_cap = learn.cap;
+  if (learn.learn) return replay_and_learn(in, learn, options, replay);
   ProgressBar bar("replay " + loaded.metadata().motion_name);
   options.progress = [&bar](double f) { bar.update(f); };
   // Pruning first, as the paper suggests: one out-edge per node, the mode of its histogram.

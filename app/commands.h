@@ -19,6 +19,7 @@ int cmd_figures(const Arguments& args);
 int cmd_snapshot(const Arguments& args);
 int cmd_gui(const Arguments& args);
 int cmd_timestep_study(const Arguments& args);
+int cmd_learn_study(const Arguments& args);
 int cmd_sweep(const Arguments& args);
 int cmd_run_job(const Arguments& args);
 int cmd_tune_noise(const Arguments& args);

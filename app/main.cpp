@@ -35,6 +35,8 @@ const Command kCommands[] = {
      "one job of paper or sweep, as --engine slurm or parallel runs it (docs/scaling.md)"},
     {"convert", sg::cmd_convert,
      "convert a motion between JSON, Webots .motion and CSV of q(t), by file extension"},
+    {"learn-study", sg::cmd_learn_study,
+     "online learning without forgetting (Sec. IV): episodes, table and figure"},
 };
 
 void print_usage(std::FILE* out) {

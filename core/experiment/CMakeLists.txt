@@ -10,6 +10,7 @@ target_sources(sensegraph_core PRIVATE
   keyframe_source.cpp
   metrics.cpp
   noisy_transition_source.cpp
+  online_learning_study.cpp
   open_loop_run.cpp
   paper_protocol.cpp
   paper_report.cpp

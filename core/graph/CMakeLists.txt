@@ -20,6 +20,7 @@ target_sources(sensegraph_core PRIVATE
   nearest_node_index.cpp
   node_centre_index.cpp
   normaliser.cpp
+  online_learning.cpp
   replay_trace.cpp
   state_metric.cpp
   virtual_time_rule.cpp

@@ -4,16 +4,20 @@
 // disagree with its own normalisation.
 //
 //   {
-//     "format": "sensegraph-graph", "version": 3,
+//     "format": "sensegraph-graph", "version": 4,
 //     "metadata": {motion, robot, joint_names, fsr_names, encoder_sigma, fsr_sigma,
 //                  time_scale, delta, period, sample_period, dwell_bin_width, executions,
-//                  pruned},
+//                  pruned, start_rpy, [online_episodes]},
 //     "nodes": [{id, time, angles, [commanded,] forces, created_at, execution, origin, visits},
 //               ...],
-//     "edges": [{from, to, weight, origin, dwell: [[bin, count], ...],
+//     "edges": [{from, to, weight, [online_weight,] origin, dwell: [[bin, count], ...],
 //                [shape: {count, offsets: [[per joint], ...]}]}, ...]
 //   }
 //
+// Version 4 added online learning (online_learning.h): the metadata's optional
+// "online_episodes" (replays learnt from) and the Offline edges' optional "online_weight"
+// (times replay took them, kept apart from the recorded "weight"); both are written only when
+// above 0, so a graph never learnt on differs from version 3 only in its version number.
 // Version 2 added the nodes' optional "commanded" servo targets (Node::commanded); version 3
 // the edges' optional "shape" (Edge::shape: EdgeShape::kSegments - 1 interior offsets from the
 // straight line, one number per joint each, and the traversals averaged). Files of versions 1
@@ -32,7 +36,7 @@
 namespace sg {
 
 inline constexpr std::string_view kGraphFileFormat = "sensegraph-graph";
-inline constexpr int kGraphFileVersion = 3;
+inline constexpr int kGraphFileVersion = 4;
 
 std::string graph_to_json(const MotionGraph& graph);
 

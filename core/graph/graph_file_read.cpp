@@ -51,11 +51,17 @@ Header read_header(const JsonInput& input) {
   return {root, version};
 }
 
-GraphMetadata read_metadata(const JsonObject& root) {
+// version: the file's; "online_episodes" (optional) came with version 4.
+GraphMetadata read_metadata(const JsonObject& root, std::int64_t version) {
   const JsonObject p = root.get("metadata").object().in(" in \"metadata\"");
-  require_exactly(p, {"motion", "robot", "joint_names", "fsr_names", "encoder_sigma", "fsr_sigma",
-                      "time_scale", "delta", "period", "sample_period", "dwell_bin_width",
-                      "executions", "pruned", "start_rpy"});
+  std::vector<std::string> fields{"motion",        "robot",         "joint_names",     "fsr_names",
+                                  "encoder_sigma", "fsr_sigma",     "time_scale",      "delta",
+                                  "period",        "sample_period", "dwell_bin_width", "executions",
+                                  "pruned",        "start_rpy"};
+  if (version >= 4) fields.push_back("online_episodes");
+  p.allow_only(fields);
+  for (const std::string& f : fields)
+    if (f != "online_episodes") p.get(f);
   GraphMetadata m;
   m.motion_name = p.get("motion").string();
   m.robot_name = p.get("robot").string();
@@ -78,6 +84,8 @@ GraphMetadata read_metadata(const JsonObject& root) {
   m.executions = static_cast<int>(p.get("executions").integer(0, INT_MAX));
   m.pruned = p.get("pruned").boolean();
   if (const auto rpy = p.find("start_rpy")) m.start_rpy = vector(*rpy, 3, "angles");
+  if (const auto episodes = p.find("online_episodes"))
+    m.online_episodes = static_cast<int>(episodes->integer(0, INT_MAX));
   return m;
 }
 
@@ -133,7 +141,8 @@ EdgeShape edge_shape(const JsonField& field, std::size_t joints) {
   return shape;
 }
 
-// version: the file's; "shape" (optional) came with version 3.
+// version: the file's; "shape" (optional) came with version 3, "online_weight" (optional, on
+// Offline edges) with version 4.
 void read_edges(const JsonObject& root, std::int64_t version, MotionGraph& g) {
   const JsonArray list = root.get("edges").array();
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -142,6 +151,7 @@ void read_edges(const JsonObject& root, std::int64_t version, MotionGraph& g) {
     std::vector<std::string> fields{"from", "to", "weight", "origin", "dwell"};
     for (const std::string& f : fields) p.get(f);
     if (version >= 3) fields.push_back("shape");
+    if (version >= 4) fields.push_back("online_weight");
     p.allow_only(fields);
     NodeId ends[2];
     const char* keys[2] = {"from", "to"};
@@ -167,6 +177,11 @@ void read_edges(const JsonObject& root, std::int64_t version, MotionGraph& g) {
     const EdgeId e = g.add_edge(ends[0], ends[1], o);
     Edge& edge = g.edge(e);
     edge.weight = weight;
+    if (const auto online = p.find("online_weight")) {
+      edge.online_weight = online->integer(0);
+      if (o == Origin::Online && edge.online_weight > 0)
+        online->fail("\"online_weight\" on an online edge (its weight is all online)");
+    }
 
     const JsonArray dwell = p.get("dwell").array();
     std::int64_t previous = -1;
@@ -216,7 +231,7 @@ struct RobotNames {
 MotionGraph graph_from_document(const JsonDocument& doc, const RobotNames* robot = nullptr) {
   const JsonInput input(doc);
   const auto [root, version] = read_header(input);
-  MotionGraph graph(read_metadata(root));
+  MotionGraph graph(read_metadata(root, version));
   if (robot) {
     if (const auto m = graph_robot_mismatch(graph.metadata(), robot->joints, robot->fsrs)) {
       Pointer at = Pointer("/metadata") / m->field;

@@ -34,6 +34,7 @@ ordered_json metadata_json(const GraphMetadata& m) {
   j["dwell_bin_width"] = m.dwell_bin_width;
   j["executions"] = m.executions;
   j["pruned"] = m.pruned;
+  if (m.online_episodes > 0) j["online_episodes"] = m.online_episodes;
   j["start_rpy"] = {m.start_rpy.x(), m.start_rpy.y(), m.start_rpy.z()};
   return j;
 }
@@ -57,6 +58,7 @@ ordered_json edge_json(const Edge& e) {
   j["from"] = e.from;
   j["to"] = e.to;
   j["weight"] = e.weight;
+  if (e.online_weight > 0) j["online_weight"] = e.online_weight;
   j["origin"] = origin_name(e.origin);
   ordered_json bins = ordered_json::array();
   for (const auto& [bin, count] : e.dwell.bins()) bins.push_back({bin, count});

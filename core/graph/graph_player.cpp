@@ -47,7 +47,7 @@ void GraphPlayer::begin(const Eigen::VectorXd& angles, const Eigen::VectorXd& fo
   decisions_.clear();
   begun_at_ = now;
   started_ = true;
-  if (trace_) trace_->begin(sensed, now);
+  if (trace_) trace_->begin(sensed, now, params_.trace_commands ? targets_ : Eigen::VectorXd());
 }
 
 // No node within the horizon of the time rule (a gap in the recorded times longer than the
@@ -83,7 +83,7 @@ const Eigen::VectorXd& GraphPlayer::step(const Eigen::VectorXd& angles,
           ? graph_.normaliser().cycle_time(virtual_time_ + now - command_.issued_at)
           : virtual_time_;
   const SensoryState sensed{angles, forces, state_time};
-  if (trace_) trace_->observe(sensed, now);
+  if (trace_) trace_->observe(sensed, now, params_.trace_commands ? targets_ : Eigen::VectorXd());
   stats_.elapsed = now + sample_period_ - begun_at_;  // this sample's targets hold one period
   if (!has_command_ || command_finished(now)) {
     if (has_command_ && command_.kind != CommandKind::Hold) {
@@ -101,7 +101,16 @@ const Eigen::VectorXd& GraphPlayer::step(const Eigen::VectorXd& angles,
 
 void GraphPlayer::decide(const SensoryState& sensed, double now) {
   const Eigen::VectorXd s = graph_.normaliser().normalise(sensed);
-  const auto c = index_->nearest(s);  // the graph is not empty, so there is one
+  auto c = index_->nearest(s);  // the graph is not empty, so there is one
+  // The protection rule of online learning: inside the hypercube of an Offline node, the
+  // Offline node decides, so Online nodes only extend the graph where the recording's does
+  // not reach (online_learning.h).
+  if (graph_.node(c->index).origin == Origin::Online) {
+    const auto& nodes = graph_.nodes();
+    const auto offline =
+        index_->nearest(s, [&](std::size_t i) { return nodes[i].origin == Origin::Offline; });
+    if (offline && offline->distance <= graph_.metadata().Delta) c = offline;
+  }
   MotorCommand cmd;
   cmd.issued_at = now;
   cmd.nearest = c->index;
@@ -117,7 +126,8 @@ void GraphPlayer::decide(const SensoryState& sensed, double now) {
                        command_.edge && graph_.edge(*command_.edge).from == c->index;
   if (stalled) ++stats_.stalled_edges;
   const std::optional<EdgeId> h =
-      cmd.inside_delta ? heaviest_later_out_edge(graph_, c->index, virtual_time_, time_rule_)
+      cmd.inside_delta ? protected_later_out_edge(graph_, c->index, virtual_time_, time_rule_,
+                                                  params_.online_share_cap)
                        : std::nullopt;
   if (h) {
     const Edge& edge = graph_.edge(*h);

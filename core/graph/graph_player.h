@@ -48,6 +48,7 @@
 #include "core/graph/motion_graph.h"
 #include "core/graph/motor_command.h"
 #include "core/graph/nearest_node_index.h"
+#include "core/graph/online_learning.h"
 #include "core/graph/replay_trace.h"
 #include "core/graph/virtual_time_rule.h"
 
@@ -85,6 +86,12 @@ struct PlayerParams {
   //    the transition was taken (Edge::shape, EdgeShape) instead of the straight line between
   //    the two nodes' targets, which Sec. II-A takes "for simplicity" when the sampling is
   //    fast and Delta small. A graph without shapes (files before version 3) plays straight.
+  // Online learning (online_learning.h): the cap of the protection rule, and whether the
+  // trace keeps the servo targets the player was sending at each sample, so the Online nodes
+  // it makes carry a motor command (Node::commanded) and a learnt graph can be replayed. On a
+  // graph never learnt on the cap changes nothing.
+  double online_share_cap = kDefaultOnlineShareCap;
+  bool trace_commands = false;
   bool reach_from_targets = false;
   bool advancing_state_time = false;
   bool command_recorded_targets = true;

@@ -25,6 +25,7 @@ const GraphMetadata& checked(const GraphMetadata& m) {
   require(positive(m.sample_period), "sample period must be finite and > 0");
   require(positive(m.dwell_bin_width), "dwell bin width must be finite and > 0");
   require(m.executions >= 0, "executions must be >= 0");
+  require(m.online_episodes >= 0, "online episodes must be >= 0");
   return m;
 }
 
@@ -60,7 +61,7 @@ EdgeId MotionGraph::add_edge(NodeId from, NodeId to, Origin origin) {
   require(from != to, "self loop on node " + std::to_string(from));
   require(!find_edge(from, to),
           "duplicate edge " + std::to_string(from) + " -> " + std::to_string(to));
-  edges_.push_back(Edge{from, to, 0, DwellHistogram(metadata_.dwell_bin_width), origin, {}});
+  edges_.push_back(Edge{from, to, 0, 0, DwellHistogram(metadata_.dwell_bin_width), origin, {}});
   out_edges_[from].push_back(edges_.size() - 1);
   return edges_.size() - 1;
 }

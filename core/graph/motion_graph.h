@@ -44,10 +44,16 @@ struct Node {
 };
 
 struct Edge {
-  NodeId from = 0;          // tail n_A
-  NodeId to = 0;            // head n_B
-  std::int64_t weight = 0;  // w_j: times the transition was taken
-  DwellHistogram dwell;     // time spent on the tail before taking it
+  NodeId from = 0;  // tail n_A
+  NodeId to = 0;    // head n_B
+  // w_j: times the transition was taken. For an Offline edge, while recording; for an Online
+  // edge (first seen during replay), during replay.
+  std::int64_t weight = 0;
+  // Online learning (online_learning.h): times replay took this Offline edge since it was
+  // recorded, kept apart from w_j so that the offline knowledge stays what the recording made
+  // it. 0 for Online edges (their weight is all online) and for graphs never learnt on.
+  std::int64_t online_weight = 0;
+  DwellHistogram dwell;  // time spent on the tail before taking it
   Origin origin = Origin::Offline;
   // How the recorded targets bent away from the straight line between the ends' targets
   // while the transition was taken; empty when not recorded (graph files before version 3).
@@ -68,6 +74,7 @@ struct GraphMetadata {
   double dwell_bin_width = 0.002;  // seconds; normally the sample period
   int executions = 0;              // recorded runs (begin_execution calls)
   bool pruned = false;             // at most one out-edge per node, histograms reduced to mode
+  int online_episodes = 0;         // replays learnt from (online_learning.h); 0: offline only
   // Torso orientation (roll, pitch, yaw, radians) the recorded runs started in, so a replay
   // can place the robot as the recording did (a crawl starts prone).
   Eigen::Vector3d start_rpy = Eigen::Vector3d::Zero();

@@ -26,8 +26,16 @@ class ReplayTrace {
   ReplayTrace(const ReplayTrace&) = delete;
   ReplayTrace& operator=(const ReplayTrace&) = delete;
 
-  void begin(const SensoryState& sensed, double now) { recorder_.begin_execution(sensed, now); }
-  void observe(const SensoryState& sensed, double now) { recorder_.observe(sensed, now); }
+  // commanded: the servo targets held at this sample (then Online nodes and edges keep them,
+  // as recording does), or empty.
+  void begin(const SensoryState& sensed, double now,
+             const Eigen::VectorXd& commanded = Eigen::VectorXd()) {
+    recorder_.begin_execution(sensed, now, commanded);
+  }
+  void observe(const SensoryState& sensed, double now,
+               const Eigen::VectorXd& commanded = Eigen::VectorXd()) {
+    recorder_.observe(sensed, now, commanded);
+  }
 
   const MotionGraph& graph() const { return graph_; }
   // Offline nodes entered at least once during replay, in id order.

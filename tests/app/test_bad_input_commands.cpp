@@ -217,14 +217,45 @@ TEST(BadInputCommands, BadGraphFilesNameTheirLineAndWriteNothing) {
   const std::string part = good.substr(0, good.size() / 2);
   expect_refused(part, 1 + static_cast<int>(std::count(part.begin(), part.end(), '\n')),
                  "malformed JSON");
-  expect_refused(replaced(good, "\"version\": 3", "\"version\": 7"), 3,
-                 "format version 7 is newer than this sensegraph reads (version 3)");
+  expect_refused(replaced(good, "\"version\": 4", "\"version\": 7"), 3,
+                 "format version 7 is newer than this sensegraph reads (version 4)");
   expect_refused(replaced(good, "\"delta\": 2.0", "\"delta\": [2.0]"), line_of(good, "\"delta\""),
                  "\"delta\" must be a number");
   expect_refused(replaced(good, "\"delta\": 2.0", "\"delta\": 1e400"), line_of(good, "\"delta\""),
                  "out of range for a double");
   expect_refused(replaced(good, "\"neck_yaw\"", "\"waist_yaw\""), line_of(good, "\"joint_names\""),
                  "duplicate name \"waist_yaw\" in \"joint_names\"");
+}
+
+// Online learning (replay --learn, learn-study): bad options are one line, exit 2, and no
+// graph or folder is written.
+TEST(BadInputCommands, BadLearningOptionsWriteNoGraph) {
+  TempDir dir("bad_learning");
+  const std::string graph = dir / "graph.json";
+  save_graph_with_joints(test::humanoid().joint_names(), graph);
+  const std::string out = dir / "learnt.json";
+  const std::string replay = "replay --graph " + graph + " --duration 1 ";
+  const std::string where = "sensegraph replay: ";
+  expect_bad_input(run(dir, replay + "--learn"), where, "--learn needs --out GRAPH2");
+  expect_bad_input(run(dir, replay + "--out " + out), where, "--out needs --learn");
+  expect_bad_input(run(dir, replay + "--episodes 3"), where, "--episodes needs --learn");
+  expect_bad_input(run(dir, replay + "--learn --out " + out + " --episodes 0"), where,
+                   "--episodes must be 1 to 1000");
+  expect_bad_input(run(dir, replay + "--learn --out " + out + " --online-cap -1"), where,
+                   "--online-cap must be a finite number >= 0");
+  expect_bad_input(run(dir, replay + "--learn --out " + out + " --trace " + (dir / "t.json")),
+                   where, "--trace is not kept by --learn");
+  EXPECT_FALSE(fs::exists(out));
+  const std::string study_out = dir / "study";
+  const std::string study = "learn-study --out " + study_out + " ";
+  expect_bad_input(run(dir, study), "sensegraph learn-study: ", "--graph GRAPH is required");
+  expect_bad_input(run(dir, study + "--graph " + graph + " --online-cap -0.5"),
+                   "sensegraph learn-study: ", "--online-cap must be a finite number >= 0");
+  expect_bad_input(run(dir, study + "--graph " + graph + " --episodes 0"),
+                   "sensegraph learn-study: ", "--episodes must be 1 to 1000");
+  expect_bad_input(run(dir, study + "--graph " + graph + " --condition foo=1"),
+                   "--condition: ", "unknown condition 'foo'");
+  EXPECT_FALSE(fs::exists(study_out));
 }
 
 // run-job (what an engine runs on each task): a bad spec, or a file it names that does not
@@ -337,9 +368,10 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
                    "sensegraph play: ", "option '--tempo' needs a number, got 'fast'");
   expect_bad_input(run(dir, play + "--condition noise"),
                    "--condition: ", "'noise' applies to graph replay");
-  expect_bad_input(run(dir, "frobnicate --json " + out), "sensegraph: ",
-                   "unknown command 'frobnicate' (commands: play, record, replay, paper, figures, "
-                   "snapshot, gui, inspect, timestep-study, sweep, tune-noise, run-job, convert)");
+  expect_bad_input(
+      run(dir, "frobnicate --json " + out), "sensegraph: ",
+      "unknown command 'frobnicate' (commands: play, record, replay, paper, figures, "
+      "snapshot, gui, inspect, timestep-study, sweep, tune-noise, run-job, convert, learn-study)");
   EXPECT_FALSE(fs::exists(out));
   const std::string study = "timestep-study --out " + (dir / "study") + " ";
   expect_bad_input(run(dir, study + "--settings 1:20"),

@@ -1,0 +1,222 @@
+// Online learning without forgetting (core/graph/online_learning.h): what a learning replay's
+// trace adds to the graph, the protection rule's choices, and the file's new fields.
+#include <gtest/gtest.h>
+
+#include <tuple>
+
+#include "core/graph/graph_file.h"
+#include "core/graph/graph_player.h"
+#include "core/graph/online_learning.h"
+#include "core/graph/replay_trace.h"
+#include "keyframes/io/input_error.h"
+
+namespace sg {
+namespace {
+
+// One joint, 3 sigma = 1 rad (1 rad = 1 normalised unit), a 1 s time scale so the short
+// times here hardly count, Delta = 2, 10 ms samples.
+GraphMetadata metadata() {
+  GraphMetadata m;
+  m.joint_names = {"hip"};
+  m.encoder_sigma = Eigen::VectorXd::Constant(1, 1.0 / 3.0);
+  m.fsr_sigma = Eigen::VectorXd(0);
+  m.time_scale = 1.0;
+  m.sample_period = 0.01;
+  m.dwell_bin_width = 0.01;
+  return m;
+}
+
+Eigen::VectorXd q(double a) {
+  return Eigen::VectorXd::Constant(1, a);
+}
+const Eigen::VectorXd kNone(0);
+
+// Offline chain n0 (0 rad) -> n1 (3 rad) -> n2 (6 rad), at 0, 0.05 and 0.1 s, weight 4 each.
+MotionGraph chain() {
+  MotionGraph g(metadata());
+  for (int i = 0; i < 3; ++i) g.add_node({q(3.0 * i), kNone, 0.05 * i}, 0.0, 0, Origin::Offline);
+  for (NodeId i = 0; i < 2; ++i) {
+    const EdgeId e = g.add_edge(i, i + 1, Origin::Offline);
+    g.edge(e).weight = 4;
+    g.edge(e).dwell.add(5, 4);
+  }
+  return g;
+}
+
+// A replay's sensor stream with the targets the player sent at each sample: n0, n1, then
+// 20 rad (outside Delta of every node), 20.5 (the same hypercube), back to n2.
+MotionGraph learn_once(const MotionGraph& played) {
+  ReplayTrace trace(played);
+  trace.begin({q(0.0), kNone, 0.0}, 0.0, q(0.1));
+  trace.observe({q(3.1), kNone, 0.05}, 0.05, q(3.0));
+  trace.observe({q(20.0), kNone, 0.06}, 0.06, q(19.0));
+  trace.observe({q(20.5), kNone, 0.07}, 0.07, q(19.5));
+  trace.observe({q(6.2), kNone, 0.1}, 0.1, q(6.0));
+  return learn_from_trace(played, trace.graph());
+}
+
+TEST(OnlineLearning, AStateOutsideDeltaAddsANodeWithThePlayersCommand) {
+  const MotionGraph offline = chain();
+  const MotionGraph g = learn_once(offline);
+  ASSERT_EQ(g.node_count(), 4u);
+  const Node& n = g.node(3);
+  EXPECT_EQ(n.origin, Origin::Online);
+  EXPECT_DOUBLE_EQ(n.angles[0], 20.0);
+  // The command it carries: what the player was sending when it met the state.
+  ASSERT_EQ(n.commanded.size(), 1);
+  EXPECT_DOUBLE_EQ(n.commanded[0], 19.0);
+  EXPECT_EQ(g.metadata().online_episodes, 1);
+  EXPECT_FALSE(g.metadata().pruned);
+  // The offline edge taken online keeps its recorded weight and dwell; the online traversal
+  // is counted apart.
+  EXPECT_EQ(g.edge(0).origin, Origin::Offline);
+  EXPECT_EQ(g.edge(0).weight, 4);
+  EXPECT_EQ(g.edge(0).online_weight, 1);
+  EXPECT_EQ(g.edge(0).dwell, offline.edge(0).dwell);
+  EXPECT_EQ(g.edge(1).online_weight, 0);  // 1 -> 2 not taken
+  // New transitions are Online edges whose weight is their online count.
+  const EdgeId in = *g.find_edge(1, 3), out = *g.find_edge(3, 2);
+  EXPECT_EQ(g.edge(in).origin, Origin::Online);
+  EXPECT_EQ(g.edge(in).weight, 1);
+  EXPECT_EQ(g.edge(out).weight, 1);
+  EXPECT_EQ(g.edge(out).dwell.mode_bin(), 4);  // entered n3 at 0.06, left at 0.1
+  EXPECT_EQ(g.edge(out).online_weight, 0);
+  EXPECT_EQ(g.edge_count(), 4u);
+}
+
+TEST(OnlineLearning, ARepeatedTransitionAddsWeightAndNoNewNode) {
+  const MotionGraph twice = learn_once(learn_once(chain()));
+  EXPECT_EQ(twice.node_count(), 4u);  // 20 rad is now within Delta of n3
+  EXPECT_EQ(twice.edge_count(), 4u);
+  EXPECT_EQ(twice.edge(0).weight, 4);
+  EXPECT_EQ(twice.edge(0).online_weight, 2);
+  EXPECT_EQ(twice.edge(*twice.find_edge(1, 3)).weight, 2);
+  EXPECT_EQ(twice.edge(*twice.find_edge(3, 2)).weight, 2);
+  EXPECT_EQ(twice.edge(*twice.find_edge(3, 2)).dwell.total(), 2);
+  EXPECT_EQ(twice.node(3).visits, 2);
+  EXPECT_EQ(twice.metadata().online_episodes, 2);
+}
+
+TEST(OnlineLearning, ATraceOfAnotherGraphIsRefused) {
+  MotionGraph small(metadata());
+  small.add_node({q(0.0), kNone, 0.0}, 0.0, 0, Origin::Offline);
+  EXPECT_THROW(learn_from_trace(chain(), small), std::invalid_argument);
+}
+
+// n0 (0 rad, t 0) with two out-edges: to n1 (3 rad) and to n2 (-3 rad), both at t 0.05.
+MotionGraph fork(Origin second, std::int64_t second_weight, std::int64_t second_online) {
+  MotionGraph g(metadata());
+  g.add_node({q(0.0), kNone, 0.0}, 0.0, 0, Origin::Offline);
+  g.add_node({q(3.0), kNone, 0.05}, 0.0, 0, Origin::Offline);
+  g.add_node({q(-3.0), kNone, 0.05}, 0.0, 0, second);
+  const EdgeId a = g.add_edge(0, 1, Origin::Offline);
+  g.edge(a).weight = 10;
+  g.edge(a).dwell.add(5, 10);
+  const EdgeId b = g.add_edge(0, 2, second);
+  g.edge(b).weight = second_weight;
+  g.edge(b).online_weight = second_online;
+  g.edge(b).dwell.add(5, second_weight);
+  return g;
+}
+
+NodeId played_target(const MotionGraph& g, double cap) {
+  PlayerParams p;
+  p.online_share_cap = cap;
+  GraphPlayer player(g, p);
+  player.begin(q(0.0), kNone, 0.0);
+  player.step(q(0.0), kNone, 0.0);
+  EXPECT_EQ(player.command().kind, CommandKind::Edge);
+  return player.command().target.value_or(99);
+}
+
+TEST(OnlineLearning, AnOnlineEdgeOutweighsAnOfflineOneOnlyBeyondTheCap) {
+  // Online edge 0 -> 2 taken 100 times online; the recorded 0 -> 1 has weight 10.
+  const MotionGraph g = fork(Origin::Online, 100, 0);
+  const VirtualTimeRule rule(g.metadata());
+  EXPECT_DOUBLE_EQ(protected_edge_score(g, g.edge(0), 0.5), 10.0);
+  EXPECT_DOUBLE_EQ(protected_edge_score(g, g.edge(1), 0.5), 5.0);  // min(100, 0.5 * 10)
+  EXPECT_EQ(protected_later_out_edge(g, 0, 0.0, rule, 0.5), EdgeId{0});
+  EXPECT_EQ(played_target(g, 0.5), 1u);
+  EXPECT_EQ(played_target(g, 0.0), 1u);
+  // Uncapped (the counts simply added), the online experience takes over.
+  EXPECT_EQ(played_target(g, 1e9), 2u);
+}
+
+TEST(OnlineLearning, OnlineTraversalsOfAnOfflineEdgeMoveTheChoiceByAtMostTheCap) {
+  // Both recorded: 0 -> 1 weight 10, 0 -> 2 weight 8 but taken 100 times online.
+  const MotionGraph g = fork(Origin::Offline, 8, 100);
+  EXPECT_DOUBLE_EQ(protected_edge_score(g, g.edge(1), 0.5), 17.0);  // 8 + min(100, 9)
+  EXPECT_EQ(played_target(g, 0.5), 2u);
+  EXPECT_EQ(played_target(g, 0.0), 1u);  // cap 0: the recording alone decides
+  EXPECT_EQ(played_target(g, 0.1), 1u);  // 8 + 1.8 < 10
+}
+
+TEST(OnlineLearning, InsideAnOfflineHypercubeTheOfflineNodeDecides) {
+  // Offline n0 (0 rad) -> n2 (3 rad); online n1 (-2.5 rad) -> n3 (-5 rad).
+  MotionGraph g(metadata());
+  g.add_node({q(0.0), kNone, 0.0}, 0.0, 0, Origin::Offline);
+  g.add_node({q(-2.5), kNone, 0.0}, 0.0, 0, Origin::Online);
+  g.add_node({q(3.0), kNone, 0.05}, 0.0, 0, Origin::Offline);
+  g.add_node({q(-5.0), kNone, 0.05}, 0.0, 0, Origin::Online);
+  for (const auto& [from, to, origin] :
+       {std::tuple{0, 2, Origin::Offline}, std::tuple{1, 3, Origin::Online}}) {
+    const EdgeId e = g.add_edge(static_cast<NodeId>(from), static_cast<NodeId>(to), origin);
+    g.edge(e).weight = 4;
+    g.edge(e).dwell.add(5, 4);
+  }
+  const auto target_from = [&](double angle) {
+    GraphPlayer player(g);
+    player.begin(q(angle), kNone, 0.0);
+    player.step(q(angle), kNone, 0.0);
+    EXPECT_EQ(player.command().kind, CommandKind::Edge);
+    return player.command().target.value_or(99);
+  };
+  // -1.3 rad: nearer the online n1 (1.2) than n0 (1.3), but inside n0's hypercube.
+  EXPECT_EQ(target_from(-1.3), 2u);
+  // -2.4 rad: outside every offline hypercube, inside n1's: the learnt edge.
+  EXPECT_EQ(target_from(-2.4), 3u);
+}
+
+TEST(OnlineLearning, TheLearntGraphRoundTripsThroughItsFile) {
+  const MotionGraph g = learn_once(chain());
+  const std::string text = graph_to_json(g);
+  EXPECT_NE(text.find("\"online_episodes\": 1"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"weight\":4,\"online_weight\":1,\"origin\":\"offline\""), std::string::npos)
+      << text;
+  const MotionGraph loaded = graph_from_json(text, "learnt.json");
+  EXPECT_EQ(graph_to_json(loaded), text);
+  EXPECT_EQ(loaded.metadata().online_episodes, 1);
+  EXPECT_EQ(loaded.edge(0).online_weight, 1);
+  ASSERT_EQ(loaded.node(3).commanded.size(), 1);
+  EXPECT_DOUBLE_EQ(loaded.node(3).commanded[0], 19.0);
+  // A graph never learnt on has neither field.
+  const std::string plain = graph_to_json(chain());
+  EXPECT_EQ(plain.find("online_"), std::string::npos);
+
+  const auto rejected = [&](const std::string& bad, const std::string& reason) {
+    try {
+      graph_from_json(bad, "bad.json");
+      ADD_FAILURE() << "accepted: " << reason;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+    }
+  };
+  const auto replaced = [](std::string s, const std::string& from, const std::string& to) {
+    const auto at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return s.replace(at, from.size(), to);
+  };
+  // Version 3 files did not have the fields.
+  rejected(replaced(text, "\"version\": 4", "\"version\": 3"), "online_episodes");
+  rejected(replaced(replaced(text, "\"version\": 4", "\"version\": 3"),
+                    "    \"online_episodes\": 1,\n", ""),
+           "online_weight");
+  rejected(replaced(text, "\"online_weight\":1", "\"online_weight\":-1"), "online_weight");
+  rejected(replaced(text, "\"online_episodes\": 1", "\"online_episodes\": -2"), "online_episodes");
+  // An online edge's weight is all online: a separate online count there is refused.
+  const std::string online_edge = "{\"from\":1,\"to\":3,\"weight\":1,";
+  rejected(replaced(text, online_edge, online_edge + "\"online_weight\":2,"), "online edge");
+}
+
+}  // namespace
+}  // namespace sg
