@@ -3,6 +3,8 @@
 // on flat ground; the table, the runs as CSV and the figure of docs/future_work.md.
 #include <cmath>
 #include <cstdio>
+#include <mutex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -129,6 +131,15 @@ int cmd_learn_study(const Arguments& argv) {
   if (!(options.online_share_cap >= 0.0) || !std::isfinite(options.online_share_cap))
     throw InputError(kLearnCommand, 0, "--online-cap must be a finite number >= 0");
   options.threads = in.jobs;
+  std::mutex print_lock;
+  options.on_chain = [&](const LearnChain& chain) {
+    std::ostringstream line;
+    line << chain.condition << " seed " << chain.seed << ": v";
+    for (const LearnEpisode& e : chain.episodes) line << " " << e.velocity_cm_s;
+    line << "; on " << options.check_condition << " " << chain.check.velocity_cm_s << "\n";
+    const std::lock_guard lock(print_lock);
+    std::fputs(line.str().c_str(), stderr);
+  };
   if (!args.has("graph")) throw InputError(kLearnCommand, 0, "--graph GRAPH is required");
   const MotionGraph offline =
       load_graph_for_robot(args.get("graph"), in.robot.joint_names(), in.robot.fsr_names());

@@ -113,6 +113,7 @@ LearnStudy run_learn_study(const RobotModel& robot, const MotionGraph& offline,
         }
         const ReplayResult r = replay_graph(robot, graph, check, config, run, replay);
         job.chain.check = learn_episode_of(r.run, graph);
+        if (options.on_chain) options.on_chain(job.chain);
         return job;
       });
     }

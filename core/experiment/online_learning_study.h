@@ -29,6 +29,8 @@ LearningReplay learning_replay(const RobotModel& robot, const MotionGraph& graph
                                const Condition& condition, const SimConfig& config,
                                const RunOptions& run_options, ReplayOptions options = {});
 
+struct LearnChain;
+
 struct LearnStudyOptions {
   std::vector<std::string> conditions{"friction=0.1", "slope=20", "rough"};
   std::string check_condition = "flat";  // where forgetting is looked for
@@ -37,6 +39,9 @@ struct LearnStudyOptions {
   double duration = 60;  // s per episode
   double online_share_cap = 0.5;
   int threads = 1;
+  // Called with each condition and seed's episodes as soon as they are done (from the thread
+  // that ran them, possibly several at once): what a long study shows before its table.
+  std::function<void(const LearnChain&)> on_chain;
 };
 
 struct LearnEpisode {
