@@ -11,6 +11,7 @@
 
 #include "core/experiment/graph_runs.h"
 #include "core/graph/motion_graph.h"
+#include "core/graph/online_learning.h"
 #include "core/robot/robot_model.h"
 
 namespace sg {
@@ -37,7 +38,7 @@ struct LearnStudyOptions {
   std::vector<std::uint64_t> seeds{101, 102, 103, 104, 105};
   int episodes = 10;
   double duration = 60;  // s per episode
-  double online_share_cap = 0.5;
+  double online_share_cap = kDefaultOnlineShareCap;
   int threads = 1;
   // Called with each condition and seed's episodes as soon as they are done (from the thread
   // that ran them, possibly several at once): what a long study shows before its table.

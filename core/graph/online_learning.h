@@ -32,7 +32,8 @@
 
 namespace sg {
 
-// The cap chosen on the training seeds (docs/future_work.md, online learning).
+// Fixed before any experiment, not chosen from one (docs/future_work.md, section 1): online
+// experience may move a choice by at most half of what the recording saw at that node.
 inline constexpr double kDefaultOnlineShareCap = 0.5;
 
 // w_off(e) and w_on(e) above.
