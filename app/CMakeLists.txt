@@ -18,6 +18,7 @@ add_executable(sensegraph
   engine_options.cpp
   cmd_timestep_study.cpp
   cmd_disturbance_study.cpp
+  cmd_learn_study.cpp
   main.cpp
   progress_bar.cpp
   sim_options.cpp

@@ -39,6 +39,8 @@ const Command kCommands[] = {
      "convert a motion between JSON, Webots .motion and CSV of q(t), by file extension"},
     {"disturbance-study", sg::cmd_disturbance_study,
      "recovery time and damage after pushes and obstacles, open-loop vs graph (issue 16)"},
+    {"learn-study", sg::cmd_learn_study,
+     "online learning without forgetting (Sec. IV): episodes, table and figure"},
 };
 
 void print_usage(std::FILE* out) {

@@ -12,6 +12,7 @@ target_sources(sensegraph_core PRIVATE
   keyframe_source.cpp
   metrics.cpp
   noisy_transition_source.cpp
+  online_learning_study.cpp
   open_loop_run.cpp
   torso_reflex_source.cpp
   paper_protocol.cpp
