@@ -24,7 +24,7 @@ struct DisturbanceStudySpec {
   double obstacle_distance = 0.3;                                       // m ahead of the COM
   std::string base_condition = "flat";  // combined with every disturbance ("slope=10")
   std::vector<std::uint64_t> seeds{101, 102, 103, 104, 105};
-  double duration = 50;          // s per run
+  double duration = 50;         // s per run
   bool all_nodes_known = true;  // RunOptions::recovery_all_nodes
 };
 
