@@ -232,8 +232,15 @@ struct RobotRenderer::Impl {
   }
 
   // Which tiles the shadow may reach (tile_shadowed), uploading the tiles if they changed.
+  // The bars of obstacle=H@X are boxes on the ground like the tiles, drawn and shadowed alike.
   void classify_tiles(const Terrain& terrain) {
-    tiles.set_tiles(terrain.tiles);
+    if (terrain.obstacles.empty()) {
+      tiles.set_tiles(terrain.tiles);
+    } else {
+      std::vector<TerrainBox> boxes = terrain.tiles;
+      boxes.insert(boxes.end(), terrain.obstacles.begin(), terrain.obstacles.end());
+      tiles.set_tiles(boxes);
+    }
     tile_shadowed.resize(tiles.size());
     for (size_t i = 0; i < tiles.size(); ++i)
       tile_shadowed[i] = footprint && footprint->may_shadow(tiles.mesh().corners[i].data(), 8);

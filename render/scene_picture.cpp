@@ -17,6 +17,8 @@ bool same(const TerrainBox& a, const TerrainBox& b) {
 bool same(const Terrain& a, const Terrain& b) {
   return a.plane_normal == b.plane_normal && a.slope_rad == b.slope_rad && a.seed == b.seed &&
          std::equal(a.tiles.begin(), a.tiles.end(), b.tiles.begin(), b.tiles.end(),
+                    [](const TerrainBox& x, const TerrainBox& y) { return same(x, y); }) &&
+         std::equal(a.obstacles.begin(), a.obstacles.end(), b.obstacles.begin(), b.obstacles.end(),
                     [](const TerrainBox& x, const TerrainBox& y) { return same(x, y); });
 }
 

@@ -220,6 +220,30 @@ TEST_F(RobotRender, SlopeAndRoughTerrainLookDifferentFromFlat) {
   EXPECT_GT(changed_fraction(s, g), 0.3);
 }
 
+// The bar of obstacle=H@X (issue 16) is drawn where the simulation puts it: the pixel its top
+// face's centre projects to changes from the bare ground, the sky above it does not.
+TEST_F(RobotRender, AnObstacleBarIsDrawnWhereItStands) {
+  Terrain with_bar = flat_;
+  with_bar.obstacles.push_back(
+      obstacle_bar(Condition::Obstacle{0.04, 0.3}, with_bar, Eigen::Vector3d::Zero()));
+  OrbitCamera camera = camera_from_preset(CameraPreset::ThreeQuarter);
+  camera.target = Eigen::Vector3d(0.3, 0, 0);
+  camera.distance = 1.5;
+  auto image_of = [&](const Terrain& t) {
+    Scene scene;
+    scene.terrain = &t;
+    return render(scene, camera);
+  };
+  const Image bare = image_of(flat_), bar = image_of(with_bar);
+  keep(bar, "terrain_obstacle");
+  const TerrainBox& box = with_bar.obstacles.front();
+  const Eigen::Vector3d top = box.center + box.rotation * Eigen::Vector3d(0, 0, box.size.z() / 2);
+  const auto px = project_to_pixel(camera, kWidth, kHeight, top);
+  ASSERT_TRUE(px);
+  EXPECT_GT(channel_difference(pixel_at(bar, *px), pixel_at(bare, *px)), 12) << px->transpose();
+  EXPECT_EQ(bar.at(kWidth / 2, 0), bare.at(kWidth / 2, 0));  // the sky at the top
+}
+
 TEST_F(RobotRender, GridAndShadowAreDrawnOnTheGround) {
   const Scene full = standing(zero_posture(), &flat_);
   Scene no_grid = full, no_shadow = full;
