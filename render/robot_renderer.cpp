@@ -64,6 +64,13 @@ Eigen::Vector3d mesh_scale(const CollisionShape& s) {
   return Eigen::Vector3d::Ones();
 }
 
+// What a link is drawn as: its visual geometry (the URDF's <visual>, RobotLink::visuals) or,
+// for a model without one, its collision shapes. Shadows and ghosts use the same, so a finer
+// visual mesh is not shadowed by the coarser collision hull around it.
+const std::vector<CollisionShape>& drawn_shapes(const RobotLink& link) {
+  return link.visuals.empty() ? link.shapes : link.visuals;
+}
+
 // The model matrix a shape is drawn with: a mesh's own triangles in its frame, the unit meshes
 // scaled to the shape.
 Eigen::Matrix4d shape_model(const CollisionShape& s, const Eigen::Isometry3d& link_pose) {
@@ -208,7 +215,7 @@ struct RobotRenderer::Impl {
     glPolygonOffset(2.0f, 4.0f);
     const RobotModel& robot = *scene.robot;
     for (size_t i = 0; i < robot.links.size(); ++i) {
-      for (const CollisionShape& s : robot.links[i].shapes) {
+      for (const CollisionShape& s : drawn_shapes(robot.links[i])) {
         const Eigen::Matrix4d model = shape_model(s, scene.link_poses[i]);
         depth.set("u_model", Eigen::Matrix4f(model.cast<float>()));
         mesh_of(s).draw();
@@ -334,12 +341,19 @@ struct RobotRenderer::Impl {
         glEnable(GL_POLYGON_OFFSET_FILL);
         glPolygonOffset(-1.0f, -4.0f);
       }
-      for (const CollisionShape& s : robot.links[i].shapes) {
-        const Rgb color = k < colors.size() ? colors[k] : Rgb{0.7, 0.7, 0.7};
-        ++k;
-        draw_lit(lit(footprint.has_value()), mesh_of(s), shape_model(s, scene.link_poses[i]),
-                 color);
+      // The colours are per collision shape (FSR order): a visual takes its shape's where the
+      // two match one to one (the built-in robot: the same boxes), else the link's first.
+      const RobotLink& link = robot.links[i];
+      const std::vector<CollisionShape>& shapes = drawn_shapes(link);
+      const bool one_to_one = shapes.size() == link.shapes.size();
+      for (size_t j = 0; j < shapes.size(); ++j) {
+        const size_t c = k + (one_to_one ? j : 0);
+        const Rgb color =
+            !link.shapes.empty() && c < colors.size() ? colors[c] : Rgb{0.7, 0.7, 0.7};
+        draw_lit(lit(footprint.has_value()), mesh_of(shapes[j]),
+                 shape_model(shapes[j], scene.link_poses[i]), color);
       }
+      k += link.shapes.size();
       glDisable(GL_POLYGON_OFFSET_FILL);
     }
   }
@@ -348,7 +362,7 @@ struct RobotRenderer::Impl {
   void draw_shapes(const ShaderProgram& program, const RobotModel& robot,
                    const std::vector<Eigen::Isometry3d>& poses, const Rgb& color) const {
     for (size_t i = 0; i < robot.links.size(); ++i)
-      for (const CollisionShape& s : robot.links[i].shapes)
+      for (const CollisionShape& s : drawn_shapes(robot.links[i]))
         draw_lit(program, mesh_of(s), shape_model(s, poses[i]), color);
   }
 

@@ -135,9 +135,45 @@ struct Converter {
     }
   }
 
+  // The geometry of a <collision> or <visual> (`what`) into s: kind, size, mesh. `line` is the
+  // element's.
+  void set_geometry(CollisionShape& s, const urdf::Geometry& g, const std::string& link, int line,
+                    const std::string& what) {
+    switch (g.type) {
+      case urdf::Geometry::BOX: {
+        const auto& b = static_cast<const urdf::Box&>(g);
+        s.kind = CollisionShape::Kind::Box;
+        s.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
+        break;
+      }
+      case urdf::Geometry::SPHERE: {
+        const auto& b = static_cast<const urdf::Sphere&>(g);
+        s.kind = CollisionShape::Kind::Sphere;
+        s.size = Eigen::Vector3d(b.radius, 0, 0);
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& b = static_cast<const urdf::Cylinder&>(g);
+        s.kind = CollisionShape::Kind::Cylinder;
+        s.size = Eigen::Vector3d(b.radius, 0, b.length);
+        break;
+      }
+      case urdf::Geometry::MESH:
+        load_mesh(s, static_cast<const urdf::Mesh&>(g), link, line);
+        break;
+      default:
+        throw InputError(file, outline.link_line.at(link),
+                         "link '" + link + "': unsupported " + what + " geometry");
+    }
+    if (!s.size.allFinite() || (s.size.array() < 0).any() || s.size.maxCoeff() <= 0)
+      throw InputError(file, line,
+                       "link '" + link + "': " + what + " shape with a non-positive size");
+  }
+
   void add_shapes(int dst, const urdf::Link& src, const Eigen::Isometry3d& t) {
     int index = 0;
     const std::vector<int>& lines = outline.collision_lines.at(src.name);
+    const size_t first_shape = model.links[dst].shapes.size();
     for (size_t k = 0; k < src.collision_array.size(); ++k) {
       const urdf::CollisionSharedPtr& c = src.collision_array[k];
       if (!c || !c->geometry) continue;
@@ -145,36 +181,38 @@ struct Converter {
       CollisionShape s;
       s.origin = t * to_isometry(c->origin);
       s.name = src.name + "_" + std::to_string(index++);
-      switch (c->geometry->type) {
-        case urdf::Geometry::BOX: {
-          const auto& b = static_cast<const urdf::Box&>(*c->geometry);
-          s.kind = CollisionShape::Kind::Box;
-          s.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
-          break;
-        }
-        case urdf::Geometry::SPHERE: {
-          const auto& b = static_cast<const urdf::Sphere&>(*c->geometry);
-          s.kind = CollisionShape::Kind::Sphere;
-          s.size = Eigen::Vector3d(b.radius, 0, 0);
-          break;
-        }
-        case urdf::Geometry::CYLINDER: {
-          const auto& b = static_cast<const urdf::Cylinder&>(*c->geometry);
-          s.kind = CollisionShape::Kind::Cylinder;
-          s.size = Eigen::Vector3d(b.radius, 0, b.length);
-          break;
-        }
-        case urdf::Geometry::MESH:
-          load_mesh(s, static_cast<const urdf::Mesh&>(*c->geometry), src.name, line);
-          break;
-        default:
-          throw InputError(file, outline.link_line.at(src.name),
-                           "link '" + src.name + "': unsupported collision geometry");
-      }
-      if (!s.size.allFinite() || (s.size.array() < 0).any() || s.size.maxCoeff() <= 0)
-        throw InputError(file, line,
-                         "link '" + src.name + "': collision shape with a non-positive size");
+      set_geometry(s, *c->geometry, src.name, line, "collision");
       model.links[dst].shapes.push_back(s);
+    }
+    add_visuals(dst, src, t, first_shape);
+  }
+
+  // The <visual> geometry of urdf link `src`, which only the renderer reads (RobotLink::visuals).
+  // A part without a usable <visual> is drawn as its collision shapes (those from first_shape
+  // on), so a link merged from several parts is drawn whole. A visual that does not load (a
+  // mesh missing, say) is a warning, not an error: it changes no simulated number.
+  void add_visuals(int dst, const urdf::Link& src, const Eigen::Isometry3d& t, size_t first_shape) {
+    std::vector<CollisionShape> visuals;
+    try {
+      for (const urdf::VisualSharedPtr& v : src.visual_array) {
+        if (!v || !v->geometry) continue;
+        CollisionShape s;
+        s.origin = t * to_isometry(v->origin);
+        s.name = v->name;
+        set_geometry(s, *v->geometry, src.name, outline.link_line.at(src.name), "visual");
+        visuals.push_back(s);
+      }
+    } catch (const InputError& e) {
+      model.warnings.push_back(std::string(e.what()) + " (drawn as its collision shapes)");
+      visuals.clear();
+    }
+    std::vector<CollisionShape>& out = model.links[dst].visuals;
+    if (visuals.empty()) {
+      const std::vector<CollisionShape>& shapes = model.links[dst].shapes;
+      out.insert(out.end(), shapes.begin() + static_cast<std::ptrdiff_t>(first_shape),
+                 shapes.end());
+    } else {
+      out.insert(out.end(), visuals.begin(), visuals.end());
     }
   }
 
@@ -215,7 +253,7 @@ struct Converter {
   }
 
   int add_link(const std::string& name) {
-    model.links.push_back(RobotLink{name, 0, {}, {}, {}, -1});
+    model.links.push_back(RobotLink{name, 0, {}, {}, {}, {}, -1});
     mass.emplace_back();
     return static_cast<int>(model.links.size()) - 1;
   }

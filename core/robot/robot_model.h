@@ -34,6 +34,10 @@ struct RobotLink {
   Eigen::Vector3d com = Eigen::Vector3d::Zero();          // centre of mass in the link frame
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity();  // about com, axes of the link frame
   std::vector<CollisionShape> shapes;
+  // What the renderer draws (the URDF's <visual> geometry, e.g. finer meshes): never simulated.
+  // The loader fills it with the collision shapes of a part that has no usable <visual>; empty
+  // (a model built by hand): the renderer draws `shapes`.
+  std::vector<CollisionShape> visuals;
   int parent_joint = -1;  // index into RobotModel::joints; -1 for the root link
 };
 

@@ -272,6 +272,54 @@ TEST(PhysicsMesh, MeshCubeRestsOnRoughTilesAndASlope) {
 
 // The robot we did not make (issue 16, item 4): where the shared folder exists, Poppy loads
 // with its package:// meshes, one FSR per collision mesh and the masses of its <inertial>s.
+// The cube of cube_urdf(<box>) with a <visual> of `geometry`: what the renderer draws.
+std::string cube_with_visual(const std::string& geometry) {
+  std::string urdf = cube_urdf("<box size=\"0.1 0.1 0.1\"/>");
+  const std::string visual = "<visual><geometry>" + geometry + "</geometry></visual>\n    ";
+  urdf.insert(urdf.find("<collision>"), visual);
+  return urdf;
+}
+
+TEST(RobotMesh, VisualMeshesAreReadForTheRendererAndSimulateNothing) {
+  TempDir tmp;
+  write(tmp.path() / "meshes/cube.stl", unit_cube_stl());
+  const RobotModel r = load_in(
+      tmp.path(), cube_with_visual(mesh_element("package://meshes/cube.stl", "0.2 0.2 0.2")));
+  const RobotLink& cube = r.links.at(0);
+  ASSERT_EQ(cube.shapes.size(), 1u);
+  EXPECT_EQ(cube.shapes[0].kind, CollisionShape::Kind::Box);  // the touch sensor's shape
+  EXPECT_EQ(r.fsr_count(), 1);
+  ASSERT_EQ(cube.visuals.size(), 1u);
+  EXPECT_EQ(cube.visuals[0].kind, CollisionShape::Kind::Mesh);
+  ASSERT_TRUE(cube.visuals[0].mesh);
+  EXPECT_NEAR(cube.visuals[0].size.x(), 0.2, 1e-9);
+  // The tip has no geometry at all: nothing to draw.
+  EXPECT_TRUE(r.links.at(1).visuals.empty());
+}
+
+TEST(RobotMesh, APartWithoutAUsableVisualIsDrawnAsItsCollisionShapes) {
+  TempDir tmp;
+  // No <visual>: the collision box is what is drawn.
+  const RobotModel plain = load_in(tmp.path(), cube_urdf("<box size=\"0.1 0.1 0.1\"/>"));
+  ASSERT_EQ(plain.links.at(0).visuals.size(), 1u);
+  EXPECT_EQ(plain.links.at(0).visuals[0].kind, CollisionShape::Kind::Box);
+  const auto drawn_warning = [](const RobotModel& r) {
+    for (const std::string& w : r.warnings)
+      if (w.find("drawn as its collision shapes") != std::string::npos) return w;
+    return std::string();
+  };
+  EXPECT_EQ(drawn_warning(plain), "");
+  // A visual mesh that is missing: a warning with its line, never an error (it changes no
+  // simulated number), and the collision box is drawn instead.
+  const RobotModel missing =
+      load_in(tmp.path(), cube_with_visual(mesh_element("package://meshes/gone.stl")));
+  ASSERT_EQ(missing.links.at(0).visuals.size(), 1u);
+  EXPECT_EQ(missing.links.at(0).visuals[0].kind, CollisionShape::Kind::Box);
+  const std::string w = drawn_warning(missing);
+  // At its link's line: urdfdom keeps no line per <visual>.
+  EXPECT_NE(w.find("cube.urdf:3: link 'cube': package 'meshes' not found"), std::string::npos) << w;
+}
+
 TEST(RobotMesh, ThePoppyHumanoidLoadsWithoutASideFile) {
   const std::string poppy = "/work/shared/robots/poppy_humanoid/robots/Poppy_Humanoid.URDF";
   if (!fs::exists(poppy)) GTEST_SKIP() << poppy << " is not on this machine";
@@ -280,8 +328,17 @@ TEST(RobotMesh, ThePoppyHumanoidLoadsWithoutASideFile) {
   EXPECT_EQ(r.fsr_count(), 26);
   EXPECT_NEAR(r.total_mass(), 2.607, 0.001);
   EXPECT_TRUE(r.side_file.empty());
-  for (const RobotLink& l : r.links)
+  for (const RobotLink& l : r.links) {
     for (const CollisionShape& s : l.shapes) EXPECT_EQ(s.kind, CollisionShape::Kind::Mesh);
+    // Its <visual> meshes, finer than the collision ones, are what the renderer draws.
+    for (const CollisionShape& s : l.visuals) EXPECT_EQ(s.kind, CollisionShape::Kind::Mesh);
+  }
+  size_t visual_triangles = 0, collision_triangles = 0;
+  for (const RobotLink& l : r.links) {
+    for (const CollisionShape& s : l.visuals) visual_triangles += s.mesh->triangles.size();
+    for (const CollisionShape& s : l.shapes) collision_triangles += s.mesh->triangles.size();
+  }
+  EXPECT_GT(visual_triangles, 5 * collision_triangles);
 }
 
 }  // namespace

@@ -220,6 +220,34 @@ TEST_F(RobotRender, SlopeAndRoughTerrainLookDifferentFromFlat) {
   EXPECT_GT(changed_fraction(s, g), 0.3);
 }
 
+// A link is drawn as its <visual> geometry where it has one (RobotLink::visuals), not as its
+// collision shapes: a head whose visual is a box twice the collision sphere's size covers
+// pixels beside the sphere that the collision shape leaves to the ground.
+TEST_F(RobotRender, ALinksVisualGeometryIsWhatIsDrawn) {
+  RobotModel robot = humanoid();
+  const int head = robot.link_index("head");
+  ASSERT_GE(head, 0);
+  CollisionShape box = robot.links[head].shapes.at(0);  // the 4 cm sphere
+  box.kind = CollisionShape::Kind::Box;
+  box.size = Eigen::Vector3d(0.16, 0.16, 0.16);
+  robot.links[head].visuals = {box};
+  Scene with_sphere = standing(zero_posture(), &flat_);
+  Scene with_box = with_sphere;
+  with_box.robot = &robot;
+  const OrbitCamera camera = camera_for(with_sphere);
+  const Image sphere = render(with_sphere, camera), cube = render(with_box, camera);
+  keep(cube, "visual_box_head");
+  const Eigen::Isometry3d centre =
+      shape_world_pose(box, with_sphere.link_poses[static_cast<size_t>(head)]);
+  // 6 cm up from the head's centre: beyond the 4 cm sphere, inside the 8 cm half-box.
+  const auto px =
+      project_to_pixel(camera, kWidth, kHeight, centre.translation() + Eigen::Vector3d(0, 0, 0.06));
+  ASSERT_TRUE(px);
+  EXPECT_GT(channel_difference(pixel_at(cube, *px), pixel_at(sphere, *px)), 30) << px->transpose();
+  // The touch sensors are still the collision shapes: one per shape, unchanged.
+  EXPECT_EQ(robot.fsr_count(), humanoid().fsr_count());
+}
+
 // The bar of obstacle=H@X (issue 16) is drawn where the simulation puts it: the pixel its top
 // face's centre projects to changes from the bare ground, the sky above it does not.
 TEST_F(RobotRender, AnObstacleBarIsDrawnWhereItStands) {
