@@ -167,13 +167,7 @@ int cmd_sweep(const Arguments& argv) {
       [&](const std::string& s, int d, int n) { progress.update(s, d, n); },
       engine_options.dry_run);
   progress.finish();
-  if (results.dry_run) {
-    std::printf("dry run: nothing was run; the specs are in %s/jobs/specs\n",
-                in.out.string().c_str());
-    return 0;
-  }
-  for (const std::string& f : results.failed_jobs)
-    std::fprintf(stderr, "a job left no result: %s\n", f.c_str());
+  if (report_dry_run_or_failures(results.dry_run, results.failed_jobs, in.out)) return 0;
   write_file_atomically((in.out / "sweep.csv").string(), sweep_csv(results));
   const nlohmann::json j = sweep_json(results);
   write_file_atomically((in.out / "sweep.json").string(), j.dump(1) + "\n");

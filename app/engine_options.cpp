@@ -1,5 +1,7 @@
 #include "app/engine_options.h"
 
+#include <cstdio>
+
 #include <unistd.h>
 
 #include <climits>
@@ -68,6 +70,17 @@ EngineOptions parse_engine_options(const CliArgs& args, const std::string& comma
   if (!o.parallel.sshloginfile.empty() && !std::filesystem::exists(o.parallel.sshloginfile))
     throw InputError(o.parallel.sshloginfile, 0, "cannot open file (--sshloginfile)");
   return o;
+}
+
+bool report_dry_run_or_failures(bool dry_run, const std::vector<std::string>& failed_jobs,
+                                const std::filesystem::path& out) {
+  if (dry_run) {
+    std::printf("dry run: nothing was run; the specs are in %s/jobs/specs\n", out.string().c_str());
+    return true;
+  }
+  for (const std::string& f : failed_jobs)
+    std::fprintf(stderr, "a job left no result: %s\n", f.c_str());
+  return false;
 }
 
 }  // namespace sg
