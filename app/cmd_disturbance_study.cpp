@@ -37,10 +37,11 @@ const std::vector<OptionSpec> kOptions = {
      "DIR/graph.json)"},
     {"seeds", true, "N,...", "seeds (default 101,102,103,104,105)"},
     {"duration", true, "S", "seconds of motion per run (default 50)"},
-    {"pushes", true, "F,...", "push forces in newtons (default 0,5,10,20,40)"},
+    {"pushes", true, "F,...", "push forces in newtons, or none (default 0,5,10,20,40)"},
     {"push-time", true, "T", "motion time of the push, s (default 20)"},
     {"directions", true, "D,...", "push directions: back, left, right (default back,left)"},
-    {"heights", true, "H,...", "obstacle heights in metres (default 0.005,0.01,0.02,0.03,0.04)"},
+    {"heights", true, "H,...",
+     "obstacle heights in metres, or none (default 0.005,0.01,0.02,0.03,0.04)"},
     {"obstacle-at", true, "X", "metres from the start COM to the bar (default 0.3)"},
     {"from", true, "RUNS.json",
      "no runs: the tables and figures again from an earlier study's disturbance_runs.json"},
@@ -67,7 +68,10 @@ std::vector<std::string> items(const std::string& list) {
 std::vector<double> numbers(const CliArgs& args, const std::string& option,
                             const std::string& fallback) {
   std::vector<double> out;
-  for (const std::string& t : items(args.get(option, fallback))) {
+  const std::string list = args.get(option, fallback);
+  // "none": a study of pushes only, or of bars only (pushes on a slope: --heights none).
+  if (list == "none") return out;
+  for (const std::string& t : items(list)) {
     double v = 0;
     const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     if (ec != std::errc() || p != t.data() + t.size() || t.empty() || !std::isfinite(v) || v < 0)
@@ -217,16 +221,34 @@ int cmd_disturbance_study(const Arguments& argv) {
                    {"mode", r.mode},
                    {"run", r.run.to_json()}});
   write_file_atomically((in.out / "disturbance_runs.json").string(), all.dump(1) + "\n");
-  std::string push_title = "Recovery after a push on the torso at t = ";
-  push_title += std::to_string(static_cast<int>(spec.push_time));
-  push_title += " s (100 ms)";
-  write_figure(recovery_figure(summary, true, push_title, "push force (N)"),
-               in.out / "recovery_push");
-  std::string bar_title = "Recovery after touching a bar ";
-  bar_title += std::to_string(static_cast<int>(std::lround(100 * spec.obstacle_distance)));
-  bar_title += " cm ahead";
-  write_figure(recovery_figure(summary, false, bar_title, "bar height (cm)"),
-               in.out / "recovery_obstacle");
+  // A figure per family the study has (a study can be of pushes only, or of bars only), its
+  // title naming the base condition when it is not flat ground.
+  const auto has_family = [&](bool push) {
+    for (const DisturbanceSummary& s : summary)
+      if ((s.disturbance.family != "obstacle") == push) return true;
+    return false;
+  };
+  std::string on_base;
+  if (spec.base_condition != "flat" && !spec.base_condition.empty()) {
+    on_base = ", on ";
+    on_base += spec.base_condition;
+  }
+  if (has_family(true)) {
+    std::string push_title = "Recovery after a push on the torso at t = ";
+    push_title += std::to_string(static_cast<int>(spec.push_time));
+    push_title += " s (100 ms)";
+    push_title += on_base;
+    write_figure(recovery_figure(summary, true, push_title, "push force (N)"),
+                 in.out / "recovery_push");
+  }
+  if (has_family(false)) {
+    std::string bar_title = "Recovery after touching a bar ";
+    bar_title += std::to_string(static_cast<int>(std::lround(100 * spec.obstacle_distance)));
+    bar_title += " cm ahead";
+    bar_title += on_base;
+    write_figure(recovery_figure(summary, false, bar_title, "bar height (cm)"),
+                 in.out / "recovery_obstacle");
+  }
   std::printf("%s\nwritten to %s\n", md.c_str(), in.out.string().c_str());
   return 0;
 }

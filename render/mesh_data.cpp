@@ -102,6 +102,30 @@ MeshData make_unit_cylinder(int slices) {
   return mesh;
 }
 
+MeshData make_unit_cone(int slices) {
+  MeshData mesh;
+  // The side: per slice a base vertex and an apex vertex, both with the side's normal at that
+  // angle (slope 1: radius 1 over height 1), so the side shades smoothly around.
+  for (int j = 0; j <= slices; ++j) {
+    const double phi = 2 * M_PI * j / slices;
+    const Eigen::Vector3d radial(std::cos(phi), std::sin(phi), 0);
+    const Eigen::Vector3d n = (radial + Eigen::Vector3d::UnitZ()).normalized();
+    add_vertex(mesh, radial + Eigen::Vector3d(0, 0, -0.5), n);
+    add_vertex(mesh, Eigen::Vector3d(0, 0, 0.5), n);
+  }
+  for (int j = 0; j < slices; ++j) add_triangle(mesh, 2 * j, 2 * j + 2, 2 * j + 1);
+  // The base: a fan facing -z.
+  const Eigen::Vector3d down(0, 0, -1);
+  const std::uint32_t centre = add_vertex(mesh, 0.5 * down, down);
+  const std::uint32_t first = static_cast<std::uint32_t>(mesh.vertex_count());
+  for (int j = 0; j <= slices; ++j) {
+    const double phi = 2 * M_PI * j / slices;
+    add_vertex(mesh, Eigen::Vector3d(std::cos(phi), std::sin(phi), -0.5), down);
+  }
+  for (int j = 0; j < slices; ++j) add_triangle(mesh, centre, first + j + 1, first + j);
+  return mesh;
+}
+
 MeshData make_unit_quad() {
   MeshData mesh;
   const Eigen::Vector3d corners[4] = {

@@ -24,6 +24,9 @@ MeshData make_unit_box();
 MeshData make_unit_sphere(int slices = 24, int stacks = 12);
 // Cylinder of radius 1 and length 1 along z, centred at the origin, with flat caps.
 MeshData make_unit_cylinder(int slices = 24);
+// Cone of base radius 1 and height 1 along z: base at z = -0.5 (capped), apex at z = +0.5 (an
+// arrow's head, Scene::forces).
+MeshData make_unit_cone(int slices = 24);
 // A mesh file's triangles as they are (a robot's <mesh> collision shape), flat-shaded and
 // two-sided: each triangle twice, once per winding with its normal, because mesh files do not
 // all wind their triangles alike (and some are not closed), so culling must not lose faces.

@@ -118,6 +118,7 @@ struct RobotRenderer::Impl {
   GpuMesh sphere{make_unit_sphere()};
   GpuMesh cylinder{make_unit_cylinder()};
   GpuMesh quad{make_unit_quad()};
+  GpuMesh cone{make_unit_cone()};
   StreamedGeometry lines;
   TileBatch tiles;
   RenderTarget target;
@@ -358,6 +359,29 @@ struct RobotRenderer::Impl {
     }
   }
 
+  // Each force as an arrow ending at its point: a shaft and a head, lit like the robot.
+  void draw_forces(const Scene& scene) const {
+    constexpr double kShaftRadius = 0.006, kHeadRadius = 0.016, kHeadLength = 0.04;
+    lit_plain.use();
+    for (const ForceArrow& f : scene.forces) {
+      const double newtons = f.force.norm();
+      if (!(newtons > 0)) continue;
+      const Eigen::Vector3d along = f.force / newtons;
+      const Eigen::Vector3d tip = f.point - along * f.standoff;
+      const double length = force_arrow_length(newtons);
+      Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+      frame.linear() =
+          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), along).toRotationMatrix();
+      // The unit meshes are centred on their length: the shaft from the tail to the head's
+      // base, the head's apex on the point.
+      const double shaft = std::max(length - kHeadLength, 0.0);
+      frame.translation() = tip - along * (kHeadLength + shaft / 2);
+      draw_lit(lit_plain, cylinder, scaled(frame, {kShaftRadius, kShaftRadius, shaft}), f.color);
+      frame.translation() = tip - along * (kHeadLength / 2);
+      draw_lit(lit_plain, cone, scaled(frame, {kHeadRadius, kHeadRadius, kHeadLength}), f.color);
+    }
+  }
+
   // The robot's shapes in one posture, in one colour, with the program in use.
   void draw_shapes(const ShaderProgram& program, const RobotModel& robot,
                    const std::vector<Eigen::Isometry3d>& poses, const Rgb& color) const {
@@ -498,6 +522,7 @@ void RobotRenderer::draw(const Scene& scene, const OrbitCamera& camera, int widt
   r.set_frame_uniforms(view_projection, camera);
   if (scene.robot) r.draw_robot(scene);  // in front of the ground: drawn first
   if (scene.terrain) r.draw_ground(scene, camera);
+  if (!scene.forces.empty()) r.draw_forces(scene);
 
   // Translucent overlays: they test depth but do not write it. Alpha is blended so that a
   // transparent background stays transparent where nothing is drawn.

@@ -21,6 +21,21 @@ struct GhostPosture {
   float alpha = 0.35f;
 };
 
+// An external force on the robot drawn as an arrow whose tip touches the point it acts on (a
+// push=F@T condition's push on the torso): its length grows with the force.
+struct ForceArrow {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // world: where the force acts
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  // world, N
+  double standoff = 0;          // m: the tip stops this short of the point (on the body's surface)
+  Rgb color{0.85, 0.10, 0.45};  // magenta: no link or FSR colour is
+};
+
+// The arrow's length for a force: 5 mm per newton from 10 cm, so 5 N and 40 N differ at a
+// glance and 40 N (0.3 m) still fits beside the 0.3 m robot.
+inline double force_arrow_length(double newtons) {
+  return 0.10 + 0.005 * newtons;
+}
+
 struct Scene {
   // The robot: not owned, may be null (terrain only). link_poses: world pose of each link.
   const RobotModel* robot = nullptr;
@@ -41,6 +56,9 @@ struct Scene {
   // Drawn after everything solid and the grid, depth-tested against them: a ghost hidden
   // behind the robot does not show, one in front tints what it covers.
   std::vector<GhostPosture> ghosts;
+
+  // Drawn solid, lit, not casting shadows (they are no bodies).
+  std::vector<ForceArrow> forces;
 
   std::vector<Eigen::Vector3d> com_trail;  // world points, oldest first; drawn as a ribbon
   Rgb trail_color{0.10, 0.35, 0.95};

@@ -1,5 +1,6 @@
 #include "render/shape_bounds.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -76,6 +77,23 @@ std::vector<Eigen::Vector3d> shape_corner_points(const RobotModel& robot,
     }
   }
   return points;
+}
+
+double exit_distance(const RobotLink& link, const Eigen::Isometry3d& link_pose,
+                     const Eigen::Vector3d& from, const Eigen::Vector3d& direction) {
+  double out = 0;
+  for (const CollisionShape& shape : link.shapes) {
+    const Eigen::Isometry3d pose = shape_world_pose(shape, link_pose);
+    const Eigen::Vector3d p = pose.inverse() * from, d = pose.linear().transpose() * direction;
+    const Eigen::Vector3d h = half_extents(shape);
+    if ((p.cwiseAbs() - h).maxCoeff() > 0) continue;  // starts outside this box
+    // Inside a box the ray leaves through the first face it reaches (slab method).
+    double t = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k)
+      if (d[k] != 0) t = std::min(t, ((d[k] > 0 ? h[k] : -h[k]) - p[k]) / d[k]);
+    if (std::isfinite(t)) out = std::max(out, t);
+  }
+  return out;
 }
 
 }  // namespace sg

@@ -19,6 +19,12 @@ double lowest_point_z(const RobotModel& robot, const std::vector<Eigen::Isometry
 std::vector<Eigen::Vector3d> shape_corner_points(const RobotModel& robot,
                                                  const std::vector<Eigen::Isometry3d>& link_poses);
 
+// How far a ray from `from` (world) along the unit `direction` goes before it has left the
+// bounding box (in its own frame) of each of the link's shapes that contains `from`: where the
+// ray leaves the link's body, for the shapes it starts in; 0 when it starts in none.
+double exit_distance(const RobotLink& link, const Eigen::Isometry3d& link_pose,
+                     const Eigen::Vector3d& from, const Eigen::Vector3d& direction);
+
 // The world pose of a shape's centre.
 Eigen::Isometry3d shape_world_pose(const CollisionShape& shape, const Eigen::Isometry3d& link_pose);
 

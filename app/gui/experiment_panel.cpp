@@ -6,12 +6,16 @@
 
 #include "app/gui/panels.h"
 #include "core/experiment/metrics.h"
+#include "core/sim/condition.h"
 
 namespace sg {
 
 namespace {
 
 const char* const kPresets[] = {"flat", "friction=0.1", "mass=0.5", "slope=20", "rough", "noise"};
+// Added on top of the condition set (with_condition_item): the future-work disturbances and
+// real sensors (issue 16), timed for the app's runs of a few seconds.
+const char* const kAdditions[] = {"push=20@5:left", "obstacle=0.01@0.3", "sensor_noise=1"};
 
 // The condition as typed. The field keeps its text (GuiApp::condition_field) and is filled
 // again when the condition changes elsewhere (a preset, the script).
@@ -30,6 +34,11 @@ void condition_field(GuiApp& app) {
   for (std::size_t i = 0; i < std::size(kPresets); ++i) {
     if (i) ImGui::SameLine();
     if (ImGui::SmallButton(kPresets[i])) ex.set_condition(kPresets[i]);
+  }
+  ImGui::TextUnformatted("add:");
+  for (const char* item : kAdditions) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton(item)) ex.set_condition(with_condition_item(ex.condition_text(), item));
   }
   if (!ex.condition_error().empty())
     ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", ex.condition_error().c_str());

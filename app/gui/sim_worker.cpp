@@ -183,6 +183,8 @@ void SimWorker::sync(SimView& view) const {
   view.link_poses = shared_.link_poses;
   view.joint_angles = shared_.joint_angles;
   view.fsr_forces = shared_.fsr_forces;
+  view.last_push = shared_.last_push;
+  view.last_push_time = shared_.last_push_time;
   view.com_trail = std::move(trail);
   view.velocity_cm_s = std::move(velocity);
   view.terrain = shared_.terrain;
@@ -262,6 +264,10 @@ bool SimWorker::publish_and_continue(JobState& job, const Simulation& sim, doubl
     shared_.link_poses = sim.link_poses();
     shared_.joint_angles = sim.joint_angles();
     shared_.fsr_forces = sim.fsr_forces();
+    if (const Eigen::Vector3d push = sim.push_force(); push.squaredNorm() > 0) {
+      shared_.last_push = push;
+      shared_.last_push_time = time;
+    }
     if (job.player) shared_.current_node = job.current_node;
     if (!shared_.terrain) shared_.terrain = std::make_shared<const Terrain>(sim.terrain());
     if (shared_.com_trail.size() + job.new_trail.size() <= kMaxTrail)

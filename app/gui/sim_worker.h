@@ -57,7 +57,11 @@ struct SimView {
   Eigen::VectorXd joint_angles;               // the encoders' readings, rad (empty likewise)
   Eigen::VectorXd fsr_forces;
   std::vector<Eigen::Vector3d> com_trail;  // one point per 20 ms
-  std::vector<float> velocity_cm_s;        // v(t) per 10 ms from 2T on (plot)
+  // The last push=F@T push seen (world force, N) and the motion time it was last acting; the
+  // viewport draws it a little longer than its 100 ms (kPushShownSeconds) so that it is seen.
+  Eigen::Vector3d last_push = Eigen::Vector3d::Zero();
+  double last_push_time = -1;
+  std::vector<float> velocity_cm_s;  // v(t) per 10 ms from 2T on (plot)
   std::shared_ptr<const Terrain> terrain;
   // Recording: the graph so far (nodes and edges appear as they are made). Replay: the
   // trace (offline nodes with online visits, online-only states). version changes whenever

@@ -4,12 +4,15 @@
 #include "core/experiment/open_loop_run.h"
 #include "render/posture_image.h"
 #include "render/scene_colors.h"
+#include "render/simulation_scene.h"
 
 namespace sg {
 
 namespace {
 
 constexpr double kMaxFsrForce = 10;  // N drawn fully red, as `snapshot --color fsr`
+// A push acts for 100 ms, six frames at 60 Hz: its arrow stays this long after it ended.
+constexpr double kPushShownSeconds = 0.5;
 
 // The link colours, with one link's shapes lit up: the link picked for posing.
 std::vector<Rgb> highlighted_colors(const RobotModel& robot, int link) {
@@ -62,6 +65,8 @@ Scene viewport_scene(const GuiApp& app, const Terrain& flat_ground) {
       scene.com_trail = sim.com_trail;
       if (app.viewport.fsr_colors && sim.fsr_forces.size() == robot.fsr_count())
         scene.shape_colors = fsr_force_colors(robot, sim.fsr_forces, kMaxFsrForce);
+      if (sim.last_push_time >= 0 && sim.time - sim.last_push_time < kPushShownSeconds)
+        scene.forces.push_back(push_arrow(robot, scene.link_poses, sim.last_push));
       break;
     case ViewportSource::GraphNode: {
       if (route_on) {  // a route being played: the postures along it, interpolated

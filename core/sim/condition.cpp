@@ -110,6 +110,23 @@ Condition::Obstacle parse_obstacle(const std::string& value, const std::string& 
 
 }  // namespace
 
+std::string with_condition_item(std::string_view spec, std::string_view item) {
+  const auto key_of = [](const std::string& part) {
+    return part.substr(0, part.find_first_of("=:"));
+  };
+  const std::string added = trim(std::string(item));
+  std::string out;
+  std::string part;
+  std::istringstream in{std::string(spec)};
+  while (std::getline(in, part, ',')) {
+    part = trim(part);
+    if (part.empty() || part == "flat" || key_of(part) == key_of(added)) continue;
+    out += part;
+    out += ',';
+  }
+  return out + added;
+}
+
 Condition Condition::parse(std::string_view spec, const std::string& label) {
   Condition c;
   std::vector<std::string> parts;

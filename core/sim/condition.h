@@ -64,4 +64,10 @@ struct Condition {
 
 const char* to_string(Condition::PushDirection direction);  // "back", "left", "right"
 
+// `spec` with one more item (the app's "add" buttons: a push or a bar on top of the condition
+// set): an item of the same key is replaced, "flat" dropped, the rest kept in order, e.g.
+// ("slope=10,push=5@20", "push=20@5:left") -> "slope=10,push=20@5:left". Text only: the
+// result is parsed where it is used.
+std::string with_condition_item(std::string_view spec, std::string_view item);
+
 }  // namespace sg

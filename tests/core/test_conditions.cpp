@@ -257,5 +257,20 @@ TEST(Slope, PlaneNormalIsTiltedAgainstTheCrawlDirection) {
   EXPECT_LT(t.plane_normal.x(), 0.0);
 }
 
+TEST(Condition, AnAddedItemReplacesItsKeyAndDropsFlat) {
+  EXPECT_EQ(with_condition_item("flat", "push=20@5:left"), "push=20@5:left");
+  EXPECT_EQ(with_condition_item("", "obstacle=0.01@0.3"), "obstacle=0.01@0.3");
+  EXPECT_EQ(with_condition_item("slope=10,push=5@20", "push=20@5:left"), "slope=10,push=20@5:left");
+  EXPECT_EQ(with_condition_item("rough:7, push=5@20", "obstacle=0.01@0.3"),
+            "rough:7,push=5@20,obstacle=0.01@0.3");
+  // "rough" and "roughness" are different keys; the result parses as the combination.
+  const std::string both = with_condition_item("roughness=0.5", "rough");
+  EXPECT_EQ(both, "roughness=0.5,rough");
+  const Condition c = Condition::parse(with_condition_item("slope=10", "push=20@5:left"));
+  EXPECT_DOUBLE_EQ(c.slope_deg, 10);
+  ASSERT_TRUE(c.push);
+  EXPECT_EQ(c.push->direction, Condition::PushDirection::Left);
+}
+
 }  // namespace
 }  // namespace sg

@@ -51,6 +51,7 @@ TEST(UnitMeshes, WindOutward) {
   expect_outward_winding(make_unit_box(), "box");
   expect_outward_winding(make_unit_sphere(), "sphere");
   expect_outward_winding(make_unit_cylinder(), "cylinder");
+  expect_outward_winding(make_unit_cone(), "cone");
 }
 
 // A mesh file's triangle, drawn from both sides whatever its winding: twice, each copy wound
@@ -72,7 +73,7 @@ TEST(UnitMeshes, AMeshFilesTrianglesAreDrawnTwoSided) {
 }
 
 TEST(UnitMeshes, HaveUnitSize) {
-  for (const MeshData& m : {make_unit_box(), make_unit_cylinder()}) {
+  for (const MeshData& m : {make_unit_box(), make_unit_cylinder(), make_unit_cone()}) {
     double max_z = 0;
     for (int i = 0; i < m.vertex_count(); ++i) max_z = std::max(max_z, vertex(m, i).z());
     EXPECT_NEAR(max_z, 0.5, 1e-6);
@@ -160,6 +161,27 @@ TEST(ShapeBounds, LowestPointOfTurnedShapes) {
       shape(CollisionShape::Kind::Cylinder, Eigen::Vector3d(0.05, 0, 0.4));
   EXPECT_NEAR(lowest_point_z(cylinder, pose), 1 - 0.05, 1e-12);  // lying: radius below
   EXPECT_NEAR(lowest_point_z(cylinder, Eigen::Isometry3d::Identity()), -0.2, 1e-12);  // upright
+}
+
+// Where a push arrow's tip goes: the ray from the torso's centre of mass leaves its box.
+TEST(ShapeBounds, ARayLeavesTheBoxItStartsInThroughTheNearestFace) {
+  RobotLink link{"torso", 1, {}, {}, {}, {}, -1};
+  CollisionShape box;
+  box.kind = CollisionShape::Kind::Box;
+  box.size = Eigen::Vector3d(0.2, 0.1, 0.4);
+  link.shapes.push_back(box);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(1, 2, 3);
+  pose.linear() = rotation_from_rpy(0, 0, M_PI / 2);  // local x is world y
+  const Eigen::Vector3d centre = pose.translation();
+  EXPECT_NEAR(exit_distance(link, pose, centre, Eigen::Vector3d::UnitY()), 0.1, 1e-12);
+  EXPECT_NEAR(exit_distance(link, pose, centre, -Eigen::Vector3d::UnitX()), 0.05, 1e-12);
+  EXPECT_NEAR(exit_distance(link, pose, centre, Eigen::Vector3d::UnitZ()), 0.2, 1e-12);
+  const Eigen::Vector3d diagonal = Eigen::Vector3d(1, 1, 0).normalized();  // the y face first
+  EXPECT_NEAR(exit_distance(link, pose, centre, diagonal), 0.05 * std::sqrt(2.0), 1e-12);
+  // Starting outside every shape: no standoff.
+  EXPECT_EQ(exit_distance(link, pose, centre + Eigen::Vector3d(0, 0, 1), Eigen::Vector3d::UnitZ()),
+            0.0);
 }
 
 TEST(TerrainGeometry, GridLiesOnThePlane) {

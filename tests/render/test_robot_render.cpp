@@ -272,6 +272,43 @@ TEST_F(RobotRender, AnObstacleBarIsDrawnWhereItStands) {
   EXPECT_EQ(bar.at(kWidth / 2, 0), bare.at(kWidth / 2, 0));  // the sky at the top
 }
 
+TEST_F(RobotRender, APushIsDrawnAsAnArrowOntoThePointItActsOn) {
+  OrbitCamera camera = camera_from_preset(CameraPreset::ThreeQuarter);
+  camera.target = Eigen::Vector3d(0, 0, 0.1);
+  camera.distance = 1.2;
+  const Eigen::Vector3d torso(0, 0, 0.12), force(0, 40, 0);  // 40 N to the left
+  Scene bare;
+  bare.terrain = &flat_;
+  Scene pushed = bare;
+  pushed.forces.push_back({torso, force});
+  const Image a = render(bare, camera), b = render(pushed, camera);
+  keep(b, "push_arrow");
+  // Along the shaft, behind the tip: the arrow's colour (magenta: red and blue over green).
+  const double length = force_arrow_length(40);
+  for (const double at : {0.3, 0.6}) {
+    const auto px =
+        project_to_pixel(camera, kWidth, kHeight, torso - force.normalized() * length * at);
+    ASSERT_TRUE(px);
+    const auto c = pixel_at(b, *px);
+    EXPECT_GT(channel_difference(c, pixel_at(a, *px)), 40) << at;
+    EXPECT_GT(int(c[0]), int(c[1]) + 40) << at;
+    EXPECT_GT(int(c[2]), int(c[1]) + 10) << at;
+  }
+  // Nothing beyond the tip: the point itself is past the head's apex by nothing, a little
+  // further is ground.
+  const auto beyond = project_to_pixel(camera, kWidth, kHeight, torso + force.normalized() * 0.05);
+  ASSERT_TRUE(beyond);
+  EXPECT_LT(channel_difference(pixel_at(b, *beyond), pixel_at(a, *beyond)), 12);
+  // A force of zero draws nothing.
+  Scene zero = bare;
+  zero.forces.push_back({torso, Eigen::Vector3d::Zero()});
+  const Image z = render(zero, camera);
+  int differing = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) differing += channel_difference(z.at(x, y), a.at(x, y)) > 0;
+  EXPECT_EQ(differing, 0);
+}
+
 TEST_F(RobotRender, GridAndShadowAreDrawnOnTheGround) {
   const Scene full = standing(zero_posture(), &flat_);
   Scene no_grid = full, no_shadow = full;
