@@ -8,4 +8,5 @@ target_sources(sensegraph_core PRIVATE
   ode_terrain.cpp
   simulation.cpp
   terrain.cpp
+  torso_frame.cpp
 )

@@ -12,6 +12,7 @@
 #include "core/sim/ode_runtime.h"
 #include "core/sim/ode_terrain.h"
 #include "core/sim/sensor_readout.h"
+#include "core/sim/torso_frame.h"
 
 namespace sg {
 
@@ -73,6 +74,8 @@ struct Simulation::Impl {
   size_t max_contacts = kMinContacts;
   std::vector<ContactPoint> contact_points;
   Eigen::Vector3d start_com = Eigen::Vector3d::Zero();
+  // The torso's front, left and head axes in the root's frame (torso_frame.h).
+  Eigen::Matrix3d torso_frame = Eigen::Matrix3d::Identity();
   // Disturbances: the motion clock's first step (-1: not started), the push's steps, whether
   // the bar was touched in the last step, the hinge motors' target rates v_d.
   long motion_start_step = -1;
@@ -468,6 +471,7 @@ struct Simulation::Impl {
   }
 
   Eigen::Vector3d com() const { return weighted_mean(dBodyGetPosition); }
+  Eigen::Matrix3d torso_axes() const;
 };
 
 Simulation::Simulation(const RobotModel& robot, const Condition& condition, const SimConfig& config,
@@ -488,6 +492,8 @@ Simulation::Simulation(const RobotModel& robot, const Condition& condition, cons
   s.push_steps = std::lround(Condition::kPushSeconds / config.dt);
   if (condition.push) s.push_first_step = std::lround(condition.push->start_s / config.dt);
   s.place(q0, start_rpy);
+  s.torso_frame =
+      torso_frame_from_start(rotation_from_rpy(start_rpy.x(), start_rpy.y(), start_rpy.z()));
   s.start_com = s.com();
   s.add_obstacle();
   set_servo_targets(q0);
@@ -557,24 +563,33 @@ Eigen::Vector3d Simulation::center_of_mass_velocity() const {
   return impl_->weighted_mean(dBodyGetLinearVel);
 }
 
+// The root body's rotation with its columns read as the torso's front, left and head axes.
+Eigen::Matrix3d Simulation::Impl::torso_axes() const {
+  return rotation_to_eigen(dBodyGetRotation(body.bodies[0])) * torso_frame;
+}
+
+const Eigen::Matrix3d& Simulation::torso_frame() const {
+  return impl_->torso_frame;
+}
+
 double Simulation::torso_roll() const {
-  const Eigen::Matrix3d r = rotation_to_eigen(dBodyGetRotation(impl_->body.bodies[0]));
+  const Eigen::Matrix3d r = impl_->torso_axes();
   return std::asin(std::clamp(r(2, 1), -1.0, 1.0));
 }
 
 double Simulation::torso_elevation() const {
-  const Eigen::Matrix3d r = rotation_to_eigen(dBodyGetRotation(impl_->body.bodies[0]));
+  const Eigen::Matrix3d r = impl_->torso_axes();
   return std::asin(std::clamp(r(2, 2), -1.0, 1.0));
 }
 
 double Simulation::torso_front_z() const {
-  return rotation_to_eigen(dBodyGetRotation(impl_->body.bodies[0]))(2, 0);
+  return impl_->torso_axes()(2, 0);
 }
 
 double Simulation::torso_heading() const {
-  const Eigen::Matrix3d r = rotation_to_eigen(dBodyGetRotation(impl_->body.bodies[0]));
-  // Front (x) plus long (z) axis: horizontal and forward both standing and prone, and
-  // continuous in between.
+  const Eigen::Matrix3d r = impl_->torso_axes();
+  // Front plus head axis: horizontal and forward both standing and prone, and continuous in
+  // between.
   const Eigen::Vector3d axis = r.col(0) + r.col(2);
   return std::atan2(axis.y(), axis.x());
 }

@@ -102,17 +102,21 @@ class Simulation {
   // The COM where the robot was placed.
   const Eigen::Vector3d& start_center_of_mass() const;
   Eigen::Vector3d center_of_mass_velocity() const;
-  // Lateral tilt of the root link (torso): asin of its y axis' vertical component. Defined
-  // the same standing or crawling prone, where Euler angles would be near gimbal lock.
+  // The torso measures read the root link's rotation in the torso frame (torso_frame.h): the
+  // root frame itself for a root that follows REP 103 (the built-in robot), turned so that its
+  // left axis is the one that lay across the crawl direction (+y) as the motion placed it.
+  const Eigen::Matrix3d& torso_frame() const;  // columns: front, left, head, in the root's frame
+  // Lateral tilt of the torso: asin of its left axis' vertical component. Defined the same
+  // standing or crawling prone, where Euler angles would be near gimbal lock.
   double torso_roll() const;
-  // Elevation of the torso's long (z) axis above the horizontal: +90 deg standing, ~0 prone.
+  // Elevation of the torso's head axis above the horizontal: +90 deg standing, ~0 prone.
   double torso_elevation() const;
-  // Vertical component of the torso's front (chest, x) axis: -1 lying prone, +1 lying on its
+  // Vertical component of the torso's front (chest) axis: -1 lying prone, +1 lying on its
   // back, 0 upright or on its side. Roll cannot tell prone from supine (both are level).
   double torso_front_z() const;
   // Direction the robot faces on the ground plane (rad, 0 = +x, counter-clockwise positive):
-  // the horizontal direction of the torso's front (x) plus long (z) axis, which points where
-  // the robot faces both standing upright and crawling prone, continuously in between.
+  // the horizontal direction of the torso's front plus head axis, which points where the
+  // robot faces both standing upright and crawling prone, continuously in between.
   double torso_heading() const;
   double total_mass() const;
   std::vector<Eigen::Isometry3d> link_poses() const;  // link frames, world

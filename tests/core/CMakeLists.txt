@@ -1,6 +1,7 @@
 sg_add_test(test_core_robot test_robot_loader.cpp LIBS sensegraph_core)
 sg_add_test(test_core_chain_ik test_chain_ik.cpp LIBS sensegraph_core)
 sg_add_test(test_core_physics test_physics.cpp LIBS sensegraph_core)
+sg_add_test(test_core_torso_frame test_torso_frame.cpp LIBS sensegraph_core)
 sg_add_test(test_core_determinism test_determinism.cpp LIBS sensegraph_core)
 sg_add_test(test_core_metrics test_metrics.cpp test_conditions.cpp LIBS sensegraph_core)
 sg_add_test(test_core_crawl test_crawl.cpp LIBS sensegraph_core)
