@@ -25,6 +25,7 @@ const std::vector<OptionSpec> kOptions = {
     {"reflex", false, "",
      "the sensory-feedback baseline: the key-frames plus torso attitude reflexes (gains "
      "chosen on seeds 1-5; docs/future_work.md, section 5)"},
+    sim_option::iterations(),
     sim_option::robot(),
     sim_option::package_path(),
 };

@@ -22,6 +22,7 @@ const std::vector<OptionSpec> kOptions = {
         "(real sensors)"),
     sim_option::seed(),
     {"delta", true, "D", "node threshold Delta in normalised units (default 2, the paper's)"},
+    sim_option::iterations(),
     sim_option::robot(),
     sim_option::package_path(),
 };

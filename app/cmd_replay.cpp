@@ -41,6 +41,7 @@ const std::vector<OptionSpec> kOptions = {
      "with --learn: replays in a row, each playing the graph learnt so far (default 1)"},
     {"online-cap", true, "CAP",
      "the protection rule's online share cap, >= 0 (default 0.5; docs/interpretation.md)"},
+    sim_option::iterations(),
     sim_option::robot(),
     sim_option::package_path(),
 };

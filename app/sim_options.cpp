@@ -39,6 +39,12 @@ OptionSpec noise() {
           "--condition"};
 }
 
+OptionSpec iterations() {
+  return {"iterations", true, "N",
+          "QuickStep iterations per 1 ms step (default 20, chosen for the built-in robot; a "
+          "robot with much lighter links between heavy ones may need more, docs/simulation.md)"};
+}
+
 }  // namespace sim_option
 
 RobotModel load_robot_option(const CliArgs& args, const std::string& side_file) {
@@ -59,6 +65,14 @@ SimInputs parse_sim_options(const CliArgs& args, const SimOptionRules& rules) {
   }
   if (rules.noise_refusal.empty() && args.has("noise")) in.condition.servo_noise = true;
   in.config.seed = args.get_uint("seed", 1);
+  const std::uint64_t iterations =
+      args.get_uint("iterations", static_cast<std::uint64_t>(in.config.iterations));
+  if (iterations < 1 || iterations > static_cast<std::uint64_t>(sim_option::kMaxIterations)) {
+    throw InputError("--iterations", 0,
+                     "must be from 1 to " + std::to_string(sim_option::kMaxIterations) + ", got " +
+                         std::to_string(iterations));
+  }
+  in.config.iterations = static_cast<int>(iterations);
   if (rules.duration) {
     in.duration = args.get_double("duration", kDefaultDuration);
     if (!(in.duration > 0)) {

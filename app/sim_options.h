@@ -33,6 +33,10 @@ OptionSpec condition(std::string help = kConditionHelp);
 OptionSpec seed(std::string help = kSeedHelp);
 OptionSpec duration(std::string help);
 OptionSpec noise();
+// QuickStep iterations per time step (SimConfig::iterations; docs/simulation.md, "A robot the
+// convergence study did not cover").
+OptionSpec iterations();
+inline constexpr int kMaxIterations = 1000;
 }  // namespace sim_option
 
 // How a command uses the options.
@@ -52,7 +56,7 @@ struct SimInputs {
   std::optional<Motion> motion;      // without rules.graph
   std::optional<MotionGraph> graph;  // with rules.graph: a graph recorded on this robot
   Condition condition;
-  SimConfig config;  // the seed from --seed, the rest default
+  SimConfig config;  // the seed from --seed, the iterations from --iterations, the rest default
   double duration = kDefaultDuration;
 };
 

@@ -373,6 +373,10 @@ TEST(BadInputCommands, BadOptionsAndConditionsAreOneLine) {
                    "sensegraph play: ", "option '--duration' needs a number");
   expect_bad_input(run(dir, play + "--seed -1"),
                    "sensegraph play: ", "option '--seed' needs a non-negative integer, got '-1'");
+  expect_bad_input(run(dir, play + "--iterations 0"),
+                   "--iterations: ", "must be from 1 to 1000, got 0");
+  expect_bad_input(run(dir, play + "--iterations many"),
+                   "sensegraph play: ", "option '--iterations' needs a non-negative integer");
   expect_bad_input(run(dir, play + "--durration 3"),
                    "sensegraph play: ", "unknown option '--durration'");
   expect_bad_input(run(dir, "play --json " + out),
