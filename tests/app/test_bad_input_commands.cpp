@@ -168,6 +168,25 @@ TEST(BadInputCommands, AMeshPackageIsFoundThroughPackagePath) {
   EXPECT_EQ(found.code, 0) << found.err;
 }
 
+// --iterations is refused outside 1..1000 (BadOptionsAndConditionsAreOneLine) and, inside,
+// reaches the solver: the same run with fewer iterations ends elsewhere.
+TEST(BadInputCommands, IterationsInRangeReachTheSolver) {
+  TempDir dir("iterations");
+  const std::string motion = test::asset("assets/motions/crawl.json");
+  const std::string play = "play --motion " + motion + " --duration 0.5 --json ";
+  ASSERT_EQ(run(dir, play + (dir / "default.json")).code, 0);
+  ASSERT_EQ(run(dir, play + (dir / "twenty.json") + " --iterations 20").code, 0);
+  ASSERT_EQ(run(dir, play + (dir / "five.json") + " --iterations 5").code, 0);
+  const auto end = [&](const std::string& name) {
+    const std::string json = read(dir / name);
+    const std::size_t at = json.find("\"com_end_m\"");
+    EXPECT_NE(at, std::string::npos) << json;
+    return json.substr(at, json.find(']', at) - at);
+  };
+  EXPECT_EQ(end("default.json"), end("twenty.json"));  // 20 is the default
+  EXPECT_NE(end("default.json"), end("five.json"));
+}
+
 TEST(BadInputCommands, BadRobotFilesNameTheirLine) {
   TempDir dir("bad_robot");
   const std::string urdf = dir / "arm.urdf";
