@@ -16,6 +16,7 @@ add_executable(sensegraph
   cmd_run_job.cpp
   cmd_tune_noise.cpp
   engine_options.cpp
+  learn_options.cpp
   cmd_timestep_study.cpp
   cmd_disturbance_study.cpp
   cmd_learn_study.cpp

@@ -10,6 +10,7 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/learn_options.h"
 #include "app/progress_bar.h"
 #include "app/study_options.h"
 #include "core/experiment/online_learning_study.h"
@@ -36,7 +37,8 @@ const std::vector<OptionSpec> kOptions = {
     {"first-seed", true, "S", "the first seed (default 101; choose parameters on 1-5)"},
     {"episodes", true, "N", "learning replays in a row per condition and seed (default 10)"},
     {"duration", true, "S", "seconds per episode (default 60)"},
-    {"online-cap", true, "CAP", "the protection rule's online share cap, >= 0 (default 0.5)"},
+    learn_option::rule(),
+    learn_option::cap(),
     study_option::jobs(),
     study_option::robot(),
 };
@@ -97,7 +99,7 @@ int cmd_learn_study(const Arguments& argv) {
         "%s",
         format_help(
             "sensegraph learn-study --graph GRAPH --out DIR [--condition C]... [--seeds N] "
-            "[--first-seed S] [--episodes N] [--duration S] [--online-cap CAP]",
+            "[--first-seed S] [--episodes N] [--duration S] [--learn-rule RULE] [--online-cap CAP]",
             "Online learning without forgetting (paper Sec. IV): on each condition and seed,\n"
             "episodes of learning replay in a row (`replay --learn`: the full graph, plus the\n"
             "states and transitions met online), each playing the graph learnt so far; then\n"
@@ -127,9 +129,8 @@ int cmd_learn_study(const Arguments& argv) {
   options.duration = args.get_double("duration", 60);
   if (!(options.duration > 0) || !std::isfinite(options.duration))
     throw InputError(kLearnCommand, 0, "--duration must be positive");
-  options.online_share_cap = args.get_double("online-cap", kDefaultOnlineShareCap);
-  if (!(options.online_share_cap >= 0.0) || !std::isfinite(options.online_share_cap))
-    throw InputError(kLearnCommand, 0, "--online-cap must be a finite number >= 0");
+  options.online_share_cap = parse_online_cap(args, kLearnCommand);
+  options.rule = parse_learn_rule(args, kLearnCommand);
   options.threads = in.jobs;
   std::mutex print_lock;
   options.on_chain = [&](const LearnChain& chain) {
@@ -146,6 +147,10 @@ int cmd_learn_study(const Arguments& argv) {
   if (offline.metadata().pruned)
     throw InputError(args.get("graph"), 0,
                      "a pruned graph: online learning replays the full graph (record one)");
+  if (offline.metadata().online_episodes > 0 && offline.metadata().online_rule != options.rule)
+    throw InputError(kLearnCommand, 0,
+                     std::string("--learn-rule: the graph was learnt with rule ") +
+                         std::string(learn_rule_name(offline.metadata().online_rule)));
   create_output_folder(in.out);
 
   ProgressBar bar("learn-study");

@@ -5,6 +5,7 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/learn_options.h"
 #include "app/progress_bar.h"
 #include "app/sim_options.h"
 #include "core/experiment/decision_log.h"
@@ -39,18 +40,19 @@ const std::vector<OptionSpec> kOptions = {
     {"out", true, "GRAPH2", "with --learn: the learnt graph (written atomically)"},
     {"episodes", true, "N",
      "with --learn: replays in a row, each playing the graph learnt so far (default 1)"},
-    {"online-cap", true, "CAP",
-     "the protection rule's online share cap, >= 0 (default 0.5; docs/interpretation.md)"},
+    learn_option::rule(),
+    learn_option::cap(),
     sim_option::robot(),
     sim_option::package_path(),
 };
 
-// --learn, --out, --episodes, --online-cap, checked before anything runs.
+// --learn, --out, --episodes, --learn-rule, --online-cap, checked before anything runs.
 struct LearnInputs {
   bool learn = false;
   std::string out;
   int episodes = 1;
   double cap = kDefaultOnlineShareCap;
+  LearnRule rule = LearnRule::Count;
 };
 
 LearnInputs parse_learn_options(const CliArgs& args) {
@@ -58,7 +60,7 @@ LearnInputs parse_learn_options(const CliArgs& args) {
   LearnInputs in;
   in.learn = args.has("learn");
   if (!in.learn) {
-    for (const char* o : {"out", "episodes"})
+    for (const char* o : {"out", "episodes", "learn-rule"})
       if (args.has(o)) throw InputError(command, 0, std::string("--") + o + " needs --learn");
   } else {
     if (!args.has("out")) throw InputError(command, 0, "--learn needs --out GRAPH2");
@@ -71,9 +73,8 @@ LearnInputs parse_learn_options(const CliArgs& args) {
   const std::uint64_t episodes = args.get_uint("episodes", 1);
   if (episodes < 1 || episodes > 1000) throw InputError(command, 0, "--episodes must be 1 to 1000");
   in.episodes = static_cast<int>(episodes);
-  in.cap = args.get_double("online-cap", kDefaultOnlineShareCap);
-  if (!(in.cap >= 0.0) || !std::isfinite(in.cap))
-    throw InputError(command, 0, "--online-cap must be a finite number >= 0");
+  in.cap = parse_online_cap(args, command);
+  in.rule = parse_learn_rule(args, command);
   return in;
 }
 
@@ -87,7 +88,8 @@ int replay_and_learn(const SimInputs& in, const LearnInputs& learn, RunOptions o
   for (int k = 0; k < learn.episodes; ++k) {
     ProgressBar bar("learn " + graph.metadata().motion_name + " episode " + std::to_string(k + 1));
     options.progress = [&bar](double f) { bar.update(f); };
-    LearningReplay l = learning_replay(in.robot, graph, in.condition, in.config, options, replay);
+    LearningReplay l =
+        learning_replay(in.robot, graph, in.condition, in.config, options, replay, learn.rule);
     bar.finish();
     std::printf("episode %d: %s; %zu nodes, %zu edges played, +%ld nodes, +%ld edges\n", k + 1,
                 l.replay.run.summary().c_str(), graph.node_count(), graph.edge_count(),
@@ -132,6 +134,12 @@ int cmd_replay(const Arguments& argv) {
   replay.noise_seed = in.config.seed;
   replay.record_decisions = args.has("decisions");
   replay.player.online_share_cap = learn.cap;
+  if (learn.learn && loaded.metadata().online_episodes > 0 &&
+      loaded.metadata().online_rule != learn.rule)
+    throw InputError("sensegraph replay", 0,
+                     std::string("--learn-rule: the graph was learnt with rule ") +
+                         std::string(learn_rule_name(loaded.metadata().online_rule)) +
+                         "; its online counts cannot take another rule's");
   if (learn.learn) return replay_and_learn(in, learn, options, replay);
   ProgressBar bar("replay " + loaded.metadata().motion_name);
   options.progress = [&bar](double f) { bar.update(f); };

@@ -10,6 +10,7 @@ target_sources(sensegraph_core PRIVATE
   graph_runs.cpp
   kneeling_checks.cpp
   keyframe_source.cpp
+  learning_progress.cpp
   metrics.cpp
   noisy_transition_source.cpp
   online_learning_study.cpp

@@ -182,6 +182,7 @@ ReplayResult GraphReplay::run() {
     g.visited_offline_nodes = static_cast<long>(trace->visited_offline_nodes().size());
     g.new_states = static_cast<long>(trace->online_nodes().size());
     out_.trace = std::make_unique<MotionGraph>(trace->graph());
+    out_.trace_transitions = trace->transitions();
   }
   result.wall_time_s = outcome.wall_time_s;
   return std::move(out_);

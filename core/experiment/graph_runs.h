@@ -107,7 +107,8 @@ struct ReplayOptions {
 struct ReplayResult {
   RunResult run;                       // metrics, as for an open-loop run (mode "graph")
   std::unique_ptr<MotionGraph> trace;  // offline graph + online-only nodes (Fig. 4); may be null
-  std::vector<Decision> decisions;     // when ReplayOptions::record_decisions
+  std::vector<TraceTransition> trace_transitions;  // the trace's transitions, in order
+  std::vector<Decision> decisions;                 // when ReplayOptions::record_decisions
 };
 
 // Replays the (pruned or full) graph for run_options.duration seconds; the robot starts in the

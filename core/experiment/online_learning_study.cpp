@@ -4,6 +4,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "core/experiment/learning_progress.h"
 #include "core/experiment/parallel_runs.h"
 #include "core/graph/online_learning.h"
 #include "core/sim/condition.h"
@@ -12,12 +13,25 @@ namespace sg {
 
 LearningReplay learning_replay(const RobotModel& robot, const MotionGraph& graph,
                                const Condition& condition, const SimConfig& config,
-                               const RunOptions& run_options, ReplayOptions options) {
+                               RunOptions run_options, ReplayOptions options, LearnRule rule) {
   options.keep_trace = true;
   options.player.trace_commands = true;
+  if (rule == LearnRule::Progress) run_options.keep_trajectory = true;
   ReplayResult r = replay_graph(robot, graph, condition, config, run_options, options);
   const bool learn = r.run.ok && r.trace;
-  MotionGraph learned = learn ? learn_from_trace(graph, *r.trace) : graph;
+  MotionGraph learned = graph;
+  if (learn && rule == LearnRule::Count) learned = learn_from_trace(graph, *r.trace);
+  if (learn && rule == LearnRule::Progress) {
+    const double period = graph.metadata().period;
+    TraceProgress progress{r.trace_transitions, {}};
+    progress.progress_m = progress_around(r.run, r.trace_transitions,
+                                          period > 0.0 ? period : kProgressWindowAperiodic);
+    learned = learn_from_trace(graph, *r.trace, progress);
+  }
+  // The trajectory was kept for the reward only.
+  r.run.com_trajectory.clear();
+  r.run.torso_roll_rad.clear();
+  r.run.torso_heading_rad.clear();
   LearningReplay out{std::move(r), std::move(learned), 0, 0};
   out.nodes_added = static_cast<long>(out.learned.node_count() - graph.node_count());
   out.edges_added = static_cast<long>(out.learned.edge_count() - graph.edge_count());
@@ -103,7 +117,8 @@ LearnStudy run_learn_study(const RobotModel& robot, const MotionGraph& offline,
         const ReplayOptions replay = learn_replay_options(options, seed);
         MotionGraph graph = offline;
         for (int k = 0; k < options.episodes; ++k) {
-          LearningReplay l = learning_replay(robot, graph, conditions[c], config, run, replay);
+          LearningReplay l =
+              learning_replay(robot, graph, conditions[c], config, run, replay, options.rule);
           LearnEpisode e = learn_episode_of(l.replay.run, graph);
           e.nodes_added = l.nodes_added;
           e.edges_added = l.edges_added;
@@ -147,8 +162,10 @@ std::string learn_study_markdown(const LearnStudy& study) {
   std::ostringstream md;
   md << "Mean velocity v (cm/s) per episode, mean over seeds";
   for (const std::uint64_t s : o.seeds) md << " " << s;
-  md << " (+- standard error); " << o.duration << " s episodes, online share cap "
-     << o.online_share_cap << ". Progress: forward progress (m) of the episode.\n\n";
+  md << " (+- standard error); " << o.duration << " s episodes, learning rule "
+     << learn_rule_name(o.rule) << ", online share cap "
+     << (std::isinf(o.online_share_cap) ? std::string("none") : learn_fixed(o.online_share_cap, 2))
+     << ". Progress: forward progress (m) of the episode.\n\n";
   md << "| condition | episode | v (cm/s) | progress (m) | nodes played | nodes added | edge "
         "decisions |\n|---|---|---|---|---|---|---|\n";
   for (const std::string& c : o.conditions) {

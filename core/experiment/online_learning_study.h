@@ -25,10 +25,13 @@ struct LearningReplay {
 // One replay of `graph` as it is (a pruned file is played pruned; the study and `replay
 // --learn` pass the full graph) that learns. The player keeps its trace with the targets it
 // sent (PlayerParams::trace_commands); options.player's online_share_cap is the protection
-// rule's cap. A run that blew up learns nothing: its states are the blow-up's.
+// rule's cap. rule: what is learnt (LearnRule); Progress keeps the run's centre-of-mass
+// trajectory and credits each transition with the progress over one motion period around it
+// (learning_progress.h). A run that blew up learns nothing: its states are the blow-up's.
 LearningReplay learning_replay(const RobotModel& robot, const MotionGraph& graph,
                                const Condition& condition, const SimConfig& config,
-                               const RunOptions& run_options, ReplayOptions options = {});
+                               RunOptions run_options, ReplayOptions options = {},
+                               LearnRule rule = LearnRule::Count);
 
 struct LearnChain;
 
@@ -37,8 +40,9 @@ struct LearnStudyOptions {
   std::string check_condition = "flat";  // where forgetting is looked for
   std::vector<std::uint64_t> seeds{101, 102, 103, 104, 105};
   int episodes = 10;
-  double duration = 60;  // s per episode
-  double online_share_cap = kDefaultOnlineShareCap;
+  double duration = 60;                              // s per episode
+  double online_share_cap = kDefaultOnlineShareCap;  // infinity: no cap
+  LearnRule rule = LearnRule::Count;
   int threads = 1;
   // Called with each condition and seed's episodes as soon as they are done (from the thread
   // that ran them, possibly several at once): what a long study shows before its table.

@@ -4,16 +4,19 @@
 // disagree with its own normalisation.
 //
 //   {
-//     "format": "sensegraph-graph", "version": 4,
+//     "format": "sensegraph-graph", "version": 5,
 //     "metadata": {motion, robot, joint_names, fsr_names, encoder_sigma, fsr_sigma,
 //                  time_scale, delta, period, sample_period, dwell_bin_width, executions,
-//                  pruned, start_rpy, [online_episodes]},
+//                  pruned, start_rpy, [online_episodes, online_rule]},
 //     "nodes": [{id, time, angles, [commanded,] forces, created_at, execution, origin, visits},
 //               ...],
 //     "edges": [{from, to, weight, [online_weight,] origin, dwell: [[bin, count], ...],
 //                [shape: {count, offsets: [[per joint], ...]}]}, ...]
 //   }
 //
+// Version 5 added the metadata's "online_rule" ("count" or "progress", LearnRule), written
+// with "online_episodes" (when above 0): the rule the online counts were learnt with. A
+// version 4 file learnt on was learnt by counting.
 // Version 4 added online learning (online_learning.h): the metadata's optional
 // "online_episodes" (replays learnt from) and the Offline edges' optional "online_weight"
 // (times replay took them, kept apart from the recorded "weight"); both are written only when
@@ -36,7 +39,7 @@
 namespace sg {
 
 inline constexpr std::string_view kGraphFileFormat = "sensegraph-graph";
-inline constexpr int kGraphFileVersion = 4;
+inline constexpr int kGraphFileVersion = 5;
 
 std::string graph_to_json(const MotionGraph& graph);
 

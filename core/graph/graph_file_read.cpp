@@ -1,10 +1,12 @@
 #include <climits>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/graph/graph_compatibility.h"
 #include "core/graph/graph_file.h"
+#include "core/graph/online_learning.h"
 #include "keyframes/io/json_document.h"
 #include "keyframes/io/json_fields.h"
 #include "keyframes/io/number_text.h"
@@ -51,7 +53,8 @@ Header read_header(const JsonInput& input) {
   return {root, version};
 }
 
-// version: the file's; "online_episodes" (optional) came with version 4.
+// version: the file's; "online_episodes" (optional) came with version 4, "online_rule"
+// (with it) with version 5.
 GraphMetadata read_metadata(const JsonObject& root, std::int64_t version) {
   const JsonObject p = root.get("metadata").object().in(" in \"metadata\"");
   std::vector<std::string> fields{"motion",        "robot",         "joint_names",     "fsr_names",
@@ -59,9 +62,10 @@ GraphMetadata read_metadata(const JsonObject& root, std::int64_t version) {
                                   "period",        "sample_period", "dwell_bin_width", "executions",
                                   "pruned",        "start_rpy"};
   if (version >= 4) fields.push_back("online_episodes");
+  if (version >= 5) fields.push_back("online_rule");
   p.allow_only(fields);
   for (const std::string& f : fields)
-    if (f != "online_episodes") p.get(f);
+    if (f != "online_episodes" && f != "online_rule") p.get(f);
   GraphMetadata m;
   m.motion_name = p.get("motion").string();
   m.robot_name = p.get("robot").string();
@@ -86,6 +90,14 @@ GraphMetadata read_metadata(const JsonObject& root, std::int64_t version) {
   if (const auto rpy = p.find("start_rpy")) m.start_rpy = vector(*rpy, 3, "angles");
   if (const auto episodes = p.find("online_episodes"))
     m.online_episodes = static_cast<int>(episodes->integer(0, INT_MAX));
+  if (const auto rule = p.find("online_rule")) {
+    const std::optional<LearnRule> r = learn_rule_from_name(rule->string());
+    if (!r) rule->fail("\"online_rule\" must be \"count\" or \"progress\"");
+    if (m.online_episodes == 0) rule->fail("\"online_rule\" needs \"online_episodes\" above 0");
+    m.online_rule = *r;
+  } else if (version >= 5 && m.online_episodes > 0) {
+    p.get("online_rule");  // fails: a version 5 file learnt on says with which rule
+  }
   return m;
 }
 

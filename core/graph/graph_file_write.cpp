@@ -1,6 +1,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/graph/graph_file.h"
+#include "core/graph/online_learning.h"
 #include "keyframes/io/atomic_file.h"
 
 namespace sg {
@@ -34,7 +35,10 @@ ordered_json metadata_json(const GraphMetadata& m) {
   j["dwell_bin_width"] = m.dwell_bin_width;
   j["executions"] = m.executions;
   j["pruned"] = m.pruned;
-  if (m.online_episodes > 0) j["online_episodes"] = m.online_episodes;
+  if (m.online_episodes > 0) {
+    j["online_episodes"] = m.online_episodes;
+    j["online_rule"] = std::string(learn_rule_name(m.online_rule));
+  }
   j["start_rpy"] = {m.start_rpy.x(), m.start_rpy.y(), m.start_rpy.z()};
   return j;
 }

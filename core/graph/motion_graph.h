@@ -26,6 +26,10 @@ using EdgeId = std::size_t;
 // replaying through the graph (the empty nodes of Fig. 4).
 enum class Origin { Offline, Online };
 
+// How a learning replay credits what it met (online_learning.h): every transition (Count), or
+// only those the robot made forward progress around (Progress).
+enum class LearnRule { Count, Progress };
+
 struct Node {
   NodeId id = 0;           // also the creation order: nodes are numbered as they are made
   Eigen::VectorXd centre;  // s_i, normalised; the hypercube centre, fixed at creation
@@ -75,6 +79,7 @@ struct GraphMetadata {
   int executions = 0;              // recorded runs (begin_execution calls)
   bool pruned = false;             // at most one out-edge per node, histograms reduced to mode
   int online_episodes = 0;         // replays learnt from (online_learning.h); 0: offline only
+  LearnRule online_rule = LearnRule::Count;  // the rule those replays were learnt with
   // Torso orientation (roll, pitch, yaw, radians) the recorded runs started in, so a replay
   // can place the robot as the recording did (a crawl starts prone).
   Eigen::Vector3d start_rpy = Eigen::Vector3d::Zero();

@@ -5,6 +5,16 @@
 
 namespace sg {
 
+std::string_view learn_rule_name(LearnRule rule) {
+  return rule == LearnRule::Progress ? "progress" : "count";
+}
+
+std::optional<LearnRule> learn_rule_from_name(std::string_view name) {
+  if (name == "count") return LearnRule::Count;
+  if (name == "progress") return LearnRule::Progress;
+  return std::nullopt;
+}
+
 std::int64_t offline_count(const Edge& e) {
   return e.origin == Origin::Offline ? e.weight : 0;
 }
@@ -65,14 +75,23 @@ EdgeShape merged_shape(const EdgeShape& a, const EdgeShape& b) {
   return out;
 }
 
-}  // namespace
-
-MotionGraph learn_from_trace(const MotionGraph& played, const MotionGraph& trace) {
+void require_trace_of(const MotionGraph& played, const MotionGraph& trace) {
   require_trace(
       trace.node_count() >= played.node_count() && trace.edge_count() >= played.edge_count(),
       "the trace has fewer nodes or edges than the graph played");
+}
+
+// The fold described in the header; trace is already restricted to what the rule credits.
+MotionGraph fold_trace(const MotionGraph& played, const MotionGraph& trace, LearnRule rule) {
+  require_trace_of(played, trace);
+  // Counts of two rules in one graph could not be told apart.
+  if (played.metadata().online_episodes > 0 && played.metadata().online_rule != rule)
+    throw std::invalid_argument(std::string("learn_from_trace: the graph was learnt with rule ") +
+                                std::string(learn_rule_name(played.metadata().online_rule)) +
+                                ", not " + std::string(learn_rule_name(rule)));
   GraphMetadata metadata = played.metadata();
   metadata.online_episodes += 1;
+  metadata.online_rule = rule;
   // Learning gives nodes more out-edges and edges more dwell bins than a pruned file may hold.
   metadata.pruned = false;
   MotionGraph learned(std::move(metadata));
@@ -116,6 +135,58 @@ MotionGraph learn_from_trace(const MotionGraph& played, const MotionGraph& trace
     learned.edge(id).shape = e.shape;
   }
   return learned;
+}
+
+}  // namespace
+
+MotionGraph learn_from_trace(const MotionGraph& played, const MotionGraph& trace) {
+  return fold_trace(played, trace, LearnRule::Count);
+}
+
+MotionGraph learn_from_trace(const MotionGraph& played, const MotionGraph& trace,
+                             const TraceProgress& progress) {
+  return fold_trace(played, credited_trace(played, trace, progress), LearnRule::Progress);
+}
+
+MotionGraph credited_trace(const MotionGraph& played, const MotionGraph& trace,
+                           const TraceProgress& progress) {
+  require_trace_of(played, trace);
+  require_trace(progress.transitions.size() == progress.progress_m.size(),
+                "not one progress value per transition");
+  const double bin_width = trace.metadata().dwell_bin_width;
+  std::vector<std::int64_t> credited(trace.edge_count(), 0), entered(trace.node_count(), 0);
+  std::vector<DwellHistogram> dwell(trace.edge_count(), DwellHistogram(bin_width));
+  for (std::size_t i = 0; i < progress.transitions.size(); ++i) {
+    const TraceTransition& t = progress.transitions[i];
+    require_trace(t.edge < trace.edge_count(), "a transition names an edge the trace has not");
+    if (!(progress.progress_m[i] > kProgressThresholdM)) continue;
+    ++credited[t.edge];
+    ++entered[trace.edge(t.edge).to];
+    dwell[t.edge].record(t.dwell);
+  }
+  // Online nodes beyond played's: kept when a credited transition touches them.
+  std::vector<bool> keep(trace.node_count(), false);
+  for (std::size_t i = 0; i < played.node_count(); ++i) keep[i] = true;
+  for (std::size_t i = 0; i < trace.edge_count(); ++i)
+    if (credited[i] > 0) keep[trace.edge(i).from] = keep[trace.edge(i).to] = true;
+  MotionGraph out(trace.metadata());
+  std::vector<NodeId> renumbered(trace.node_count(), 0);
+  for (const Node& n : trace.nodes()) {
+    if (!keep[n.id]) continue;
+    renumbered[n.id] = out.add_node(SensoryState{n.angles, n.forces, n.time}, n.created_at,
+                                    n.execution, n.origin, n.commanded);
+    out.node(renumbered[n.id]).visits = entered[n.id];
+  }
+  for (std::size_t i = 0; i < trace.edge_count(); ++i) {
+    if (i >= played.edge_count() && credited[i] == 0) continue;
+    const Edge& e = trace.edge(i);
+    const EdgeId id = out.add_edge(renumbered[e.from], renumbered[e.to], e.origin);
+    Edge& kept = out.edge(id);
+    kept.weight = credited[i];
+    kept.dwell = dwell[i];
+    if (credited[i] > 0 && !e.shape.empty()) kept.shape.set(e.shape.offsets(), credited[i]);
+  }
+  return out;
 }
 
 }  // namespace sg

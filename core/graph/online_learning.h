@@ -21,13 +21,26 @@
 // with w_off the recorded weight, w_on the online count, W_off(c) the sum of the recorded
 // weights of c's out-edges and cap the online share cap: online experience can move the
 // choice among c's edges by at most cap times what the recording saw there, however long the
-// robot learns. A graph never learnt on has w_on = 0 everywhere: score = w_j, the paper's rule.
+// robot learns (cap = infinity: no cap, score = w_off + w_on). A graph never learnt on has
+// w_on = 0 everywhere: score = w_j, the paper's rule.
+//
+// The learning rule (LearnRule, docs/interpretation.md "Online learning: a rule with a
+// reward") decides which of the trace's transitions are learnt:
+//  - Count: all of them, as above: the graph learns what the robot did.
+//  - Progress: only the transitions around which the robot went forward: a transition counts
+//    when the forward progress the caller measured around it (TraceProgress) is above
+//    kProgressThresholdM; an Online node is kept only when a counted transition enters or
+//    leaves it. Progress is not a sensor of the graph: it is a reward from outside (the
+//    simulation's centre of mass here, odometry on a robot), passed in as data.
 #pragma once
 
 #include <cstdint>
 #include <optional>
+#include <string_view>
+#include <vector>
 
 #include "core/graph/motion_graph.h"
+#include "core/graph/replay_trace.h"
 #include "core/graph/virtual_time_rule.h"
 
 namespace sg {
@@ -35,6 +48,21 @@ namespace sg {
 // Fixed before any experiment, not chosen from one (docs/future_work.md, section 1): online
 // experience may move a choice by at most half of what the recording saw at that node.
 inline constexpr double kDefaultOnlineShareCap = 0.5;
+
+// The Progress rule's threshold (metres of progress around a transition), fixed before any
+// experiment: any forward progress at all.
+inline constexpr double kProgressThresholdM = 0.0;
+
+// "count", "progress" (the graph file's "online_rule", --learn-rule).
+std::string_view learn_rule_name(LearnRule rule);
+std::optional<LearnRule> learn_rule_from_name(std::string_view name);
+
+// The reward of the Progress rule: per transition of a trace (ReplayTrace::transitions(), in
+// order), the forward progress in metres the robot made around it.
+struct TraceProgress {
+  std::vector<TraceTransition> transitions;
+  std::vector<double> progress_m;
+};
 
 // w_off(e) and w_on(e) above.
 std::int64_t offline_count(const Edge& e);
@@ -54,6 +82,22 @@ std::optional<EdgeId> protected_later_out_edge(const MotionGraph& graph, NodeId 
 // then recorded online) met, as described above; one more online episode; never pruned.
 // Throws std::invalid_argument when trace is not a trace of played (fewer nodes or edges, or
 // nodes and edges that differ in their ends).
+// The Count rule. Also throws when played was learnt with another rule (online_rule).
 MotionGraph learn_from_trace(const MotionGraph& played, const MotionGraph& trace);
+
+// The Progress rule: learn_from_trace(played, credited_trace(played, trace, progress)), the
+// result marked online_rule Progress.
+MotionGraph learn_from_trace(const MotionGraph& played, const MotionGraph& trace,
+                             const TraceProgress& progress);
+
+// The trace as if only its transitions with progress_m > kProgressThresholdM had been
+// recorded: the nodes and edges of played kept (in order, counts of the counted transitions
+// only), the Online nodes no counted transition touches and the Online edges none took
+// dropped (the rest renumbered in order). A kept edge's dwell histogram holds its counted
+// traversals; its shape keeps the mean over all its traversals (the trace does not keep them
+// apart), counted as many times as it was credited. Throws std::invalid_argument when the
+// sizes differ or a transition names an edge the trace does not have.
+MotionGraph credited_trace(const MotionGraph& played, const MotionGraph& trace,
+                           const TraceProgress& progress);
 
 }  // namespace sg

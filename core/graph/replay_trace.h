@@ -17,6 +17,14 @@
 
 namespace sg {
 
+// One transition the trace recorded, in the order recorded: the edge taken (of the trace
+// graph), the clock when it entered the head, and how long the tail had been current.
+struct TraceTransition {
+  EdgeId edge = 0;
+  double clock = 0.0;
+  double dwell = 0.0;
+};
+
 // The offline graph's nodes and edges with every counter at zero.
 MotionGraph make_trace_graph(const MotionGraph& offline);
 
@@ -31,13 +39,21 @@ class ReplayTrace {
   void begin(const SensoryState& sensed, double now,
              const Eigen::VectorXd& commanded = Eigen::VectorXd()) {
     recorder_.begin_execution(sensed, now, commanded);
+    entered_ = now;
   }
   void observe(const SensoryState& sensed, double now,
                const Eigen::VectorXd& commanded = Eigen::VectorXd()) {
-    recorder_.observe(sensed, now, commanded);
+    const Observation o = recorder_.observe(sensed, now, commanded);
+    if (o.edge) {
+      transitions_.push_back({*o.edge, now, now - entered_});
+      entered_ = now;
+    }
   }
 
   const MotionGraph& graph() const { return graph_; }
+  // Every transition since construction (over all replays), in order: what a learning rule
+  // that credits single traversals needs (online_learning.h, LearnRule::Progress).
+  const std::vector<TraceTransition>& transitions() const { return transitions_; }
   // Offline nodes entered at least once during replay, in id order.
   std::vector<NodeId> visited_offline_nodes() const;
   // Nodes made online (states that matched no node within Delta), in id order.
@@ -46,6 +62,8 @@ class ReplayTrace {
  private:
   MotionGraph graph_;
   GraphRecorder recorder_;  // records into graph_
+  std::vector<TraceTransition> transitions_;
+  double entered_ = 0.0;  // clock when the recorder's current node became current
 };
 
 }  // namespace sg

@@ -235,8 +235,8 @@ TEST(BadInputCommands, BadGraphFilesNameTheirLineAndWriteNothing) {
   const std::string part = good.substr(0, good.size() / 2);
   expect_refused(part, 1 + static_cast<int>(std::count(part.begin(), part.end(), '\n')),
                  "malformed JSON");
-  expect_refused(replaced(good, "\"version\": 4", "\"version\": 7"), 3,
-                 "format version 7 is newer than this sensegraph reads (version 4)");
+  expect_refused(replaced(good, "\"version\": 5", "\"version\": 7"), 3,
+                 "format version 7 is newer than this sensegraph reads (version 5)");
   expect_refused(replaced(good, "\"delta\": 2.0", "\"delta\": [2.0]"), line_of(good, "\"delta\""),
                  "\"delta\" must be a number");
   expect_refused(replaced(good, "\"delta\": 2.0", "\"delta\": 1e400"), line_of(good, "\"delta\""),
@@ -260,7 +260,10 @@ TEST(BadInputCommands, BadLearningOptionsWriteNoGraph) {
   expect_bad_input(run(dir, replay + "--learn --out " + out + " --episodes 0"), where,
                    "--episodes must be 1 to 1000");
   expect_bad_input(run(dir, replay + "--learn --out " + out + " --online-cap -1"), where,
-                   "--online-cap must be a finite number >= 0");
+                   "--online-cap must be a number >= 0 or none");
+  expect_bad_input(run(dir, replay + "--learn --out " + out + " --learn-rule reward"), where,
+                   "--learn-rule must be count or progress, got 'reward'");
+  expect_bad_input(run(dir, replay + "--learn-rule progress"), where, "--learn-rule needs --learn");
   expect_bad_input(run(dir, replay + "--learn --out " + out + " --trace " + (dir / "t.json")),
                    where, "--trace is not kept by --learn");
   EXPECT_FALSE(fs::exists(out));
@@ -268,7 +271,9 @@ TEST(BadInputCommands, BadLearningOptionsWriteNoGraph) {
   const std::string study = "learn-study --out " + study_out + " ";
   expect_bad_input(run(dir, study), "sensegraph learn-study: ", "--graph GRAPH is required");
   expect_bad_input(run(dir, study + "--graph " + graph + " --online-cap -0.5"),
-                   "sensegraph learn-study: ", "--online-cap must be a finite number >= 0");
+                   "sensegraph learn-study: ", "--online-cap must be a number >= 0 or none");
+  expect_bad_input(run(dir, study + "--graph " + graph + " --learn-rule reward"),
+                   "sensegraph learn-study: ", "--learn-rule must be count or progress");
   expect_bad_input(run(dir, study + "--graph " + graph + " --episodes 0"),
                    "sensegraph learn-study: ", "--episodes must be 1 to 1000");
   expect_bad_input(run(dir, study + "--graph " + graph + " --condition foo=1"),

@@ -74,7 +74,7 @@ void expect_rejected(const std::string& text, int line, const std::string& reaso
 
 TEST(GraphFile, HasTheDocumentedLayout) {
   const std::string text = graph_to_json(small_graph());
-  EXPECT_EQ(text.substr(0, 48), "{\n  \"format\": \"sensegraph-graph\",\n  \"version\": 4");
+  EXPECT_EQ(text.substr(0, 48), "{\n  \"format\": \"sensegraph-graph\",\n  \"version\": 5");
   EXPECT_NE(
       text.find("\n    {\"id\":1,\"time\":0.25,\"angles\":[0.2],\"forces\":[1.5],"
                 "\"created_at\":0.002,\"execution\":0,\"origin\":\"offline\",\"visits\":0},\n"),
@@ -184,11 +184,11 @@ TEST(GraphFile, KeepsTheCommandedTargetsOfVersion2AndStillReadsVersion1) {
 
   // A version 1 file (before the field existed) reads, its nodes without commanded targets;
   // the field itself is unknown to version 1.
-  const std::string v1 = replaced(graph_to_json(small_graph()), "\"version\": 4", "\"version\": 1");
+  const std::string v1 = replaced(graph_to_json(small_graph()), "\"version\": 5", "\"version\": 1");
   const MotionGraph old = graph_from_json(v1, "old.json");
   EXPECT_EQ(old.node_count(), 3u);
   for (const Node& n : old.nodes()) EXPECT_EQ(n.commanded.size(), 0);
-  expect_rejected(replaced(text, "\"version\": 4", "\"version\": 1"), 22, "commanded");
+  expect_rejected(replaced(text, "\"version\": 5", "\"version\": 1"), 22, "commanded");
   // One target per joint, like the angles.
   expect_rejected(replaced(text, "\"commanded\":[0.25]", "\"commanded\":[0.25,0.3]"), 22,
                   "the graph has 1 joints");
@@ -222,9 +222,9 @@ TEST(GraphFile, KeepsTheEdgeShapesOfVersion3AndStillReadsVersion2) {
 
   // A version 2 file reads, its edges straight; the field is unknown to version 2.
   const MotionGraph v2 = graph_from_json(
-      replaced(graph_to_json(small_graph()), "\"version\": 4", "\"version\": 2"), "v2.json");
+      replaced(graph_to_json(small_graph()), "\"version\": 5", "\"version\": 2"), "v2.json");
   for (const Edge& e : v2.edges()) EXPECT_TRUE(e.shape.empty());
-  expect_rejected(replaced(text, "\"version\": 4", "\"version\": 2"), 26, "shape");
+  expect_rejected(replaced(text, "\"version\": 5", "\"version\": 2"), 26, "shape");
   // Bad shapes, at the edge's line.
   expect_rejected(replaced(text, "[0.04]", "[0.04,1]"), 26, "the graph has 1 joints");
   expect_rejected(replaced(text, "[0.04],", ""), 26, "interior offsets");
@@ -262,12 +262,12 @@ TEST(GraphFile, RejectsOtherFormatsAndNewerVersions) {
   expect_rejected(replaced(good, "sensegraph-graph", "sensegraph-motion"), 2,
                   "not a sensegraph graph file: \"format\" is \"sensegraph-motion\", expected "
                   "\"sensegraph-graph\"");
-  expect_rejected(replaced(good, "\"version\": 4", "\"version\": 5"), 3,
-                  "format version 5 is newer than this sensegraph reads (version 4); update "
+  expect_rejected(replaced(good, "\"version\": 5", "\"version\": 6"), 3,
+                  "format version 6 is newer than this sensegraph reads (version 5); update "
                   "sensegraph to read this file");
-  expect_rejected(replaced(good, "\"version\": 4", "\"version\": \"4\""), 3, "must be an integer");
-  expect_rejected(replaced(good, "\"version\": 4", "\"version\": 0"), 3,
-                  "unsupported format version 0 (this sensegraph reads version 4)");
+  expect_rejected(replaced(good, "\"version\": 5", "\"version\": \"5\""), 3, "must be an integer");
+  expect_rejected(replaced(good, "\"version\": 5", "\"version\": 0"), 3,
+                  "unsupported format version 0 (this sensegraph reads version 5)");
 }
 
 TEST(GraphFile, RejectsMissingWrongAndUnknownFields) {
