@@ -17,8 +17,8 @@ OptionSpec learn_option::rule() {
 
 OptionSpec learn_option::cap() {
   return {"online-cap", true, "CAP",
-          "the protection rule's online share cap: a number >= 0, or none (no cap); default 0.5 "
-          "(docs/interpretation.md)"};
+          "the protection rule's online share cap: a number >= 0, or none (no cap, the default; "
+          "docs/interpretation.md)"};
 }
 
 LearnRule parse_learn_rule(const CliArgs& args, const std::string& command) {
@@ -29,9 +29,9 @@ LearnRule parse_learn_rule(const CliArgs& args, const std::string& command) {
 }
 
 double parse_online_cap(const CliArgs& args, const std::string& command) {
-  if (args.has("online-cap") && args.get("online-cap") == "none")
-    return std::numeric_limits<double>::infinity();
-  const double cap = args.get_double("online-cap", kDefaultOnlineShareCap);
+  if (!args.has("online-cap")) return kDefaultOnlineShareCap;
+  if (args.get("online-cap") == "none") return std::numeric_limits<double>::infinity();
+  const double cap = args.get_double("online-cap", 0.0);
   if (!(cap >= 0.0)) throw InputError(command, 0, "--online-cap must be a number >= 0 or none");
   return cap;
 }

@@ -17,7 +17,7 @@ OptionSpec cap();
 
 // --learn-rule count|progress (default count). Throws InputError for `command`.
 LearnRule parse_learn_rule(const CliArgs& args, const std::string& command);
-// --online-cap: a finite number >= 0, or "none" (no cap: infinity); default 0.5.
+// --online-cap: a finite number >= 0, or "none" (no cap: infinity, the default).
 double parse_online_cap(const CliArgs& args, const std::string& command);
 
 }  // namespace sg

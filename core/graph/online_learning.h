@@ -35,6 +35,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -45,9 +46,10 @@
 
 namespace sg {
 
-// Fixed before any experiment, not chosen from one (docs/future_work.md, section 1): online
-// experience may move a choice by at most half of what the recording saw at that node.
-inline constexpr double kDefaultOnlineShareCap = 0.5;
+// Chosen on the training seeds 1-5 among 0, 0.5 and no cap (docs/future_work.md, section 1;
+// docs/interpretation.md "Online learning: the rule and the cap chosen"): no cap, the online
+// counts simply added at offline nodes (the differences were within the seeds' spread).
+inline constexpr double kDefaultOnlineShareCap = std::numeric_limits<double>::infinity();
 
 // The Progress rule's threshold (metres of progress around a transition), fixed before any
 // experiment: any forward progress at all.
