@@ -92,6 +92,7 @@ TEST(OnlineLearningRun, ALearningReplayOnLowFrictionAddsNodesAndTheFileLoadsBack
   std::int64_t credited = 0;
   for (const Edge& e : p.learned.edges()) credited += e.online_weight;
   EXPECT_LE(credited, online);
+  EXPECT_GT(credited, 0);  // it crawls forward on friction=0.1 (2-3 cm/s), so most counts stay
   EXPECT_TRUE(p.replay.run.com_trajectory.empty());  // kept for the reward only
 }
 
