@@ -1,18 +1,24 @@
 #!/usr/bin/env python3
 """Chooses the reflex baseline's gains on the training seeds (docs/future_work.md, section 5).
 
-usage: tune_reflex.py SENSEGRAPH WORK_DIR [--jobs N] [--duration S] [--seeds 1,2,3]
+usage: tune_reflex.py SENSEGRAPH WORK_DIR [--jobs N] [--duration S] [--seeds 1,2,3,4,5]
+                      [--table FILE.md]
 
 A coordinate search, as the robustness study chose its settings (docs/robustness.md, 4): every
-setting is played as `reflex` jobs (`sensegraph run-job`, 20 s runs: v from 8 s on) in each of
-the paper's five conditions (flat, friction=0.1, mass=0.5, slope=20, rough) on training seeds
-(by default 1-3 of the training seeds 1-5, for time; flat, friction and mass on the first only:
-see SEED_MATTERS), and scored by the mean velocity v over the
-conditions (each condition's mean over its seeds, the conditions weighing alike; a run that
-blows up or falls scores 0). First the roll gain over ROLL_KP with no pitch reflex, then the
-pitch gain over PITCH_KP with the best roll gain (then damping over KD, when KD is not empty). The best setting is
-printed as the parameters to put in chosen_reflex_gains() (torso_reflex_source.cpp): one
-setting for every condition.
+setting is played as `reflex` jobs (`sensegraph run-job`) in each of the paper's five conditions
+(flat, friction=0.1, mass=0.5, slope=20, rough), every condition on every training seed (1-5 by
+default), and scored by the mean velocity v over the conditions (each condition's mean over its
+seeds, the conditions weighing alike; a run that blows up or falls scores 0). v is the
+protocol's: the mean of v(t) (T = 4 s windows) from 2T = 8 s to the end of the run, as
+`sensegraph paper` measures it in its 60 s quick and 240 s full runs (run-job measures every job
+so); the runs are 60 s by default, the quick protocol's length.
+First the roll gain over ROLL_KP with no pitch reflex, then the pitch gain over PITCH_KP with the
+best roll gain, then the roll damping over KD and the pitch damping over KD (each times the sign
+of its axis' chosen kp, + when that kp is 0: + opposes the rate as + kp opposes the angle).
+A setting replaces the best only when it scores strictly higher. The best setting is printed as
+the parameters to put in chosen_reflex_gains() (torso_reflex_source.cpp): one setting for every
+condition. --table writes every setting's row (per condition: mean and sd over the seeds, the
+falls) as Markdown.
 Seeds 101+ (the paper protocol's) are never run here.
 
 Resumable: each job's spec and result are files under WORK_DIR; a result already there (of the
@@ -22,18 +28,17 @@ import argparse
 import concurrent.futures
 import json
 import os
+import statistics
 import subprocess
 import sys
 
 CONDITIONS = ["flat", "friction=0.1", "mass=0.5", "slope=20", "rough"]
-ROLL_KP = [-2.0, 0.0, 2.0]
-PITCH_KP = [-2.0, 0.5, 1.0, 2.0]
-KD = []  # times the sign of the chosen kp; none searched (time), the law keeps its kd terms
-# Where the seed changes the run: the ODE constraint order alone leaves flat ground, 10 %
-# friction and half weight the same to 0.01 cm/s over seeds (open-loop sd 0.00 in the full
-# protocol), so those are run on the first training seed only; slope and rough terrain (their
-# own terrain per seed) on all of them.
-SEED_MATTERS = {"slope=20", "rough"}
+# The grid, fixed before any run of it (the first search's +-2 bounds, a finer step near 0).
+ROLL_KP = [-2.0, -0.5, 0.0, 0.5, 2.0]
+PITCH_KP = [-2.0, -0.5, 0.0, 0.5, 1.0, 2.0]
+# rad per rad/s; the crawl's period is 1.53 s (4.1 rad/s), so these weigh a stride's rates as
+# kp of about 0.2 and 0.8 weigh its angles.
+KD = [0.05, 0.2]
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 ROBOT = os.path.join(ROOT, "assets", "robot", "humanoid22.urdf")
@@ -78,20 +83,45 @@ def score_of(result):
 
 
 def evaluate(exe, work, pool, gains, seeds, duration):
-    specs = [spec_of(gains, c, s, duration) for c in CONDITIONS
-             for s in (seeds if c in SEED_MATTERS else seeds[:1])]
+    specs = [spec_of(gains, c, s, duration) for c in CONDITIONS for s in seeds]
     results = list(pool.map(lambda sp: run(exe, work, sp), specs))
-    per_condition, forward = {}, []
+    per_condition, falls, forward = {}, {}, []
     for sp, r in zip(specs, results):
         per_condition.setdefault(sp["condition"], []).append(score_of(r))
+        falls[sp["condition"]] = falls.get(sp["condition"], 0) + (score_of(r) == 0.0)
         forward.append(r["run"].get("forward_progress_m", 0.0) if r["run"].get("ok") else 0.0)
     means = {c: sum(v) / len(v) for c, v in per_condition.items()}
+    sds = {c: statistics.pstdev(v) if len(v) > 1 else 0.0 for c, v in per_condition.items()}
     objective = sum(means.values()) / len(means)
     row = " ".join(f"{means[c]:6.2f}" for c in CONDITIONS)
     label = " ".join(f"{k.split('.')[1]}={v:g}" for k, v in sorted(gains.items()))
     print(f"{label:60s} {row}  mean {objective:6.3f}  forward {sum(forward) / len(forward):6.3f} m",
           flush=True)
+    ROWS.append((gains, means, sds, falls, objective, sum(forward) / len(forward)))
     return objective
+
+
+ROWS = []  # every setting scored, in order, for --table
+
+
+def write_table(path, seeds, best_g):
+    head = ["roll_kp", "pitch_kp", "roll_kd", "pitch_kd"]
+    lines = ["| " + " | ".join(head + CONDITIONS + ["objective", "mean forward, m"]) + " |",
+             "|" + "---|" * (len(head) + len(CONDITIONS) + 2)]
+    for gains, means, sds, falls, objective, forward in ROWS:
+        cells = [f"{gains['reflex.' + h]:g}" for h in head]
+        for c in CONDITIONS:
+            cell = f"{means[c]:.2f} ± {sds[c]:.2f}"
+            if falls[c]:
+                cell += f" ({falls[c]} fell)"
+            cells.append(cell)
+        mark = "**" if gains == best_g else ""
+        cells += [f"{mark}{objective:.3f}{mark}", f"{forward:.2f}"]
+        lines.append("| " + " | ".join(cells) + " |")
+    lines.append(f"\nv, cm/s: mean ± sd over the seeds {','.join(map(str, seeds))} "
+                 "(a run that fell or blew up scores 0)")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
 
 
 def main():
@@ -99,8 +129,9 @@ def main():
     ap.add_argument("sensegraph")
     ap.add_argument("work")
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--duration", type=float, default=20.0)
-    ap.add_argument("--seeds", default="1,2,3")
+    ap.add_argument("--duration", type=float, default=60.0)
+    ap.add_argument("--seeds", default="1,2,3,4,5")
+    ap.add_argument("--table", help="write every setting's row here (Markdown)")
     a = ap.parse_args()
     seeds = [int(s) for s in a.seeds.split(",")]
     if any(s > 100 for s in seeds):
@@ -118,22 +149,25 @@ def main():
         best, best_g = max((score(k, 0.0) for k in ROLL_KP), key=lambda x: x[0])
         roll = best_g["reflex.roll_kp"]
         for k in PITCH_KP:
+            if k == 0.0:
+                continue  # scored in the roll stage
             s, g = score(roll, k)
             if s > best:
                 best, best_g = s, g
         pitch = best_g["reflex.pitch_kp"]
         for kd in KD:
-            if roll != 0:
-                s, g = score(roll, pitch, roll_kd=kd * (1 if roll > 0 else -1))
-                if s > best:
-                    best, best_g = s, g
-            if pitch != 0:
-                s, g = score(roll, pitch, pitch_kd=kd * (1 if pitch > 0 else -1),
-                             roll_kd=best_g["reflex.roll_kd"])
-                if s > best:
-                    best, best_g = s, g
+            s, g = score(roll, pitch, roll_kd=kd * (-1 if roll < 0 else 1))
+            if s > best:
+                best, best_g = s, g
+        roll_kd = best_g["reflex.roll_kd"]
+        for kd in KD:
+            s, g = score(roll, pitch, roll_kd=roll_kd, pitch_kd=kd * (-1 if pitch < 0 else 1))
+            if s > best:
+                best, best_g = s, g
     print(f"chosen: {json.dumps(best_g, sort_keys=True)}  mean v {best:.3f} cm/s "
           f"over {len(CONDITIONS)} conditions x seeds {a.seeds}")
+    if a.table:
+        write_table(a.table, seeds, best_g)
 
 
 if __name__ == "__main__":
