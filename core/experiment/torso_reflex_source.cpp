@@ -19,11 +19,13 @@ std::vector<int> joints_named(const RobotModel& robot, std::initializer_list<con
 }  // namespace
 
 ReflexGains chosen_reflex_gains() {
-  // tune_reflex.py's coordinate search (docs/future_work.md, section 5): roll over -2, 0, 2
-  // (0 best: 2 stops the crawl on flat ground, -2 loses on the slope and rough terrain), then
-  // pitch over -2, 0.5, 1, 2 with it; 0.5 scored best (6.32 cm/s, against 6.17 for none).
+  // tune_reflex.py's coordinate search on training seeds 1-5, every condition on each, 60 s runs
+  // (docs/future_work.md, section 5): roll over -2, -0.5, 0, 0.5, 2 (-0.5 best, 5.96 cm/s: with
+  // none, 3 of 5 slope runs tip over before 60 s), then pitch over -2, -0.5, 0.5, 1, 2 (1 best,
+  // 6.22), then roll and pitch damping 0.05, 0.2 (each lost).
   ReflexGains g;
-  g.pitch_kp = 0.5;
+  g.roll_kp = -0.5;
+  g.pitch_kp = 1.0;
   return g;
 }
 

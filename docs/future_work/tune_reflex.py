@@ -91,7 +91,7 @@ def evaluate(exe, work, pool, gains, seeds, duration):
         falls[sp["condition"]] = falls.get(sp["condition"], 0) + (score_of(r) == 0.0)
         forward.append(r["run"].get("forward_progress_m", 0.0) if r["run"].get("ok") else 0.0)
     means = {c: sum(v) / len(v) for c, v in per_condition.items()}
-    sds = {c: statistics.pstdev(v) if len(v) > 1 else 0.0 for c, v in per_condition.items()}
+    sds = {c: statistics.stdev(v) if len(v) > 1 else 0.0 for c, v in per_condition.items()}
     objective = sum(means.values()) / len(means)
     row = " ".join(f"{means[c]:6.2f}" for c in CONDITIONS)
     label = " ".join(f"{k.split('.')[1]}={v:g}" for k, v in sorted(gains.items()))
@@ -118,7 +118,7 @@ def write_table(path, seeds, best_g):
         mark = "**" if gains == best_g else ""
         cells += [f"{mark}{objective:.3f}{mark}", f"{forward:.2f}"]
         lines.append("| " + " | ".join(cells) + " |")
-    lines.append(f"\nv, cm/s: mean ± sd over the seeds {','.join(map(str, seeds))} "
+    lines.append(f"\nv, cm/s: mean ± sd (sample, as results.md) over the seeds {','.join(map(str, seeds))} "
                  "(a run that fell or blew up scores 0)")
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
