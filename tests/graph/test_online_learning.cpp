@@ -33,6 +33,23 @@ MotionGraph learn_once(const MotionGraph& played) {
   return learn_from_trace(played, trace.graph());
 }
 
+// A graph file's text that graph_from_json refuses, with `reason` in its message.
+void rejected(const std::string& bad, const std::string& reason) {
+  try {
+    graph_from_json(bad, "bad.json");
+    ADD_FAILURE() << "accepted: " << reason;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+  }
+}
+
+// `s` with the first `from` replaced by `to` (which must be there).
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
 TEST(OnlineLearning, AStateOutsideDeltaAddsANodeWithThePlayersCommand) {
   const MotionGraph offline = chain();
   const MotionGraph g = learn_once(offline);
@@ -171,19 +188,6 @@ TEST(OnlineLearning, TheLearntGraphRoundTripsThroughItsFile) {
   const std::string plain = graph_to_json(chain());
   EXPECT_EQ(plain.find("online_"), std::string::npos);
 
-  const auto rejected = [&](const std::string& bad, const std::string& reason) {
-    try {
-      graph_from_json(bad, "bad.json");
-      ADD_FAILURE() << "accepted: " << reason;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
-    }
-  };
-  const auto replaced = [](std::string s, const std::string& from, const std::string& to) {
-    const auto at = s.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    return s.replace(at, from.size(), to);
-  };
   // Version 3 files did not have the fields.
   rejected(replaced(text, "\"version\": 5", "\"version\": 3"), "online_episodes");
   rejected(replaced(replaced(replaced(text, "\"version\": 5", "\"version\": 3"),
@@ -312,19 +316,6 @@ TEST(OnlineLearning, TheFileRecordsTheRule) {
   const MotionGraph loaded = graph_from_json(text, "learnt.json");
   EXPECT_EQ(loaded.metadata().online_rule, LearnRule::Progress);
   EXPECT_EQ(graph_to_json(loaded), text);
-  const auto rejected = [&](const std::string& bad, const std::string& reason) {
-    try {
-      graph_from_json(bad, "bad.json");
-      ADD_FAILURE() << "accepted: " << reason;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
-    }
-  };
-  const auto replaced = [](std::string s, const std::string& from, const std::string& to) {
-    const auto at = s.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    return s.replace(at, from.size(), to);
-  };
   rejected(replaced(text, "\"progress\"", "\"reward\""), "must be \"count\" or \"progress\"");
   rejected(replaced(text, "    \"online_rule\": \"progress\",\n", ""), "online_rule");
   rejected(replaced(text, "\"online_episodes\": 1", "\"online_episodes\": 0"),
