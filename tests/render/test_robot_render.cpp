@@ -83,6 +83,19 @@ class RobotRender : public ::testing::Test {
     return scene;
   }
 
+  // The ground alone, seen three-quarter from `distance` metres at `target`.
+  static OrbitCamera ground_camera(const Eigen::Vector3d& target, double distance) {
+    OrbitCamera camera = camera_from_preset(CameraPreset::ThreeQuarter);
+    camera.target = target;
+    camera.distance = distance;
+    return camera;
+  }
+  Image ground_image(const Terrain& terrain, const OrbitCamera& camera) {
+    Scene scene;
+    scene.terrain = &terrain;
+    return render(scene, camera);
+  }
+
   OrbitCamera camera_for(const Scene& scene, CameraPreset preset = CameraPreset::ThreeQuarter) {
     return camera_on_robot(preset, *scene.robot, scene.link_poses,
                            robot_box_center(*scene.robot, scene.link_poses), kWidth, kHeight);
@@ -198,14 +211,8 @@ TEST_F(RobotRender, FsrColouringMakesALoadedShapeRedder) {
 TEST_F(RobotRender, SlopeAndRoughTerrainLookDifferentFromFlat) {
   const Terrain slope = make_terrain(Condition::parse("slope=20"), 1);
   const Terrain rough = make_terrain(Condition::parse("rough:3"), 1);
-  OrbitCamera camera = camera_from_preset(CameraPreset::ThreeQuarter);
-  camera.target = Eigen::Vector3d(0.5, 0, 0);
-  camera.distance = 2.0;
-  auto image_of = [&](const Terrain& t) {
-    Scene scene;
-    scene.terrain = &t;
-    return render(scene, camera);
-  };
+  const OrbitCamera camera = ground_camera(Eigen::Vector3d(0.5, 0, 0), 2.0);
+  auto image_of = [&](const Terrain& t) { return ground_image(t, camera); };
   const Image f = image_of(flat_), s = image_of(slope), g = image_of(rough);
   keep(s, "terrain_slope");
   keep(g, "terrain_rough");
@@ -254,14 +261,8 @@ TEST_F(RobotRender, AnObstacleBarIsDrawnWhereItStands) {
   Terrain with_bar = flat_;
   with_bar.obstacles.push_back(
       obstacle_bar(Condition::Obstacle{0.04, 0.3}, with_bar, Eigen::Vector3d::Zero()));
-  OrbitCamera camera = camera_from_preset(CameraPreset::ThreeQuarter);
-  camera.target = Eigen::Vector3d(0.3, 0, 0);
-  camera.distance = 1.5;
-  auto image_of = [&](const Terrain& t) {
-    Scene scene;
-    scene.terrain = &t;
-    return render(scene, camera);
-  };
+  const OrbitCamera camera = ground_camera(Eigen::Vector3d(0.3, 0, 0), 1.5);
+  auto image_of = [&](const Terrain& t) { return ground_image(t, camera); };
   const Image bare = image_of(flat_), bar = image_of(with_bar);
   keep(bar, "terrain_obstacle");
   const TerrainBox& box = with_bar.obstacles.front();
@@ -273,9 +274,7 @@ TEST_F(RobotRender, AnObstacleBarIsDrawnWhereItStands) {
 }
 
 TEST_F(RobotRender, APushIsDrawnAsAnArrowOntoThePointItActsOn) {
-  OrbitCamera camera = camera_from_preset(CameraPreset::ThreeQuarter);
-  camera.target = Eigen::Vector3d(0, 0, 0.1);
-  camera.distance = 1.2;
+  const OrbitCamera camera = ground_camera(Eigen::Vector3d(0, 0, 0.1), 1.2);
   const Eigen::Vector3d torso(0, 0, 0.12), force(0, 40, 0);  // 40 N to the left
   Scene bare;
   bare.terrain = &flat_;
